@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.25)
+project(auvplan VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AUVPLAN_BUILD_TESTS "Build the test suite" ON)
+option(AUVPLAN_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+option(AUVPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AuvplanTargets)
+include(AuvplanDependencies)
+
+add_subdirectory(src)
+if(AUVPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(AUVPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,54 @@
+#pragma once
+// Strict, path-aware access to a JSON document: every type error, missing key, bad value
+// and unknown (misspelt) key becomes an InputError naming the source and the JSON path.
+
+#include <initializer_list>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace auvplan {
+
+class JsonObject {
+ public:
+  /// `value` must be an object (else InputError at `path`).
+  JsonObject(const nlohmann::json& value, std::string source, std::string path);
+
+  /// Throws on any key not in `allowed`, naming it and the allowed ones.
+  void allow_only(std::initializer_list<const char*> allowed) const;
+
+  bool has(const char* key) const;
+  const nlohmann::json& at(const char* key) const;  ///< required: InputError when missing
+  std::string path(const char* key) const { return path_ + "." + key; }
+
+  double number(const char* key) const;
+  std::optional<double> optional_number(const char* key) const;
+  double number_or(const char* key, double fallback) const;
+  std::string string(const char* key) const;
+  std::optional<std::string> optional_string(const char* key) const;
+  bool boolean_or(const char* key, bool fallback) const;
+  JsonObject object(const char* key) const;
+  const nlohmann::json& array(const char* key) const;  ///< required, must be an array
+
+  const std::string& source() const noexcept { return source_; }
+  const std::string& path() const noexcept { return path_; }
+  const nlohmann::json& json() const noexcept { return value_; }
+
+  [[noreturn]] void fail(const std::string& at_path, const std::string& problem) const;
+
+ private:
+  const nlohmann::json& value_;
+  std::string source_;
+  std::string path_;
+};
+
+/// A number at `path` (finite; integers accepted), else InputError.
+double json_number(const nlohmann::json& v, const std::string& source, const std::string& path);
+/// A waypoint-style id: a non-empty string or an integer (kept as its decimal text).
+std::string json_id(const nlohmann::json& v, const std::string& source, const std::string& path,
+                    bool* numeric = nullptr);
+/// The JSON type name for messages ("string", "number", ...).
+std::string json_type_name(const nlohmann::json& v);
+
+}  // namespace auvplan

@@ -1,0 +1,31 @@
+#pragma once
+// The auvplan-mission/1 JSON format (docs/formats.md).
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "auvplan/model/mission.hpp"
+#include "auvplan/model/mission_spec.hpp"
+
+namespace auvplan {
+
+inline constexpr const char* kMissionFormat = "auvplan-mission/1";
+
+/// Parses and type-checks a mission document; `source` names it in errors. Unknown keys,
+/// wrong types and missing keys are InputErrors with the JSON path.
+MissionSpec mission_spec_from_json(const nlohmann::json& doc, const std::string& source);
+
+/// Parses JSON text (syntax errors become InputErrors with line/column).
+nlohmann::json parse_json_text(const std::string& text, const std::string& source);
+
+/// Parses JSON text into a spec (no validation beyond types and keys).
+MissionSpec mission_spec_from_text(const std::string& text, const std::string& source);
+
+/// Reads, parses and validates a mission file (no environment step: see load_problem).
+Mission read_mission_json(const std::string& path);
+
+/// The spec as an auvplan-mission/1 document (round-trips through mission_spec_from_json).
+nlohmann::json mission_spec_to_json(const MissionSpec& spec);
+
+}  // namespace auvplan

@@ -1,0 +1,80 @@
+#pragma once
+// The raw, unvalidated description of a mission, as read from a file or built by a
+// generator. A Mission is made from it once, validated in its constructor.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace auvplan {
+
+/// A task: what the vehicle does on an edge (the paper's model) or at a waypoint.
+struct TaskSpec {
+  std::string id;         ///< unique among all tasks of the mission; may be empty
+  double priority = 0.0;  ///< rho >= 0
+  double risk = 1.0;      ///< xi, a percentage in (0, 100]
+  double duration = 0.0;  ///< delta >= 0, seconds, on top of the travel time
+};
+
+/// A geodetic position (WGS-84), for missions given in latitude/longitude.
+struct GeoPoint {
+  double lat = 0.0;    ///< degrees north
+  double lon = 0.0;    ///< degrees east
+  double depth = 0.0;  ///< metres, positive down
+};
+
+struct WaypointSpec {
+  std::string id;           ///< unique; integers in the file are kept as their decimal text
+  bool numeric_id = false;  ///< the file gave the id as an integer (written back as one)
+  double x = 0.0;           ///< metres east
+  double y = 0.0;           ///< metres north
+  double z = 0.0;           ///< metres depth, positive down
+  std::optional<TaskSpec> task;  ///< a task done on visiting the waypoint (node profit)
+  /// Given as lat/lon/depth: x, y, z are filled in from it by the environment step
+  /// (src/env) in the local east-north-down frame of MissionSpec::origin.
+  std::optional<GeoPoint> geo;
+};
+
+struct EdgeSpec {
+  std::string from;
+  std::string to;
+  std::optional<TaskSpec> task;  ///< absent: a transit-only edge
+};
+
+struct MissionSpec {
+  std::string source;  ///< file name (or "<embedded>") used in error messages
+  std::string name;
+  double speed = 0.0;           ///< vehicle speed through the water, m/s, > 0
+  double time_available = 0.0;  ///< seconds, > 0
+  std::string start;
+  std::string destination;
+  std::vector<WaypointSpec> waypoints;
+  std::vector<EdgeSpec> edges;  ///< undirected, at most one per pair, no self-loops
+  bool allow_transit = false;   ///< an edge may be travelled without doing its task
+  std::string description;
+
+  /// Places the local frame on the globe (required for lat/lon waypoints and for
+  /// geographic exports); depth is ignored.
+  std::optional<GeoPoint> origin;
+
+  /// Environment sections kept as raw JSON text for src/env to interpret before the
+  /// Mission is built: "currents", "no_go_zones", "bathymetry", "energy".
+  std::map<std::string, std::string> environment;
+
+  /// Non-geometric instances (TSPLIB EXPLICIT, ATT, GEO...): a symmetric n*n row-major
+  /// distance matrix in waypoint order that replaces the 3-D Euclidean distance.
+  std::optional<std::vector<double>> distance_matrix;
+
+  /// Environment effects (currents): a directed n*n row-major matrix of transit times in
+  /// seconds that replaces distance / speed; +infinity marks a leg the vehicle cannot make.
+  std::optional<std::vector<double>> transit_time_matrix;
+
+  /// Where the JSON paths in error messages point for waypoints/edges ("$.waypoints").
+  /// Readers of other formats set their own (e.g. "NODE_COORD_SECTION").
+  std::string waypoints_path = "$.waypoints";
+  std::string edges_path = "$.edges";
+};
+
+}  // namespace auvplan

@@ -1,0 +1,80 @@
+#pragma once
+// When a planner must stop: composable limits (time OR iterations OR stall OR a target
+// value OR an external cancel flag), the same for every planner.
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+
+namespace auvplan {
+
+class StopCondition {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// No limits yet; the clock starts now.
+  StopCondition() : started_(Clock::now()) {}
+
+  StopCondition& with_time_limit(double seconds) {
+    time_limit_ = seconds;
+    return *this;
+  }
+  StopCondition& with_max_iterations(std::int64_t n) {
+    max_iterations_ = n;
+    return *this;
+  }
+  /// Stop after `n` iterations without improvement of the best value.
+  StopCondition& with_stall_limit(std::int64_t n) {
+    stall_limit_ = n;
+    return *this;
+  }
+  /// Stop once a route of weight >= target is found (e.g. a known optimum in benchmarks).
+  StopCondition& with_target_weight(double w) {
+    target_weight_ = w;
+    return *this;
+  }
+  StopCondition& with_cancel_flag(const std::atomic<bool>* flag) {
+    cancel_ = flag;
+    return *this;
+  }
+
+  /// Restart the clock (when a planner's own set-up must not count).
+  void restart_clock() { started_ = Clock::now(); }
+
+  double elapsed() const {
+    return std::chrono::duration<double>(Clock::now() - started_).count();
+  }
+  /// Seconds left before the time limit (+infinity without one).
+  double remaining() const {
+    return time_limit_ == kNone ? std::numeric_limits<double>::infinity()
+                                : time_limit_ - elapsed();
+  }
+
+  /// The question every planner asks once per iteration.
+  bool should_stop(std::int64_t iteration, std::int64_t iterations_since_improvement = 0,
+                   double best_weight = -std::numeric_limits<double>::infinity()) const {
+    if (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) return true;
+    if (max_iterations_ >= 0 && iteration >= max_iterations_) return true;
+    if (stall_limit_ >= 0 && iterations_since_improvement >= stall_limit_) return true;
+    if (best_weight >= target_weight_) return true;
+    return time_limit_ != kNone && elapsed() >= time_limit_;
+  }
+  bool time_is_up() const { return time_limit_ != kNone && elapsed() >= time_limit_; }
+
+  double time_limit() const noexcept { return time_limit_; }  ///< negative: none
+  std::int64_t max_iterations() const noexcept { return max_iterations_; }  ///< -1: none
+  std::int64_t stall_limit() const noexcept { return stall_limit_; }        ///< -1: none
+  bool has_time_limit() const noexcept { return time_limit_ != kNone; }
+
+ private:
+  static constexpr double kNone = -1.0;
+  Clock::time_point started_;
+  double time_limit_ = kNone;
+  std::int64_t max_iterations_ = -1;
+  std::int64_t stall_limit_ = -1;
+  double target_weight_ = std::numeric_limits<double>::infinity();
+  const std::atomic<bool>* cancel_ = nullptr;
+};
+
+}  // namespace auvplan

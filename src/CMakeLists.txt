@@ -1,0 +1,53 @@
+# One static library per component; the folder layout is the architecture
+# (docs/architecture.md). Each library globs its folder's .cpp files, so adding a file
+# needs no edit here.
+
+# Model, evaluation, planner interface: what everything else builds on.
+auvplan_library(auvplan_core DIRS model eval planners
+                LINKS fmt::fmt Threads::Threads)
+# File formats: mission/route JSON, OPLib, Tsiligirides.
+auvplan_library(auvplan_io DIRS io
+                LINKS auvplan_core nlohmann_json::nlohmann_json)
+# Planner families.
+auvplan_library(auvplan_paper DIRS planners/paper LINKS auvplan_core)
+auvplan_library(auvplan_search DIRS planners/search LINKS auvplan_core)
+auvplan_library(auvplan_exact DIRS planners/exact
+                LINKS auvplan_core auvplan_search PkgConfig::CBC PkgConfig::CLP)
+auvplan_library(auvplan_registry DIRS planners/registry
+                LINKS auvplan_paper auvplan_search auvplan_exact)
+# Scenario generator (paper-style missions, Monte Carlo topologies).
+auvplan_library(auvplan_scenario DIRS scenario LINKS auvplan_core)
+# The real ocean: geodesy, currents, no-go zones, bathymetry, energy.
+auvplan_library(auvplan_env DIRS env
+                LINKS auvplan_io GeographicLib::GeographicLib PkgConfig::NETCDF)
+# Loading any problem file: format detection, environment step, validation.
+auvplan_library(auvplan_load DIRS load LINKS auvplan_io auvplan_env)
+# Exports to vehicle software and SVG plots.
+auvplan_library(auvplan_export DIRS export plot LINKS auvplan_env auvplan_io)
+# Mission state, events and re-planning; closed-loop simulation.
+auvplan_library(auvplan_replan DIRS replan LINKS auvplan_registry auvplan_load)
+auvplan_library(auvplan_sim DIRS sim LINKS auvplan_replan auvplan_scenario)
+# HTTP planning service with its SQLite store.
+auvplan_library(auvplan_service DIRS service
+                LINKS auvplan_replan PkgConfig::SQLITE3 Threads::Threads)
+if(TARGET auvplan_service AND HTTPLIB_INCLUDE_DIR)
+  get_target_property(service_type auvplan_service TYPE)
+  if(service_type STREQUAL "STATIC_LIBRARY")
+    target_include_directories(auvplan_service SYSTEM PUBLIC ${HTTPLIB_INCLUDE_DIR})
+  endif()
+endif()
+
+# The umbrella target the CLI, tests and benchmarks link.
+add_library(auvplan_all INTERFACE)
+target_link_libraries(auvplan_all INTERFACE auvplan_core auvplan_io auvplan_load auvplan_registry
+                      auvplan_scenario auvplan_env auvplan_export auvplan_replan
+                      auvplan_sim auvplan_service)
+
+# The CLI: one file per subcommand, each registering itself (src/cli/command.hpp).
+file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(auvplan_cli ${cli_sources})
+set_target_properties(auvplan_cli PROPERTIES OUTPUT_NAME auvplan
+                                             RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+target_include_directories(auvplan_cli PRIVATE ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(auvplan_cli PRIVATE auvplan_all CLI11::CLI11 nlohmann_json::nlohmann_json)
+auvplan_flags(auvplan_cli)

@@ -1,0 +1,100 @@
+#include "cli/common.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+#include "auvplan/model/errors.hpp"
+#include "auvplan/planners/registry.hpp"
+
+namespace auvplan::cli {
+
+void PlannerFlags::add_to(CLI::App& app, const std::string& default_planner) {
+  planner = default_planner;
+  std::string names;
+  for (const auto& p : planner_catalogue()) names += (names.empty() ? "" : "|") + p.name;
+  app.add_option("--planner", planner, "planner: " + names)->capture_default_str();
+  app.add_option("--seed", seed, "random seed (same seed, same route)")->capture_default_str();
+  app.add_option("--iterations", iterations, "iteration / generation limit (-1: planner default)");
+  app.add_option("--time-limit", time_limit, "wall-clock limit in seconds (-1: none)");
+  app.add_option("--threads", threads, "worker threads (planners that use them)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  app.add_option("--param", params, "planner parameter key=value (repeatable; docs/planners.md)");
+  app.add_option("--phi1", cost.phi1, "eq. 10 weight of Cost_Task")->capture_default_str();
+  app.add_option("--phi2", cost.phi2, "eq. 10 weight of Cost_Route")->capture_default_str();
+  app.add_option("--eta", cost.eta, "eq. 14 risk coefficient")->capture_default_str();
+  app.add_option("--beta", cost.beta, "eq. 14 priority coefficient")->capture_default_str();
+  app.add_option("--gamma", cost.gamma, "eq. 11 violation impact")->capture_default_str();
+  app.add_flag("--verbose,-v", verbose, "progress on stderr");
+}
+
+StopCondition PlannerFlags::stop() const {
+  StopCondition s;
+  if (time_limit >= 0.0) s.with_time_limit(time_limit);
+  if (iterations >= 0) s.with_max_iterations(iterations);
+  return s;
+}
+
+SolveOptions PlannerFlags::options() const {
+  SolveOptions o;
+  o.seed = seed;
+  o.threads = threads;
+  o.cost = cost;
+  o.verbose = verbose;
+  return o;
+}
+
+PlannerParams PlannerFlags::planner_params() const {
+  PlannerParams out;
+  for (const auto& p : params) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("", "--param", "expected key=value, got \"" + p + "\"");
+    }
+    out[p.substr(0, eq)] = p.substr(eq + 1);
+  }
+  return out;
+}
+
+SolveResult run_planner(const Mission& mission, const PlannerFlags& flags,
+                        std::optional<Route> warm_start) {
+  auto planner = make_planner(flags.planner, flags.planner_params());
+  SolveOptions options = flags.options();
+  options.warm_start = std::move(warm_start);
+  return planner->solve(mission, flags.stop(), options);
+}
+
+std::string route_ids(const Mission& mission, const Route& route) {
+  std::string out = "[";
+  for (std::size_t k = 0; k < route.nodes.size(); ++k) {
+    out += (k == 0 ? "" : ", ") + mission.waypoint(route.nodes[k]).id;
+  }
+  return out + "]";
+}
+
+std::string metrics_table(const Mission& mission, const SolveResult* result, const RouteMetrics& m) {
+  std::string out;
+  auto row = [&out](const std::string& k, const std::string& v) {
+    out += fmt::format("  {:<16} {}\n", k, v);
+  };
+  if (result != nullptr) {
+    row("planner", result->planner);
+    row("status", to_string(result->status));
+    if (std::isfinite(result->bound)) {
+      row("bound", fmt::format("{:.4f} (gap {:.3f}%)", result->bound,
+                               result->bound > 0 ? 100.0 * (result->bound - m.weight) / result->bound : 0.0));
+    }
+    row("cpu time", fmt::format("{:.3f} s ({} iterations)", result->seconds, result->iterations));
+  }
+  row("route", result != nullptr ? route_ids(mission, result->route) : "");
+  row("travel time", fmt::format("{:.1f} s of {:.1f} s", m.travel_time, mission.time_available()));
+  row("distance", fmt::format("{:.1f}", m.distance));
+  row("weight", fmt::format("{:.4f}", m.weight));
+  row("tasks", fmt::format("{}", m.tasks));
+  row("violation", fmt::format("{:.4f}", m.violation));
+  row("feasible", m.feasible ? "yes" : "no");
+  row("cost", fmt::format("{:.5f}", m.cost));
+  return out;
+}
+
+}  // namespace auvplan::cli

@@ -1,0 +1,44 @@
+#pragma once
+// Pieces several subcommands share: planner flags, output of a route, the terminal table.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "auvplan/eval/cost.hpp"
+#include "auvplan/eval/metrics.hpp"
+#include "auvplan/planners/planner.hpp"
+
+namespace auvplan::cli {
+
+/// Flags every planning subcommand takes (solve, replan, simulate, bench...).
+struct PlannerFlags {
+  std::string planner = "auto";
+  std::uint64_t seed = 1;
+  std::int64_t iterations = -1;
+  double time_limit = -1.0;
+  int threads = 1;
+  std::vector<std::string> params;  ///< "key=value"
+  CostParams cost;
+  bool verbose = false;
+
+  void add_to(CLI::App& app, const std::string& default_planner = "auto");
+  StopCondition stop() const;
+  SolveOptions options() const;
+  PlannerParams planner_params() const;
+};
+
+/// Runs `flags.planner` on `mission`; the result's route is what the user gets.
+SolveResult run_planner(const Mission& mission, const PlannerFlags& flags,
+                        std::optional<Route> warm_start = std::nullopt);
+
+/// One line per metric, aligned, for the terminal.
+std::string metrics_table(const Mission& mission, const SolveResult* result,
+                          const RouteMetrics& m);
+
+/// The route as its waypoint ids, "[1, 17, 36, 50]".
+std::string route_ids(const Mission& mission, const Route& route);
+
+}  // namespace auvplan::cli

@@ -1,0 +1,200 @@
+#include "auvplan/io/mission_json.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "auvplan/io/files.hpp"
+#include "auvplan/io/json_reader.hpp"
+#include "auvplan/model/errors.hpp"
+
+namespace auvplan {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kEnvironmentKeys[] = {"currents", "no_go_zones", "bathymetry", "energy"};
+
+TaskSpec parse_task(const JsonObject& o) {
+  o.allow_only({"id", "priority", "risk", "duration", "name"});
+  TaskSpec t;
+  if (o.has("id")) t.id = json_id(o.at("id"), o.source(), o.path("id"));
+  t.priority = o.number("priority");
+  t.risk = o.number("risk");
+  t.duration = o.number_or("duration", 0.0);
+  return t;
+}
+
+WaypointSpec parse_waypoint(const JsonObject& o) {
+  o.allow_only({"id", "x", "y", "z", "lat", "lon", "depth", "task", "name"});
+  WaypointSpec w;
+  w.id = json_id(o.at("id"), o.source(), o.path("id"), &w.numeric_id);
+  const bool local = o.has("x") || o.has("y") || o.has("z");
+  const bool geo = o.has("lat") || o.has("lon");
+  if (local && geo) o.fail(o.path(), "give either x/y/z or lat/lon/depth, not both");
+  if (geo) {
+    GeoPoint g;
+    g.lat = o.number("lat");
+    g.lon = o.number("lon");
+    g.depth = o.number_or("depth", 0.0);
+    if (g.lat < -90.0 || g.lat > 90.0) o.fail(o.path("lat"), fmt::format("must be in [-90, 90], got {}", g.lat));
+    if (g.lon < -180.0 || g.lon > 360.0) o.fail(o.path("lon"), fmt::format("must be in [-180, 360], got {}", g.lon));
+    w.geo = g;
+    w.z = g.depth;
+  } else {
+    if (o.has("depth")) o.fail(o.path("depth"), "depth goes with lat/lon; use z with x/y");
+    w.x = o.number("x");
+    w.y = o.number("y");
+    w.z = o.number_or("z", 0.0);
+  }
+  if (o.has("task")) w.task = parse_task(o.object("task"));
+  return w;
+}
+
+EdgeSpec parse_edge(const JsonObject& o) {
+  o.allow_only({"from", "to", "task"});
+  EdgeSpec e;
+  e.from = json_id(o.at("from"), o.source(), o.path("from"));
+  e.to = json_id(o.at("to"), o.source(), o.path("to"));
+  if (o.has("task")) {
+    if (o.at("task").is_null()) return e;
+    e.task = parse_task(o.object("task"));
+  }
+  return e;
+}
+
+GeoPoint parse_origin(const JsonObject& o) {
+  o.allow_only({"lat", "lon"});
+  GeoPoint g;
+  g.lat = o.number("lat");
+  g.lon = o.number("lon");
+  if (g.lat < -90.0 || g.lat > 90.0) o.fail(o.path("lat"), fmt::format("must be in [-90, 90], got {}", g.lat));
+  if (g.lon < -180.0 || g.lon > 360.0) o.fail(o.path("lon"), fmt::format("must be in [-180, 360], got {}", g.lon));
+  return g;
+}
+
+json task_to_json(const TaskSpec& t) {
+  json j = {{"priority", t.priority}, {"risk", t.risk}, {"duration", t.duration}};
+  if (!t.id.empty()) j["id"] = t.id;
+  return j;
+}
+
+json id_to_json(const std::string& id, bool numeric) {
+  if (numeric) return json(std::stoll(id));
+  return json(id);
+}
+
+}  // namespace
+
+json parse_json_text(const std::string& text, const std::string& source) {
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann's message names the byte offset; keep its explanation, drop its prefix.
+    std::string what = e.what();
+    const auto pos = what.find("parse error");
+    throw InputError(source, "", "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  }
+}
+
+MissionSpec mission_spec_from_json(const json& doc, const std::string& source) {
+  const JsonObject root(doc, source, "$");
+  root.allow_only({"format", "name", "description", "vehicle", "time_available", "start",
+                   "destination", "waypoints", "edges", "allow_transit", "origin", "currents",
+                   "no_go_zones", "bathymetry", "energy"});
+  const std::string format = root.string("format");
+  if (format != kMissionFormat) {
+    root.fail("$.format", fmt::format("expected \"{}\", got \"{}\"", kMissionFormat, format));
+  }
+  MissionSpec spec;
+  spec.source = source;
+  spec.name = root.has("name") ? root.string("name") : std::string("unnamed");
+  if (root.has("description")) spec.description = root.string("description");
+  const JsonObject vehicle = root.object("vehicle");
+  vehicle.allow_only({"speed", "name"});
+  spec.speed = vehicle.number("speed");
+  spec.time_available = root.number("time_available");
+  spec.start = json_id(root.at("start"), source, "$.start");
+  spec.destination = json_id(root.at("destination"), source, "$.destination");
+  spec.allow_transit = root.boolean_or("allow_transit", false);
+  if (root.has("origin")) spec.origin = parse_origin(root.object("origin"));
+  for (const char* key : kEnvironmentKeys) {
+    if (root.has(key)) spec.environment[key] = root.at(key).dump();
+  }
+
+  const json& waypoints = root.array("waypoints");
+  spec.waypoints.reserve(waypoints.size());
+  int geo_count = 0;
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    spec.waypoints.push_back(parse_waypoint({waypoints[i], source, fmt::format("$.waypoints[{}]", i)}));
+    geo_count += spec.waypoints.back().geo ? 1 : 0;
+  }
+  if (geo_count != 0 && geo_count != static_cast<int>(spec.waypoints.size())) {
+    root.fail("$.waypoints", fmt::format("mixed frames: {} of {} waypoints use lat/lon, the others x/y",
+                                         geo_count, spec.waypoints.size()));
+  }
+  if (geo_count != 0 && !spec.origin) {
+    root.fail("$.origin", "waypoints in lat/lon need a mission origin {\"lat\": .., \"lon\": ..}");
+  }
+  const json& edges = root.array("edges");
+  spec.edges.reserve(edges.size());
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    spec.edges.push_back(parse_edge({edges[k], source, fmt::format("$.edges[{}]", k)}));
+  }
+  return spec;
+}
+
+MissionSpec mission_spec_from_text(const std::string& text, const std::string& source) {
+  return mission_spec_from_json(parse_json_text(text, source), source);
+}
+
+Mission read_mission_json(const std::string& path) {
+  return Mission(mission_spec_from_json(parse_json_text(read_text_file(path), path), path));
+}
+
+json mission_spec_to_json(const MissionSpec& spec) {
+  json doc;
+  doc["format"] = kMissionFormat;
+  doc["name"] = spec.name;
+  if (!spec.description.empty()) doc["description"] = spec.description;
+  doc["vehicle"] = {{"speed", spec.speed}};
+  doc["time_available"] = spec.time_available;
+  auto numeric_of = [&](const std::string& id) {
+    for (const auto& w : spec.waypoints) {
+      if (w.id == id) return w.numeric_id;
+    }
+    return false;
+  };
+  doc["start"] = id_to_json(spec.start, numeric_of(spec.start));
+  doc["destination"] = id_to_json(spec.destination, numeric_of(spec.destination));
+  if (spec.allow_transit) doc["allow_transit"] = true;
+  if (spec.origin) doc["origin"] = {{"lat", spec.origin->lat}, {"lon", spec.origin->lon}};
+  for (const auto& [key, text] : spec.environment) doc[key] = json::parse(text);
+  json wps = json::array();
+  std::unordered_map<std::string, bool> numeric;
+  for (const auto& w : spec.waypoints) {
+    json j = {{"id", id_to_json(w.id, w.numeric_id)}};
+    numeric[w.id] = w.numeric_id;
+    if (w.geo) {
+      j["lat"] = w.geo->lat;
+      j["lon"] = w.geo->lon;
+      j["depth"] = w.geo->depth;
+    } else {
+      j["x"] = w.x;
+      j["y"] = w.y;
+      j["z"] = w.z;
+    }
+    if (w.task) j["task"] = task_to_json(*w.task);
+    wps.push_back(std::move(j));
+  }
+  doc["waypoints"] = std::move(wps);
+  json edges = json::array();
+  for (const auto& e : spec.edges) {
+    json j = {{"from", id_to_json(e.from, numeric[e.from])}, {"to", id_to_json(e.to, numeric[e.to])}};
+    if (e.task) j["task"] = task_to_json(*e.task);
+    edges.push_back(std::move(j));
+  }
+  doc["edges"] = std::move(edges);
+  return doc;
+}
+
+}  // namespace auvplan

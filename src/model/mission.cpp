@@ -1,0 +1,205 @@
+#include "auvplan/model/mission.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <unordered_set>
+
+#include "auvplan/model/errors.hpp"
+
+namespace auvplan {
+namespace {
+
+// Edges are stored in an int32 matrix; keep well inside what a planner can handle.
+constexpr std::size_t kMaxWaypoints = 20000;
+
+std::string fmt_number(double v) { return fmt::format("{}", v); }
+
+class Checker {
+ public:
+  explicit Checker(const MissionSpec& spec) : spec_(spec) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
+    throw InputError(spec_.source, path, problem);
+  }
+
+  void finite(double v, const std::string& path) const {
+    if (!std::isfinite(v)) fail(path, "must be a finite number, got " + fmt_number(v));
+  }
+
+  void positive(double v, const std::string& path) const {
+    finite(v, path);
+    if (!(v > 0.0)) fail(path, "must be > 0, got " + fmt_number(v));
+  }
+
+  void task(const TaskSpec& t, const std::string& path) const {
+    finite(t.priority, path + ".priority");
+    if (t.priority < 0.0) fail(path + ".priority", "must be >= 0, got " + fmt_number(t.priority));
+    finite(t.risk, path + ".risk");
+    if (!(t.risk > 0.0 && t.risk <= 100.0)) {
+      fail(path + ".risk", "must be a percentage in (0, 100], got " + fmt_number(t.risk));
+    }
+    finite(t.duration, path + ".duration");
+    if (t.duration < 0.0) fail(path + ".duration", "must be >= 0 seconds, got " + fmt_number(t.duration));
+  }
+
+ private:
+  const MissionSpec& spec_;
+};
+
+}  // namespace
+
+Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
+  const Checker check(spec_);
+  check.positive(spec_.speed, "$.vehicle.speed");
+  check.positive(spec_.time_available, "$.time_available");
+
+  const std::size_t n = spec_.waypoints.size();
+  if (n == 0) check.fail(spec_.waypoints_path, "a mission needs at least one waypoint");
+  if (n > kMaxWaypoints) {
+    check.fail(spec_.waypoints_path,
+               fmt::format("{} waypoints, at most {} are supported", n, kMaxWaypoints));
+  }
+
+  std::unordered_set<std::string> task_ids;
+  auto note_task_id = [&](const TaskSpec& t, const std::string& path) {
+    if (!t.id.empty() && !task_ids.insert(t.id).second) {
+      check.fail(path + ".id", "duplicate task id \"" + t.id + "\"");
+    }
+  };
+
+  index_of_.reserve(n);
+  node_weight_.assign(n, 0.0);
+  node_time_.assign(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto& w = spec_.waypoints[i];
+    const std::string path = fmt::format("{}[{}]", spec_.waypoints_path, i);
+    if (w.id.empty()) check.fail(path + ".id", "must be a non-empty string or an integer");
+    if (!index_of_.emplace(w.id, static_cast<NodeIndex>(i)).second) {
+      check.fail(path + ".id", "duplicate waypoint id \"" + w.id + "\"");
+    }
+    check.finite(w.x, path + ".x");
+    check.finite(w.y, path + ".y");
+    check.finite(w.z, path + ".z");
+    if (w.task) {
+      check.task(*w.task, path + ".task");
+      note_task_id(*w.task, path + ".task");
+      node_weight_[i] = w.task->priority / w.task->risk;
+      node_time_[i] = w.task->duration;
+      has_node_profits_ = true;
+    }
+  }
+
+  auto lookup = [&](const std::string& id, const std::string& path) {
+    const NodeIndex k = find(id);
+    if (k < 0) check.fail(path, "unknown waypoint id \"" + id + "\"");
+    return k;
+  };
+  start_ = lookup(spec_.start, "$.start");
+  destination_ = lookup(spec_.destination, "$.destination");
+
+  if (spec_.distance_matrix && spec_.distance_matrix->size() != n * n) {
+    check.fail("distance_matrix", fmt::format("has {} entries, expected {} x {}",
+                                              spec_.distance_matrix->size(), n, n));
+  }
+  if (spec_.transit_time_matrix && spec_.transit_time_matrix->size() != n * n) {
+    check.fail("transit_time_matrix", fmt::format("has {} entries, expected {} x {}",
+                                                  spec_.transit_time_matrix->size(), n, n));
+  }
+
+  edge_id_ = Matrix<EdgeIndex>(n, n, kNoEdge);
+  leg_time_ = Matrix<double>(n, n, kInfinity);
+  transit_time_ = Matrix<double>(n, n, kInfinity);
+  weight_ = Matrix<double>(n, n, 0.0);
+  edges_.reserve(spec_.edges.size());
+  std::vector<std::int32_t> degree(n, 0);
+
+  for (std::size_t k = 0; k < spec_.edges.size(); ++k) {
+    const auto& es = spec_.edges[k];
+    const std::string path = fmt::format("{}[{}]", spec_.edges_path, k);
+    const NodeIndex i = lookup(es.from, path + ".from");
+    const NodeIndex j = lookup(es.to, path + ".to");
+    if (i == j) check.fail(path, "self-loop on waypoint \"" + es.from + "\"");
+    if (edge_id_(idx(i), idx(j)) != kNoEdge) {
+      check.fail(path, fmt::format("duplicate edge \"{}\"-\"{}\" (first given as edge {})",
+                                   es.from, es.to, edge_id_(idx(i), idx(j))));
+    }
+    Edge e;
+    e.a = std::min(i, j);
+    e.b = std::max(i, j);
+    if (spec_.distance_matrix) {
+      e.distance = (*spec_.distance_matrix)[idx(i) * n + idx(j)];
+      if (!std::isfinite(e.distance) || e.distance < 0.0) {
+        check.fail(path, "distance must be finite and >= 0, got " + fmt_number(e.distance));
+      }
+    } else {
+      const auto& p = spec_.waypoints[idx(i)];
+      const auto& q = spec_.waypoints[idx(j)];
+      e.distance = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) +
+                             (q.z - p.z) * (q.z - p.z));
+    }
+    if (es.task) {
+      check.task(*es.task, path + ".task");
+      note_task_id(*es.task, path + ".task");
+      e.has_task = true;
+      e.task = *es.task;
+      e.weight = es.task->priority / es.task->risk;
+      has_edge_tasks_ = true;
+    }
+    const auto id = static_cast<EdgeIndex>(edges_.size());
+    edge_id_(idx(i), idx(j)) = id;
+    edge_id_(idx(j), idx(i)) = id;
+    for (const auto& [u, v] : {std::pair{i, j}, std::pair{j, i}}) {
+      double transit = e.distance / spec_.speed;
+      if (spec_.transit_time_matrix) {
+        transit = (*spec_.transit_time_matrix)[idx(u) * n + idx(v)];
+        if (std::isnan(transit) || transit < 0.0) {
+          check.fail(path, "transit time must be >= 0 or +inf, got " + fmt_number(transit));
+        }
+      }
+      transit_time_(idx(u), idx(v)) = transit;
+      leg_time_(idx(u), idx(v)) = transit + (e.has_task ? e.task.duration : 0.0);
+      weight_(idx(u), idx(v)) = e.weight;
+    }
+    ++degree[idx(i)];
+    ++degree[idx(j)];
+    edges_.push_back(e);
+  }
+
+  // Adjacency in CSR form, neighbours ascending (the decoder's tie-break depends on it).
+  adjacency_offset_.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) adjacency_offset_[i + 1] = adjacency_offset_[i] + degree[i];
+  adjacency_.resize(static_cast<std::size_t>(adjacency_offset_[n]));
+  std::vector<std::int32_t> fill(adjacency_offset_.begin(), adjacency_offset_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) {
+    const EdgeIndex* row = edge_id_.row(i);
+    for (std::size_t j = 0; j < n; ++j) {
+      if (row[j] != kNoEdge && std::isfinite(transit_time_(i, j))) {
+        adjacency_[static_cast<std::size_t>(fill[i]++)] = static_cast<NodeIndex>(j);
+      }
+    }
+  }
+  // Unusable legs (infinite transit) were left out, so trim each row to what was filled.
+  std::vector<NodeIndex> compact;
+  compact.reserve(adjacency_.size());
+  std::vector<std::int32_t> offsets(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    for (auto k = adjacency_offset_[i]; k < fill[i]; ++k) {
+      compact.push_back(adjacency_[static_cast<std::size_t>(k)]);
+    }
+    offsets[i + 1] = static_cast<std::int32_t>(compact.size());
+  }
+  adjacency_ = std::move(compact);
+  adjacency_offset_ = std::move(offsets);
+}
+
+NodeIndex Mission::find(std::string_view id) const {
+  const auto it = index_of_.find(std::string(id));
+  return it == index_of_.end() ? NodeIndex{-1} : it->second;
+}
+
+double Mission::distance(NodeIndex i, NodeIndex j) const noexcept {
+  const EdgeIndex e = edge_index(i, j);
+  return e == kNoEdge ? kInfinity : edges_[static_cast<std::size_t>(e)].distance;
+}
+
+}  // namespace auvplan

@@ -1,0 +1,17 @@
+include(GoogleTest)
+# One executable per test folder; tests/ mirrors src/. tests/data/ holds good and
+# malformed inputs. A folder with no .cpp yet is skipped.
+auvplan_test(test_model DIRS model LINKS auvplan_core)
+auvplan_test(test_eval DIRS eval LINKS auvplan_core auvplan_io)
+auvplan_test(test_io DIRS io LINKS auvplan_io)
+auvplan_test(test_paper DIRS planners/paper LINKS auvplan_all)
+auvplan_test(test_search DIRS planners/search LINKS auvplan_all)
+auvplan_test(test_exact DIRS planners/exact LINKS auvplan_all)
+auvplan_test(test_scenario DIRS scenario LINKS auvplan_all)
+auvplan_test(test_env DIRS env LINKS auvplan_all)
+auvplan_test(test_export DIRS export plot LINKS auvplan_all)
+auvplan_test(test_replan DIRS replan LINKS auvplan_all)
+auvplan_test(test_sim DIRS sim LINKS auvplan_all)
+auvplan_test(test_service DIRS service LINKS auvplan_all)
+auvplan_test(test_cli DIRS cli LINKS auvplan_all)
+auvplan_test(test_property DIRS property LINKS auvplan_all)
