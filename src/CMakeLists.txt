@@ -24,6 +24,8 @@ auvplan_library(auvplan_env DIRS env
 auvplan_library(auvplan_load DIRS load LINKS auvplan_io auvplan_env)
 # Exports to vehicle software and SVG plots.
 auvplan_library(auvplan_export DIRS export plot LINKS auvplan_env auvplan_io)
+# Benchmark runner (auvplan bench): planners over a folder of instances vs references.
+auvplan_library(auvplan_analysis DIRS analysis LINKS auvplan_registry auvplan_load)
 # Mission state, events and re-planning; closed-loop simulation.
 auvplan_library(auvplan_replan DIRS replan LINKS auvplan_registry auvplan_load)
 auvplan_library(auvplan_sim DIRS sim LINKS auvplan_replan auvplan_scenario)
@@ -40,7 +42,7 @@ endif()
 # The umbrella target the CLI, tests and benchmarks link.
 add_library(auvplan_all INTERFACE)
 target_link_libraries(auvplan_all INTERFACE auvplan_core auvplan_io auvplan_load auvplan_registry
-                      auvplan_scenario auvplan_env auvplan_export auvplan_replan
+                      auvplan_scenario auvplan_env auvplan_export auvplan_analysis auvplan_replan
                       auvplan_sim auvplan_service)
 
 # The CLI: one file per subcommand, each registering itself (src/cli/command.hpp).
