@@ -1,0 +1,43 @@
+#pragma once
+// The paper's genetic algorithm (section III, Fig. 2; section V.C): variable-length
+// node-sequence chromosomes seeded by PriorityDecoder, roulette-wheel selection, uniform
+// crossover and inversion / insertion / swap mutation with validation, elitism.
+
+#include <cstdint>
+#include <string_view>
+
+#include "auvplan/planners/planner.hpp"
+
+namespace auvplan {
+
+/// GA parameters (`--param key=value`); defaults and bounds in docs/planners-paper.md.
+struct GaParams {
+  std::int64_t population = 50;     ///< chromosomes per generation, [2, 100000]
+  std::int64_t iterations = 250;    ///< generations when the StopCondition sets none; 0: none
+  double crossover_rate = 0.9;      ///< probability a selected pair is recombined, [0, 1]
+  double mix = 0.5;                 ///< uniform crossover: per-gene swap probability, [0, 1]
+  double inversion_rate = 0.2;      ///< probability an offspring gets an inversion, [0, 1]
+  double insertion_rate = 0.2;      ///< ... an insertion (one gene moved), [0, 1]
+  double swap_rate = 0.2;           ///< ... a swap of two genes, [0, 1]
+  std::int64_t elite = 2;           ///< best chromosomes copied unchanged, [0, population - 1]
+  std::int64_t stall = 100;         ///< stall generations (no better best cost), 0: off
+  std::int64_t init_attempts = 20;  ///< decoder draws per initial chromosome to find a
+                                    ///< structurally valid route, [1, 10000]
+};
+
+/// Parses `params` (unknown keys and out-of-range values are InputErrors).
+GaParams parse_ga_params(const PlannerParams& params);
+
+class GaPlanner final : public Planner {
+ public:
+  explicit GaPlanner(GaParams params) : params_(params) {}
+  std::string_view name() const noexcept override { return "ga"; }
+  SolveResult solve(const Mission& mission, const StopCondition& stop,
+                    const SolveOptions& options) override;
+  const GaParams& params() const noexcept { return params_; }
+
+ private:
+  GaParams params_;
+};
+
+}  // namespace auvplan

@@ -1,0 +1,217 @@
+#include "auvplan/planners/paper/ga_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <vector>
+
+#include "auvplan/model/rng.hpp"
+#include "auvplan/planners/factories.hpp"
+#include "auvplan/planners/paper/priority_decoder.hpp"
+#include "auvplan/planners/paper/route_evaluator.hpp"
+#include "auvplan/planners/params.hpp"
+#include "planners/paper/incumbents.hpp"
+
+namespace auvplan {
+namespace {
+
+using Chromosome = std::vector<NodeIndex>;
+
+// Two distinct interior positions (1 .. size-2) of a chromosome with at least two.
+std::pair<std::size_t, std::size_t> interior_pair(Rng& rng, std::size_t size) {
+  const std::size_t m = size - 2;
+  const std::size_t i = 1 + rng.below(m);
+  std::size_t j = 1 + rng.below(m - 1);
+  if (j >= i) ++j;
+  return {i, j};
+}
+
+// Section V.C.3: inversion, insertion and swap, on interior genes only so that the start
+// and the destination stay in place. Each applies independently with its own rate.
+void mutate(Rng& rng, const GaParams& p, Chromosome& c) {
+  if (c.size() < 4) return;  // fewer than two interior genes: nothing to rearrange
+  if (rng.chance(p.inversion_rate)) {
+    auto [i, j] = interior_pair(rng, c.size());
+    if (i > j) std::swap(i, j);
+    std::reverse(c.begin() + static_cast<std::ptrdiff_t>(i),
+                 c.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+  }
+  if (rng.chance(p.insertion_rate)) {
+    // The gene at i is taken out and put back at position j.
+    const auto [i, j] = interior_pair(rng, c.size());
+    const auto b = c.begin();
+    const auto si = static_cast<std::ptrdiff_t>(i);
+    const auto sj = static_cast<std::ptrdiff_t>(j);
+    if (i < j) {
+      std::rotate(b + si, b + si + 1, b + sj + 1);
+    } else {
+      std::rotate(b + sj, b + si, b + si + 1);
+    }
+  }
+  if (rng.chance(p.swap_rate)) {
+    const auto [i, j] = interior_pair(rng, c.size());
+    std::swap(c[i], c[j]);
+  }
+}
+
+// Section V.C.3: uniform crossover over the interior positions the two parents share; each
+// gene pair is exchanged with probability `mix` (the paper's 0.5). Lengths are kept.
+void uniform_crossover(Rng& rng, double mix, Chromosome& a, Chromosome& b) {
+  const std::size_t shared = std::min(a.size(), b.size());
+  for (std::size_t k = 1; k + 1 < shared; ++k) {
+    if (rng.chance(mix)) std::swap(a[k], b[k]);
+  }
+}
+
+}  // namespace
+
+GaParams parse_ga_params(const PlannerParams& params) {
+  ParamReader r("ga", params);
+  GaParams p;
+  p.population = r.get_int("population", p.population, 2, 100000);
+  p.iterations = r.get_int("iterations", p.iterations, 0, 1000000000);
+  p.crossover_rate = r.get_double("crossover_rate", p.crossover_rate, 0.0, 1.0);
+  p.mix = r.get_double("mix", p.mix, 0.0, 1.0);
+  p.inversion_rate = r.get_double("inversion_rate", p.inversion_rate, 0.0, 1.0);
+  p.insertion_rate = r.get_double("insertion_rate", p.insertion_rate, 0.0, 1.0);
+  p.swap_rate = r.get_double("swap_rate", p.swap_rate, 0.0, 1.0);
+  p.elite = r.get_int("elite", p.elite, 0, p.population - 1);
+  p.stall = r.get_int("stall", p.stall, 0, 1000000000);
+  p.init_attempts = r.get_int("init_attempts", p.init_attempts, 1, 10000);
+  r.finish();
+  return p;
+}
+
+SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
+                             const SolveOptions& options) {
+  const paper::RunTimer timer;
+  const auto budget = paper::IterationBudget::make(stop, params_.iterations, params_.stall, "ga");
+  const std::size_t n = mission.size();
+  const auto pop = static_cast<std::size_t>(params_.population);
+  const auto elite = static_cast<std::size_t>(params_.elite);
+
+  Rng rng(options.seed);
+  PriorityDecoder decoder(mission);
+  RouteEvaluator evaluator(mission, options.cost);
+  paper::Incumbents incumbents;
+  SolveResult result;
+  result.planner = "ga";
+
+  std::vector<Chromosome> current(pop);
+  std::vector<Chromosome> next(pop);
+  for (auto* generation : {&current, &next}) {
+    for (auto& c : *generation) c.reserve(n + 1);
+  }
+  std::vector<double> cost(pop, kInfinity);
+  std::vector<double> next_cost(pop, kInfinity);
+  std::vector<double> priority(n);
+
+  // Section V.C.1: chromosomes from the decoder with random priority vectors; a draw whose
+  // repaired route breaks a structural criterion is redrawn (up to init_attempts times).
+  for (std::size_t i = 0; i < pop; ++i) {
+    for (std::int64_t attempt = 0; attempt < params_.init_attempts; ++attempt) {
+      for (double& u : priority) u = rng.uniform(-100.0, 100.0);
+      decoder.decode(priority, current[i]);
+      const CandidateScore s = evaluator.score(current[i]);
+      incumbents.offer(current[i], s);
+      cost[i] = s.cost;
+      if (s.structurally_valid()) break;
+    }
+  }
+  if (options.warm_start) {
+    const CandidateScore s = evaluator.score(options.warm_start->nodes);
+    if (s.structurally_valid()) {
+      current[0] = options.warm_start->nodes;
+      cost[0] = s.cost;
+      incumbents.offer(current[0], s);
+    }
+  }
+  result.convergence.push_back(incumbents.best_cost());
+
+  std::vector<double> wheel(pop);
+  std::vector<std::size_t> order(pop);
+  Chromosome child[2];
+  child[0].reserve(n + 1);
+  child[1].reserve(n + 1);
+  // Roulette wheel (section V.C.2): slices proportional to fitness = 1 / cost.
+  auto spin = [&] {
+    const double r = rng.uniform() * wheel.back();
+    const auto it = std::upper_bound(wheel.begin(), wheel.end(), r);
+    return std::min<std::size_t>(static_cast<std::size_t>(it - wheel.begin()), pop - 1);
+  };
+  const std::size_t max_attempts = 20 * pop;
+
+  std::int64_t generation = 0;
+  std::int64_t since_improvement = 0;
+  while (!budget.done(stop, generation, since_improvement)) {
+    double total = 0.0;
+    for (std::size_t i = 0; i < pop; ++i) {
+      total += 1.0 / std::max(cost[i], 1e-12);
+      wheel[i] = total;
+    }
+    // Elitism: the best chromosomes pass unchanged (ties broken by position: deterministic).
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(elite),
+                      order.end(), [&](std::size_t a, std::size_t b) {
+                        return cost[a] < cost[b] || (cost[a] == cost[b] && a < b);
+                      });
+    std::size_t filled = 0;
+    for (; filled < elite; ++filled) {
+      next[filled] = current[order[filled]];
+      next_cost[filled] = cost[order[filled]];
+    }
+
+    const double best_before = incumbents.best_cost();
+    std::size_t attempts = 0;
+    while (filled < pop && attempts < max_attempts) {
+      child[0] = current[spin()];
+      child[1] = current[spin()];
+      if (rng.chance(params_.crossover_rate))
+        uniform_crossover(rng, params_.mix, child[0], child[1]);
+      for (Chromosome& c : child) {
+        ++attempts;
+        mutate(rng, params_, c);
+        // Validation (section V.C.3): offspring breaking a structural criterion are dropped;
+        // lateness is left to the cost's penalty.
+        const CandidateScore s = evaluator.score(c);
+        if (!s.structurally_valid()) continue;
+        incumbents.offer(c, s);
+        if (filled < pop) {
+          next[filled] = c;
+          next_cost[filled] = s.cost;
+          ++filled;
+        }
+      }
+    }
+    // Too many offspring dropped (a sparse graph): the rest of the generation is reproduced
+    // from the roulette wheel unchanged, so the population size stays fixed.
+    for (; filled < pop; ++filled) {
+      const std::size_t k = spin();
+      next[filled] = current[k];
+      next_cost[filled] = cost[k];
+    }
+    std::swap(current, next);
+    std::swap(cost, next_cost);
+
+    ++generation;
+    since_improvement = incumbents.best_cost() < best_before ? 0 : since_improvement + 1;
+    result.convergence.push_back(incumbents.best_cost());
+    if (options.verbose && generation % 50 == 0) {
+      fmt::print(stderr, "ga: generation {} best cost {:.6f} best feasible {:.6f}\n", generation,
+                 incumbents.best_cost(), incumbents.best_feasible_cost());
+    }
+  }
+
+  result.iterations = generation;
+  incumbents.fill(mission, result);
+  result.seconds = timer.seconds();
+  return result;
+}
+
+std::unique_ptr<Planner> make_ga_planner(const PlannerParams& params) {
+  return std::make_unique<GaPlanner>(parse_ga_params(params));
+}
+
+}  // namespace auvplan

@@ -1,0 +1,143 @@
+#include "auvplan/planners/paper/pso_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <vector>
+
+#include "auvplan/model/rng.hpp"
+#include "auvplan/planners/factories.hpp"
+#include "auvplan/planners/paper/priority_decoder.hpp"
+#include "auvplan/planners/paper/route_evaluator.hpp"
+#include "auvplan/planners/params.hpp"
+#include "planners/paper/incumbents.hpp"
+
+namespace auvplan {
+
+PsoParams parse_pso_params(const PlannerParams& params) {
+  ParamReader r("pso", params);
+  PsoParams p;
+  p.particles = r.get_int("particles", p.particles, 2, 100000);
+  p.iterations = r.get_int("iterations", p.iterations, 0, 1000000000);
+  p.w = r.get_double("w", p.w, 0.0, 2.0);
+  p.w_damp = r.get_double("w_damp", p.w_damp, 0.5, 1.0);
+  p.c1 = r.get_double("c1", p.c1, 0.0, 4.0);
+  p.c2 = r.get_double("c2", p.c2, 0.0, 4.0);
+  p.position_bound = r.get_double("position_bound", p.position_bound, 1e-9, 1e6);
+  p.init_velocity = r.get_double("init_velocity", p.init_velocity, 0.0, 1e6);
+  p.max_velocity = r.get_double("max_velocity", p.max_velocity, 0.0, 1e6);
+  p.stall = r.get_int("stall", p.stall, 0, 1000000000);
+  r.finish();
+  return p;
+}
+
+SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
+                              const SolveOptions& options) {
+  const paper::RunTimer timer;
+  const auto budget = paper::IterationBudget::make(stop, params_.iterations, params_.stall, "pso");
+  const std::size_t n = mission.size();
+  const auto count = static_cast<std::size_t>(params_.particles);
+  const double bound = params_.position_bound;
+  const double vmax = params_.max_velocity;
+
+  Rng rng(options.seed);
+  PriorityDecoder decoder(mission);
+  RouteEvaluator evaluator(mission, options.cost);
+  paper::Incumbents incumbents;
+  SolveResult result;
+  result.planner = "pso";
+
+  // Particle k's position, velocity and P_best occupy rows k of these flat arrays.
+  std::vector<double> position(count * n);
+  std::vector<double> velocity(count * n);
+  std::vector<double> pbest(count * n);
+  std::vector<double> pbest_cost(count, kInfinity);
+  std::vector<double> gbest(n);
+  double gbest_cost = kInfinity;
+  std::vector<NodeIndex> route;
+  route.reserve(n + 1);
+
+  auto row = [n](std::vector<double>& v, std::size_t k) {
+    return std::span<double>(v.data() + k * n, n);
+  };
+  // Decodes, scores and offers particle k; updates its P_best and G_best (asynchronously:
+  // a better G_best is visible to the particles moved after it in the same iteration).
+  auto assess = [&](std::size_t k) {
+    const std::span<double> x = row(position, k);
+    decoder.decode(x, route);
+    const CandidateScore s = evaluator.score(route);
+    const bool improved = incumbents.offer(route, s);
+    if (s.cost < pbest_cost[k]) {
+      pbest_cost[k] = s.cost;
+      std::copy(x.begin(), x.end(), row(pbest, k).begin());
+    }
+    if (s.cost < gbest_cost) {
+      gbest_cost = s.cost;
+      std::copy(x.begin(), x.end(), gbest.begin());
+    }
+    return improved;
+  };
+
+  // Fig. 6, initialisation: random priority arrays and velocities in [-20, 20].
+  for (std::size_t k = 0; k < count; ++k) {
+    for (std::size_t d = 0; d < n; ++d) {
+      position[k * n + d] = rng.uniform(-bound, bound);
+      velocity[k * n + d] = rng.uniform(-params_.init_velocity, params_.init_velocity);
+    }
+  }
+  if (options.warm_start) {
+    const std::vector<double> u = priorities_for_route(mission, *options.warm_start);
+    for (std::size_t d = 0; d < n; ++d) position[d] = std::clamp(u[d], -bound, bound);
+  }
+  for (std::size_t k = 0; k < count; ++k) assess(k);
+  result.convergence.push_back(incumbents.best_cost());
+
+  double w = params_.w;
+  std::int64_t iteration = 0;
+  std::int64_t since_improvement = 0;
+  while (!budget.done(stop, iteration, since_improvement)) {
+    bool improved = false;
+    for (std::size_t k = 0; k < count; ++k) {
+      double* x = position.data() + k * n;
+      double* v = velocity.data() + k * n;
+      const double* p = pbest.data() + k * n;
+      for (std::size_t d = 0; d < n; ++d) {
+        // eq. 8 with r1, r2 drawn per dimension, then eq. 9 and the clamps.
+        const double r1 = rng.uniform();
+        const double r2 = rng.uniform();
+        double vd =
+            w * v[d] + params_.c1 * r1 * (p[d] - x[d]) + params_.c2 * r2 * (gbest[d] - x[d]);
+        if (vmax > 0.0) vd = std::clamp(vd, -vmax, vmax);
+        double xd = x[d] + vd;
+        if (xd > bound || xd < -bound) {
+          // Absorbing wall: stop at the bound instead of pressing against it.
+          xd = std::clamp(xd, -bound, bound);
+          vd = 0.0;
+        }
+        v[d] = vd;
+        x[d] = xd;
+      }
+      improved = assess(k) || improved;
+    }
+    w *= params_.w_damp;
+    ++iteration;
+    since_improvement = improved ? 0 : since_improvement + 1;
+    result.convergence.push_back(incumbents.best_cost());
+    if (options.verbose && iteration % 50 == 0) {
+      fmt::print(stderr, "pso: iteration {} best cost {:.6f} best feasible {:.6f}\n", iteration,
+                 incumbents.best_cost(), incumbents.best_feasible_cost());
+    }
+  }
+
+  result.iterations = iteration;
+  incumbents.fill(mission, result);
+  result.seconds = timer.seconds();
+  return result;
+}
+
+std::unique_ptr<Planner> make_pso_planner(const PlannerParams& params) {
+  return std::make_unique<PsoPlanner>(parse_pso_params(params));
+}
+
+}  // namespace auvplan
