@@ -1,0 +1,88 @@
+#pragma once
+// The local search of the auto planner: moves that shorten the route (2-opt, Or-opt,
+// removal of worthless waypoints), that add waypoints by ratio insertion, that exchange
+// visited for unvisited waypoints (and, with transit allowed, task legs for transit legs),
+// a repair step for routes over time, and the perturbation of the iterated local search.
+// Every move is evaluated in O(1) (moves.hpp) and the lists of candidates come from the
+// neighbour lists on large graphs.
+
+#include <cstdint>
+#include <vector>
+
+#include "auvplan/model/rng.hpp"
+#include "auvplan/planners/search/leg_table.hpp"
+#include "auvplan/planners/search/neighbours.hpp"
+#include "auvplan/planners/search/search_route.hpp"
+
+namespace auvplan::search {
+
+struct LocalSearchParams {
+  int or_opt_max = 3;             ///< longest segment Or-opt moves
+  double perturb_fraction = 0.3;  ///< largest share of the route one perturbation removes
+};
+
+class LocalSearch {
+ public:
+  LocalSearch(const LegTable& table, const NeighbourLists& neighbours, LocalSearchParams params);
+
+  /// Applies improving moves until none is left: shorten, add, exchange.
+  void optimise(SearchRoute& r);
+  /// 2-opt, Or-opt and removals that gain weight or keep it and save time.
+  bool shorten(SearchRoute& r);
+  /// Ratio insertion: the unvisited waypoint with the highest weight per added time that
+  /// fits, at its best position, until nothing fits.
+  bool add(SearchRoute& r);
+  /// One improving exchange: an insertion (or a leg's task done) paid for by a removal (or
+  /// a leg's task given up), or a waypoint replaced in place.
+  bool exchange(SearchRoute& r);
+  /// Drops the waypoints (or task legs) losing least weight per time saved until the route
+  /// fits; false when it cannot be made to fit that way.
+  bool repair(SearchRoute& r);
+  /// Random segment removal, random drops, a double bridge, or a random waypoint forced in. The
+  /// waypoints removed are barred from re-insertion until release_tabu(), so that the next
+  /// optimise() has to look elsewhere instead of rebuilding the same route.
+  void perturb(SearchRoute& r, Rng& rng);
+  void release_tabu() noexcept { ++stamp_; }
+  /// Ratio insertion ranks by ratio * (1 + noise * u), u uniform in [0, 1) from `rng`
+  /// (nullptr or noise 0: exact ranking).
+  void set_noise(Rng* rng, double noise) noexcept {
+    noise_rng_ = rng;
+    noise_ = noise;
+  }
+
+ private:
+  struct Op {
+    enum Kind : std::uint8_t { Insert, Remove, Toggle, Replace } kind;
+    int p;        ///< leg (Insert, Toggle) or position (Remove, Replace)
+    NodeIndex k;  ///< inserted node (Insert, Replace)
+    double dt;
+    double dw;
+    std::uint8_t modes[2];
+  };
+
+  /// Calls f(p) for the legs p where inserting k is worth evaluating.
+  template <typename F>
+  void for_each_insert_leg(const SearchRoute& r, NodeIndex k, F&& f) const;
+  /// Positions of v: one, or two for a closed tour's start (0 and legs()).
+  int positions(const SearchRoute& r, NodeIndex v, int out[2]) const;
+  bool two_opt_pass(SearchRoute& r);
+  bool or_opt_pass(SearchRoute& r);
+  bool removal_pass(SearchRoute& r);
+  static bool conflict(const Op& spend, const Op& free);
+  void apply_pair(SearchRoute& r, const Op& spend, const Op* free);
+
+  const LegTable& t_;
+  const NeighbourLists& nb_;
+  LocalSearchParams params_;
+  bool tabu(NodeIndex k) const noexcept { return tabu_[static_cast<std::size_t>(k)] == stamp_; }
+
+  std::vector<Op> free_ops_;
+  std::vector<Op> spend_ops_;
+  std::vector<std::uint32_t> tabu_;
+  std::vector<std::uint32_t> pinned_;
+  std::uint32_t stamp_ = 1;
+  Rng* noise_rng_ = nullptr;
+  double noise_ = 0.0;
+};
+
+}  // namespace auvplan::search

@@ -1,0 +1,32 @@
+#pragma once
+// Candidate lists: for every waypoint its k nearest neighbours by leg time, so that moves
+// on large graphs only look at legs that could be short.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "auvplan/model/mission.hpp"
+
+namespace auvplan::search {
+
+class NeighbourLists {
+ public:
+  /// k <= 0 or k >= the largest degree: every neighbour (full()).
+  NeighbourLists(const Mission& mission, int k);
+
+  std::span<const NodeIndex> of(NodeIndex i) const noexcept {
+    const auto b = static_cast<std::size_t>(offset_[static_cast<std::size_t>(i)]);
+    const auto e = static_cast<std::size_t>(offset_[static_cast<std::size_t>(i) + 1]);
+    return {list_.data() + b, e - b};
+  }
+  /// Every neighbour is listed: moves may as well enumerate all positions.
+  bool full() const noexcept { return full_; }
+
+ private:
+  std::vector<NodeIndex> list_;
+  std::vector<std::int64_t> offset_;
+  bool full_ = true;
+};
+
+}  // namespace auvplan::search

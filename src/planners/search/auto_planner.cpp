@@ -1,0 +1,199 @@
+#include "auvplan/planners/search/auto_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <thread>
+#include <vector>
+
+#include "auvplan/model/errors.hpp"
+#include "auvplan/model/rng.hpp"
+#include "auvplan/planners/factories.hpp"
+#include "auvplan/planners/params.hpp"
+#include "auvplan/planners/search/construct.hpp"
+#include "auvplan/planners/search/moves.hpp"
+#include "auvplan/planners/search/neighbours.hpp"
+
+namespace auvplan {
+namespace search {
+namespace {
+
+// Longest convergence history kept per thread (entries beyond it are not recorded).
+constexpr std::size_t kMaxHistory = 1U << 18U;
+
+bool better(const SearchRoute& a, const SearchRoute& b) {
+  return a.weight() > b.weight() + kWeightEps ||
+         (a.weight() >= b.weight() - kWeightEps && a.time() < b.time() - kTimeEps);
+}
+
+struct Worker {
+  SearchRoute best;
+  std::int64_t iterations = 0;
+  std::vector<double> history;
+  std::exception_ptr error;
+};
+
+int automatic_neighbours(std::size_t n) { return n <= 150 ? 0 : 24; }
+
+}  // namespace
+
+AutoParams AutoParams::parse(const PlannerParams& params) {
+  ParamReader in("auto", params);
+  AutoParams p;
+  p.neighbours = static_cast<int>(in.get_int("neighbours", p.neighbours, 0, 100000));
+  p.search.or_opt_max = static_cast<int>(in.get_int("or_opt", p.search.or_opt_max, 0, 8));
+  p.search.perturb_fraction = in.get_double("perturb", p.search.perturb_fraction, 1e-6, 1.0);
+  p.accept = in.get_double("accept", p.accept, 0.0, 1.0);
+  p.noise = in.get_double("noise", p.noise, 0.0, 10.0);
+  p.restart = in.get_int("restart", p.restart, 1, std::int64_t{1} << 40);
+  p.stall = in.get_int("stall", p.stall, 1, std::int64_t{1} << 40);
+  p.default_time = in.get_double("default_time", p.default_time, 1e-3, 1e6);
+  in.finish();
+  return p;
+}
+
+SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop,
+                               const SolveOptions& options) {
+  SolveResult result;
+  result.planner = "auto";
+  const LegTable table(mission);
+  const NeighbourLists neighbours(
+      mission, params_.neighbours > 0 ? params_.neighbours : automatic_neighbours(mission.size()));
+  LocalSearch ls(table, neighbours, params_.search);
+
+  // Starting point: the previous plan when it can be salvaged, else the quickest route.
+  SearchRoute start;
+  bool have_start = false;
+  if (options.warm_start) {
+    if (const auto warm = salvage(mission, table, *options.warm_start)) {
+      start.assign(table, warm->nodes, warm->modes);
+      have_start = ls.repair(start);
+    }
+  }
+  if (!have_start) {
+    const StartRoute quick = quickest_route(mission, table);
+    if (quick.nodes.empty()) {
+      result.status = SolveStatus::Infeasible;  // no route exists at all
+      result.seconds = stop.elapsed();
+      return result;
+    }
+    start.assign(table, quick.nodes, quick.modes);
+    if (start.time() > table.budget()) {
+      result.status = quick.quickest ? SolveStatus::Infeasible : SolveStatus::NoFeasible;
+      result.route = start.to_route();
+      result.seconds = stop.elapsed();
+      return result;
+    }
+  }
+  ls.optimise(start);
+
+  // Without any limit a run stops when every thread has stalled, or at the time cap.
+  StopCondition limits = stop;
+  if (!stop.has_time_limit() && stop.max_iterations() < 0 && stop.stall_limit() < 0) {
+    limits.with_stall_limit(params_.stall).with_time_limit(params_.default_time);
+  }
+
+  const int threads = std::max(1, options.threads);
+  std::vector<Worker> workers(static_cast<std::size_t>(threads));
+  std::atomic<bool> target_reached{false};
+
+  auto run = [&](int index) {
+    Worker& w = workers[static_cast<std::size_t>(index)];
+    try {
+      LocalSearch search(table, neighbours, params_.search);
+      Rng rng = Rng::stream(options.seed, static_cast<std::uint64_t>(index));
+      SearchRoute current = start;
+      SearchRoute candidate = start;
+      w.best = start;
+      std::int64_t idle = 0;
+      for (std::int64_t it = 0;; ++it) {
+        if (target_reached.load(std::memory_order_relaxed) ||
+            limits.should_stop(it, idle, w.best.weight())) {
+          // Stopping with no iterations counted means the target weight was reached (or
+          // the run was cancelled): the other threads can stop too.
+          if (limits.should_stop(0, 0, w.best.weight()) && !limits.time_is_up()) {
+            target_reached.store(true, std::memory_order_relaxed);
+          }
+          break;
+        }
+        candidate = current;
+        search.perturb(candidate, rng);
+        if (!search.repair(candidate)) candidate = current;
+        search.set_noise(&rng, params_.noise);
+        search.optimise(candidate);
+        search.release_tabu();
+        search.set_noise(nullptr, 0.0);
+        search.optimise(candidate);
+        ++w.iterations;
+        if (better(candidate, w.best)) {
+          w.best = candidate;
+          idle = 0;
+          if (options.verbose && index == 0) {
+            fmt::print(stderr, "auto: iteration {} weight {:.4f} time {:.1f} ({:.3f} s)\n", it,
+                       w.best.weight(), w.best.time(), limits.elapsed());
+          }
+        } else {
+          ++idle;
+        }
+        if (!better(current, candidate) ||
+            candidate.weight() >= current.weight() * (1.0 - params_.accept)) {
+          current = candidate;
+        }
+        if (idle > 0 && idle % params_.restart == 0) current = w.best;
+        if (w.history.size() < kMaxHistory) w.history.push_back(w.best.weight());
+      }
+    } catch (...) {
+      w.error = std::current_exception();
+    }
+  };
+
+  {
+    std::vector<std::jthread> pool;
+    pool.reserve(static_cast<std::size_t>(threads - 1));
+    for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
+    run(0);
+  }
+  for (const Worker& w : workers) {
+    if (w.error) std::rethrow_exception(w.error);
+  }
+
+  std::size_t winner = 0;
+  for (std::size_t t = 1; t < workers.size(); ++t) {
+    if (better(workers[t].best, workers[winner].best)) winner = t;
+  }
+  const SearchRoute& best = workers[winner].best;
+  if (best.time() > table.budget()) {
+    throw InternalError(fmt::format("auto planner: best route takes {} s of {} s", best.time(),
+                                    mission.time_available()));
+  }
+  result.route = best.to_route();
+  result.found_feasible = true;
+  result.status = SolveStatus::Feasible;
+  std::size_t longest = 0;
+  for (const Worker& w : workers) {
+    result.iterations += w.iterations;
+    longest = std::max(longest, w.history.size());
+  }
+  // Entry k: minus the best weight any thread held after its k-th iteration.
+  result.convergence.assign(longest, -best.weight());
+  for (std::size_t k = 0; k < longest; ++k) {
+    double top = start.weight();
+    for (const Worker& w : workers) {
+      if (!w.history.empty()) top = std::max(top, w.history[std::min(k, w.history.size() - 1)]);
+    }
+    result.convergence[k] = -top;
+  }
+  result.seconds = stop.elapsed();
+  return result;
+}
+
+}  // namespace search
+
+std::unique_ptr<Planner> make_auto_planner(const PlannerParams& params) {
+  return std::make_unique<search::AutoPlanner>(search::AutoParams::parse(params));
+}
+
+}  // namespace auvplan

@@ -1,0 +1,489 @@
+#include "auvplan/planners/search/local_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "auvplan/planners/search/moves.hpp"
+
+namespace auvplan::search {
+namespace {
+
+constexpr double kNoSlack = -kInfinity;  // mode choice: the quickest combination
+
+}  // namespace
+
+LocalSearch::LocalSearch(const LegTable& table, const NeighbourLists& neighbours,
+                         LocalSearchParams params)
+    : t_(table),
+      nb_(neighbours),
+      params_(params),
+      tabu_(table.size(), 0),
+      pinned_(table.size(), 0) {}
+
+int LocalSearch::positions(const SearchRoute& r, NodeIndex v, int out[2]) const {
+  const int q = r.position(v);
+  if (q < 0) return 0;
+  out[0] = q;
+  if (q == 0 && t_.closed_tour()) {
+    out[1] = r.legs();
+    return 2;
+  }
+  return 1;
+}
+
+template <typename F>
+void LocalSearch::for_each_insert_leg(const SearchRoute& r, NodeIndex k, F&& f) const {
+  const int m = r.legs();
+  if (nb_.full()) {
+    for (int p = 0; p < m; ++p) f(p);
+    return;
+  }
+  int qs[2];
+  for (const NodeIndex j : nb_.of(k)) {
+    const int count = positions(r, j, qs);
+    for (int c = 0; c < count; ++c) {
+      const int q = qs[c];
+      if (q >= 1) f(q - 1);
+      if (q <= m - 1) f(q);
+    }
+  }
+}
+
+void LocalSearch::optimise(SearchRoute& r) {
+  for (;;) {
+    shorten(r);
+    if (add(r)) continue;
+    if (exchange(r)) continue;
+    break;
+  }
+}
+
+bool LocalSearch::shorten(SearchRoute& r) {
+  bool any = false;
+  for (;;) {
+    bool improved = removal_pass(r);
+    improved = two_opt_pass(r) || improved;
+    improved = or_opt_pass(r) || improved;
+    if (!improved) break;
+    any = true;
+  }
+  return any;
+}
+
+bool LocalSearch::removal_pass(SearchRoute& r) {
+  bool improved = false;
+  for (int p = 1; p < r.legs(); ++p) {
+    const double slack = t_.budget() - r.time();
+    const Delta d = remove_delta(t_, r, p, slack);
+    if (improves(d, slack)) {
+      r.remove(p, d.modes[0]);
+      improved = true;
+      --p;
+    }
+  }
+  return improved;
+}
+
+bool LocalSearch::two_opt_pass(SearchRoute& r) {
+  bool improved = false;
+  auto attempt = [&](int i, int j) {
+    if (i < 0 || j < i + 2 || j > r.legs() - 1) return;
+    const double slack = t_.budget() - r.time();
+    const Delta d = two_opt_delta(t_, r, i, j, slack);
+    if (improves(d, slack)) {
+      r.reverse(i, j, d.modes[0], d.modes[1]);
+      improved = true;
+    }
+  };
+  if (nb_.full()) {
+    for (int i = 0; i + 2 < r.legs(); ++i) {
+      for (int j = i + 2; j < r.legs(); ++j) attempt(i, j);
+    }
+    return improved;
+  }
+  int qs[2];
+  for (int i = 0; i < r.legs(); ++i) {
+    // New leg i -> j: node(j) close to node(i).
+    for (const NodeIndex c : nb_.of(r.node(i))) {
+      const int count = positions(r, c, qs);
+      for (int q = 0; q < count; ++q) {
+        const int j = qs[q];
+        if (j > i + 1) {
+          attempt(i, j);
+        } else if (j < i - 1) {
+          attempt(j, i);
+        }
+      }
+    }
+    if (i + 1 > r.legs()) break;
+    // New leg i+1 -> j+1: node(j+1) close to node(i+1).
+    for (const NodeIndex c : nb_.of(r.node(i + 1))) {
+      const int count = positions(r, c, qs);
+      for (int q = 0; q < count; ++q) {
+        const int k = qs[q];
+        if (k - 1 > i + 1) {
+          attempt(i, k - 1);
+        } else if (k >= 1 && k < i) {
+          attempt(k - 1, i);
+        }
+      }
+    }
+  }
+  return improved;
+}
+
+bool LocalSearch::or_opt_pass(SearchRoute& r) {
+  bool improved = false;
+  auto attempt = [&](int i, int e, int p, bool reversed) {
+    const int m = r.legs();
+    if (i < 1 || e > m - 1 || e < i || p < 0 || p > m - 1 || (p >= i - 1 && p <= e)) return false;
+    const double slack = t_.budget() - r.time();
+    const Delta d = or_opt_delta(t_, r, i, e, p, reversed, slack);
+    if (!improves(d, slack)) return false;
+    r.move_segment(i, e, p, reversed, d.modes.data());
+    improved = true;
+    return true;
+  };
+  int qs[2];
+  for (int len = 1; len <= params_.or_opt_max; ++len) {
+    for (int i = 1; i + len - 1 <= r.legs() - 1; ++i) {
+      const int e = i + len - 1;
+      if (nb_.full()) {
+        for (int p = 0; p < r.legs(); ++p) {
+          if (attempt(i, e, p, false)) break;
+          if (len > 1 && attempt(i, e, p, true)) break;
+        }
+        continue;
+      }
+      bool moved = false;
+      const NodeIndex first = r.node(i);
+      const NodeIndex last = r.node(e);
+      for (const NodeIndex c : nb_.of(first)) {
+        const int count = positions(r, c, qs);
+        for (int q = 0; q < count && !moved; ++q) {
+          moved = attempt(i, e, qs[q], false) || (len > 1 && attempt(i, e, qs[q] - 1, true));
+        }
+        if (moved) break;
+      }
+      if (moved) continue;
+      for (const NodeIndex c : nb_.of(last)) {
+        const int count = positions(r, c, qs);
+        for (int q = 0; q < count && !moved; ++q) {
+          moved = attempt(i, e, qs[q] - 1, false) || (len > 1 && attempt(i, e, qs[q], true));
+        }
+        if (moved) break;
+      }
+    }
+  }
+  return improved;
+}
+
+bool LocalSearch::add(SearchRoute& r) {
+  bool any = false;
+  const auto n = static_cast<NodeIndex>(t_.size());
+  for (;;) {
+    const double slack = t_.budget() - r.time();
+    double best_ratio = -1.0;
+    NodeIndex best_k = -1;
+    int best_p = -1;
+    Delta best;
+    for (NodeIndex k = 0; k < n; ++k) {
+      if (r.visited(k) || tabu(k)) continue;
+      const double factor = noise_rng_ != nullptr ? 1.0 + noise_ * noise_rng_->uniform() : 1.0;
+      for_each_insert_leg(r, k, [&](int p) {
+        const Delta d = insert_delta(t_, r, k, p, slack);
+        if (!d.ok || d.dt > slack || d.dw <= kWeightEps) return;
+        // Weight per added time; an insertion that saves time ranks above all others.
+        const double ratio = factor * (d.dt > 1e-12 ? d.dw / d.dt : 1e300 * (1.0 + d.dw));
+        if (ratio > best_ratio) {
+          best_ratio = ratio;
+          best_k = k;
+          best_p = p;
+          best = d;
+        }
+      });
+    }
+    if (best_k < 0) break;
+    r.insert(best_p, best_k, best.modes[0], best.modes[1]);
+    any = true;
+  }
+  return any;
+}
+
+bool LocalSearch::conflict(const Op& spend, const Op& free) {
+  // A removal at q touches legs q-1 and q; a leg toggle touches its own leg.
+  if (free.kind == Op::Remove) return free.p == spend.p || free.p == spend.p + 1;
+  return free.p == spend.p;
+}
+
+void LocalSearch::apply_pair(SearchRoute& r, const Op& spend, const Op* free) {
+  auto apply_spend = [&] {
+    if (spend.kind == Op::Insert) {
+      r.insert(spend.p, spend.k, spend.modes[0], spend.modes[1]);
+    } else {
+      r.set_mode(spend.p, spend.modes[0]);
+    }
+  };
+  if (free == nullptr) {
+    apply_spend();
+    return;
+  }
+  // Change the later part of the route first so that the earlier index stays valid.
+  const bool free_first = free->p > spend.p;
+  auto apply_free = [&] {
+    if (free->kind == Op::Remove) {
+      r.remove(free->p, free->modes[0]);
+    } else {
+      r.set_mode(free->p, free->modes[0]);
+    }
+  };
+  if (free_first) {
+    apply_free();
+    apply_spend();
+  } else {
+    apply_spend();
+    apply_free();
+  }
+}
+
+bool LocalSearch::exchange(SearchRoute& r) {
+  const int m = r.legs();
+  const double slack = t_.budget() - r.time();
+  const auto n = static_cast<NodeIndex>(t_.size());
+
+  free_ops_.clear();
+  for (int p = 1; p < m; ++p) {
+    for (const double s : {kInfinity, kNoSlack}) {
+      const Delta d = remove_delta(t_, r, p, s);
+      if (d.ok && d.dt < -kTimeEps)
+        free_ops_.push_back({Op::Remove, p, -1, d.dt, d.dw, {d.modes[0], 0}});
+      if (!t_.allow_transit()) break;
+    }
+  }
+  if (t_.allow_transit()) {
+    for (int p = 0; p < m; ++p) {
+      if (r.mode(p) != kTask) continue;
+      const Delta d = toggle_delta(t_, r, p);
+      if (d.ok && d.dt < -kTimeEps)
+        free_ops_.push_back({Op::Toggle, p, -1, d.dt, d.dw, {d.modes[0], 0}});
+    }
+  }
+  std::sort(free_ops_.begin(), free_ops_.end(), [](const Op& a, const Op& b) {
+    return a.dw > b.dw || (a.dw == b.dw && (a.p < b.p || (a.p == b.p && a.dt < b.dt)));
+  });
+
+  spend_ops_.clear();
+  for (NodeIndex k = 0; k < n; ++k) {
+    if (r.visited(k) || tabu(k)) continue;
+    Op by_weight{Op::Insert, -1, k, kInfinity, 0.0, {0, 0}};
+    Op by_time = by_weight;
+    for_each_insert_leg(r, k, [&](int p) {
+      const Delta d = insert_delta(t_, r, k, p, kInfinity);
+      if (!d.ok || d.dw <= kWeightEps) return;
+      if (by_weight.p < 0 || d.dw > by_weight.dw + kWeightEps ||
+          (d.dw >= by_weight.dw - kWeightEps && d.dt < by_weight.dt)) {
+        by_weight = {Op::Insert, p, k, d.dt, d.dw, {d.modes[0], d.modes[1]}};
+      }
+      if (by_time.p < 0 || d.dt < by_time.dt) {
+        by_time = {Op::Insert, p, k, d.dt, d.dw, {d.modes[0], d.modes[1]}};
+      }
+    });
+    if (by_weight.p >= 0) spend_ops_.push_back(by_weight);
+    if (by_time.p >= 0 && by_time.p != by_weight.p) spend_ops_.push_back(by_time);
+  }
+  if (t_.allow_transit()) {
+    for (int p = 0; p < m; ++p) {
+      if (r.mode(p) != kTransit) continue;
+      const Delta d = toggle_delta(t_, r, p);
+      if (d.ok && d.dw > kWeightEps)
+        spend_ops_.push_back({Op::Toggle, p, -1, d.dt, d.dw, {d.modes[0], 0}});
+    }
+  }
+
+  double best_gain = kWeightEps;
+  const Op* best_spend = nullptr;
+  const Op* best_free = nullptr;
+  bool direct = false;
+  for (const Op& s : spend_ops_) {
+    if (s.dw <= best_gain) continue;
+    if (s.dt <= slack) {
+      best_gain = s.dw;
+      best_spend = &s;
+      best_free = nullptr;
+      direct = true;
+      continue;
+    }
+    const double need = s.dt - slack;
+    for (const Op& f : free_ops_) {
+      if (s.dw + f.dw <= best_gain) break;
+      if (f.dt > -need || conflict(s, f)) continue;
+      best_gain = s.dw + f.dw;
+      best_spend = &s;
+      best_free = &f;
+      break;
+    }
+  }
+
+  // A waypoint replaced in place.
+  int rp_p = -1;
+  NodeIndex rp_k = -1;
+  Delta rp;
+  auto try_replace = [&](int p, NodeIndex k) {
+    if (r.visited(k) || tabu(k)) return;
+    const Delta d = replace_delta(t_, r, p, k, slack);
+    if (d.ok && d.dt <= slack && d.dw > best_gain) {
+      best_gain = d.dw;
+      rp_p = p;
+      rp_k = k;
+      rp = d;
+    }
+  };
+  for (int p = 1; p < m; ++p) {
+    if (nb_.full()) {
+      for (NodeIndex k = 0; k < n; ++k) try_replace(p, k);
+    } else {
+      for (const NodeIndex k : nb_.of(r.node(p - 1))) try_replace(p, k);
+      for (const NodeIndex k : nb_.of(r.node(p + 1))) try_replace(p, k);
+    }
+  }
+  if (rp_p >= 0) {
+    const NodeIndex a = r.node(rp_p - 1);
+    r.remove(rp_p, t_.default_mode(a, r.node(rp_p + 1)));
+    r.insert(rp_p - 1, rp_k, rp.modes[0], rp.modes[1]);
+  } else if (best_spend != nullptr) {
+    apply_pair(r, *best_spend, direct ? nullptr : best_free);
+  } else {
+    return false;
+  }
+  if (r.time() > t_.budget()) repair(r);
+  return true;
+}
+
+bool LocalSearch::repair(SearchRoute& r) {
+  while (r.time() > t_.budget()) {
+    const int m = r.legs();
+    double best_key = kInfinity;
+    int best_p = -1;
+    bool best_toggle = false;
+    std::uint8_t best_mode = kTask;
+    for (int p = 1; p < m; ++p) {
+      if (pinned_[static_cast<std::size_t>(r.node(p))] == stamp_) continue;
+      const Delta d = remove_delta(t_, r, p, kNoSlack);
+      if (!d.ok || d.dt >= -kTimeEps) continue;
+      const double key = d.dw / d.dt;  // weight lost per time saved (both negative: >= 0)
+      if (key < best_key) {
+        best_key = key;
+        best_p = p;
+        best_toggle = false;
+        best_mode = d.modes[0];
+      }
+    }
+    if (t_.allow_transit()) {
+      for (int p = 0; p < m; ++p) {
+        if (r.mode(p) != kTask) continue;
+        const Delta d = toggle_delta(t_, r, p);
+        if (!d.ok || d.dt >= -kTimeEps) continue;
+        const double key = d.dw / d.dt;
+        if (key < best_key) {
+          best_key = key;
+          best_p = p;
+          best_toggle = true;
+          best_mode = d.modes[0];
+        }
+      }
+    }
+    if (best_p < 0) {
+      // Only pinned waypoints left to drop: unpin them and try again.
+      bool unpinned = false;
+      for (int p = 1; p < m; ++p) {
+        auto& pin = pinned_[static_cast<std::size_t>(r.node(p))];
+        if (pin == stamp_) {
+          pin = 0;
+          unpinned = true;
+        }
+      }
+      if (unpinned) continue;
+      return false;
+    }
+    if (best_toggle) {
+      r.set_mode(best_p, best_mode);
+    } else {
+      r.remove(best_p, best_mode);
+    }
+  }
+  return true;
+}
+
+void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
+  const int interior = r.legs() - 1;
+  if (interior <= 0) return;
+  const auto most = static_cast<std::uint64_t>(
+      std::max(1.0, std::floor(params_.perturb_fraction * static_cast<double>(interior))));
+  const std::uint64_t kind = rng.below(5);
+  if (kind == 4) {
+    // Force a random unvisited waypoint in at its quickest position, even over time; the
+    // repair then makes room around it (it is pinned until release_tabu()).
+    const auto n = static_cast<std::uint64_t>(t_.size());
+    for (int attempt = 0; attempt < 8; ++attempt) {
+      const auto k = static_cast<NodeIndex>(rng.below(n));
+      if (r.visited(k)) continue;
+      int best_p = -1;
+      Delta best;
+      for (int p = 0; p < r.legs(); ++p) {
+        const Delta d = insert_delta(t_, r, k, p, kInfinity);
+        if (d.ok && (best_p < 0 || d.dt < best.dt)) {
+          best = d;
+          best_p = p;
+        }
+      }
+      if (best_p < 0) continue;
+      r.insert(best_p, k, best.modes[0], best.modes[1]);
+      pinned_[static_cast<std::size_t>(k)] = stamp_;
+      return;
+    }
+  }
+  if (kind == 3 && r.legs() >= 8) {
+    // Double bridge on three distinct cut positions in 1..legs().
+    int cut[3];
+    for (int c = 0; c < 3;) {
+      const int v = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(r.legs())));
+      bool fresh = true;
+      for (int d = 0; d < c; ++d) fresh = fresh && cut[d] != v;
+      if (fresh) cut[c++] = v;
+    }
+    std::sort(cut, cut + 3);
+    const int p1 = cut[0];
+    const int p2 = cut[1];
+    const int p3 = cut[2];
+    if (t_.usable(r.node(p1 - 1), r.node(p2)) && t_.usable(r.node(p3 - 1), r.node(p1)) &&
+        t_.usable(r.node(p2 - 1), r.node(p3))) {
+      r.double_bridge(p1, p2, p3);
+      return;
+    }
+  }
+  const std::uint64_t count = 1 + rng.below(most);
+  if (kind <= 1) {
+    // A run of consecutive waypoints.
+    int p = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(interior)));
+    for (std::uint64_t c = 0; c < count && p < r.legs(); ++c) {
+      const Delta d = remove_delta(t_, r, p, kInfinity);
+      if (d.ok) {
+        tabu_[static_cast<std::size_t>(r.node(p))] = stamp_;
+        r.remove(p, d.modes[0]);
+      } else {
+        ++p;
+      }
+    }
+    return;
+  }
+  for (std::uint64_t c = 0; c < count && r.legs() > 1; ++c) {
+    const int p = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(r.legs() - 1)));
+    const Delta d = remove_delta(t_, r, p, kInfinity);
+    if (d.ok) {
+      tabu_[static_cast<std::size_t>(r.node(p))] = stamp_;
+      r.remove(p, d.modes[0]);
+    }
+  }
+}
+
+}  // namespace auvplan::search

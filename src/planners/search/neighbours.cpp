@@ -1,0 +1,38 @@
+#include "auvplan/planners/search/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace auvplan::search {
+
+NeighbourLists::NeighbourLists(const Mission& mission, int k) {
+  const std::size_t n = mission.size();
+  std::size_t max_degree = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    max_degree = std::max(max_degree, mission.neighbours(static_cast<NodeIndex>(i)).size());
+  }
+  full_ = k <= 0 || static_cast<std::size_t>(k) >= max_degree;
+  const std::size_t keep = full_ ? max_degree : static_cast<std::size_t>(k);
+  offset_.assign(n + 1, 0);
+  list_.reserve(n * keep);
+  std::vector<std::pair<double, NodeIndex>> ranked;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto u = static_cast<NodeIndex>(i);
+    ranked.clear();
+    for (const NodeIndex v : mission.neighbours(u)) {
+      // Symmetrised so that a leg that is quick one way still counts as close.
+      const double there = mission.transit_time(u, v);
+      const double back = mission.transit_time(v, u);
+      const double key = std::isfinite(back) ? 0.5 * (there + back) : there;
+      ranked.emplace_back(key, v);
+    }
+    const std::size_t take = std::min(keep, ranked.size());
+    std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(take),
+                      ranked.end());
+    for (std::size_t q = 0; q < take; ++q) list_.push_back(ranked[q].second);
+    offset_[i + 1] = static_cast<std::int64_t>(list_.size());
+  }
+}
+
+}  // namespace auvplan::search
