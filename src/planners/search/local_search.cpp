@@ -50,20 +50,23 @@ void LocalSearch::for_each_insert_leg(const SearchRoute& r, NodeIndex k, F&& f) 
 }
 
 void LocalSearch::optimise(SearchRoute& r) {
+  // Cheap moves first; the longer Or-opt segments only once nothing else improves.
   for (;;) {
-    shorten(r);
+    shorten(r, 1);
     if (add(r)) continue;
     if (exchange(r)) continue;
+    if (params_.or_opt_max > 1 && or_opt_pass(r, 2, params_.or_opt_max)) continue;
     break;
   }
 }
 
-bool LocalSearch::shorten(SearchRoute& r) {
+bool LocalSearch::shorten(SearchRoute& r, int or_opt_max) {
   bool any = false;
   for (;;) {
     bool improved = removal_pass(r);
     improved = two_opt_pass(r) || improved;
-    improved = or_opt_pass(r) || improved;
+    improved = swap_pass(r) || improved;
+    improved = or_opt_pass(r, 1, or_opt_max) || improved;
     if (!improved) break;
     any = true;
   }
@@ -132,7 +135,38 @@ bool LocalSearch::two_opt_pass(SearchRoute& r) {
   return improved;
 }
 
-bool LocalSearch::or_opt_pass(SearchRoute& r) {
+bool LocalSearch::swap_pass(SearchRoute& r) {
+  bool improved = false;
+  auto attempt = [&](int p, int q) {
+    if (p > q) std::swap(p, q);
+    if (p < 1 || q > r.legs() - 1 || p == q) return;
+    const double slack = t_.budget() - r.time();
+    const Delta d = swap_delta(t_, r, p, q, slack);
+    if (improves(d, slack)) {
+      r.swap(p, q, d.modes.data());
+      improved = true;
+    }
+  };
+  if (nb_.full()) {
+    for (int p = 1; p < r.legs(); ++p) {
+      for (int q = p + 1; q < r.legs(); ++q) attempt(p, q);
+    }
+    return improved;
+  }
+  int qs[2];
+  for (int p = 1; p < r.legs(); ++p) {
+    for (const NodeIndex c : nb_.of(r.node(p))) {
+      const int count = positions(r, c, qs);
+      for (int k = 0; k < count; ++k) {
+        attempt(p, qs[k] - 1);
+        attempt(p, qs[k] + 1);
+      }
+    }
+  }
+  return improved;
+}
+
+bool LocalSearch::or_opt_pass(SearchRoute& r, int min_len, int max_len) {
   bool improved = false;
   auto attempt = [&](int i, int e, int p, bool reversed) {
     const int m = r.legs();
@@ -145,7 +179,7 @@ bool LocalSearch::or_opt_pass(SearchRoute& r) {
     return true;
   };
   int qs[2];
-  for (int len = 1; len <= params_.or_opt_max; ++len) {
+  for (int len = min_len; len <= max_len; ++len) {
     for (int i = 1; i + len - 1 <= r.legs() - 1; ++i) {
       const int e = i + len - 1;
       if (nb_.full()) {

@@ -182,6 +182,22 @@ void SearchRoute::double_bridge(int p1, int p2, int p3) {
   recompute();
 }
 
+void SearchRoute::swap(int p, int q, const std::uint8_t* modes) {
+  const auto a = static_cast<std::size_t>(p);
+  const auto b = static_cast<std::size_t>(q);
+  std::swap(nodes_[a], nodes_[b]);
+  modes_[a - 1] = modes[0];
+  if (q == p + 1) {
+    modes_[a] = modes[1];
+    modes_[b] = modes[2];
+  } else {
+    modes_[a] = modes[1];
+    modes_[b - 1] = modes[2];
+    modes_[b] = modes[3];
+  }
+  recompute();
+}
+
 void SearchRoute::set_mode(int p, std::uint8_t mode) {
   modes_[static_cast<std::size_t>(p)] = mode;
   recompute();

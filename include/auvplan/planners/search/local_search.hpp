@@ -27,8 +27,9 @@ class LocalSearch {
 
   /// Applies improving moves until none is left: shorten, add, exchange.
   void optimise(SearchRoute& r);
-  /// 2-opt, Or-opt and removals that gain weight or keep it and save time.
-  bool shorten(SearchRoute& r);
+  /// 2-opt, Or-opt (segments up to or_opt_max) and removals that gain weight or keep it
+  /// and save time, until none is left.
+  bool shorten(SearchRoute& r, int or_opt_max);
   /// Ratio insertion: the unvisited waypoint with the highest weight per added time that
   /// fits, at its best position, until nothing fits.
   bool add(SearchRoute& r);
@@ -66,8 +67,9 @@ class LocalSearch {
   /// Positions of v: one, or two for a closed tour's start (0 and legs()).
   int positions(const SearchRoute& r, NodeIndex v, int out[2]) const;
   bool two_opt_pass(SearchRoute& r);
-  bool or_opt_pass(SearchRoute& r);
+  bool or_opt_pass(SearchRoute& r, int min_len, int max_len);
   bool removal_pass(SearchRoute& r);
+  bool swap_pass(SearchRoute& r);
   static bool conflict(const Op& spend, const Op& free);
   void apply_pair(SearchRoute& r, const Op& spend, const Op* free);
 

@@ -18,7 +18,7 @@ namespace auvplan::search {
 struct Delta {
   double dt = kInfinity;
   double dw = 0.0;
-  std::array<std::uint8_t, 3> modes{};  ///< modes of the new legs, in the move's order
+  std::array<std::uint8_t, 4> modes{};  ///< modes of the new legs, in the move's order
   bool ok = false;
 };
 
@@ -32,13 +32,26 @@ inline bool improves(const Delta& d, double slack) noexcept {
   return d.ok && d.dt <= slack && (d.dw > kWeightEps || (d.dw >= -kWeightEps && d.dt < -kTimeEps));
 }
 
-/// Completes a move whose other changes are (base_dt, base_dw) with `count` new legs
+/// Completes a move whose other changes are (base_dt, base_dw) with `count` <= 4 new legs
 /// a[i] -> b[i]: for legs with a choice, the combination of modes of highest weight that
 /// fits in `slack` (then the quickest); if none fits, the quickest combination.
 inline Delta with_new_legs(const LegTable& t, double base_dt, double base_dw, const NodeIndex* a,
                            const NodeIndex* b, int count, double slack) noexcept {
   Delta d;
-  int choice[3];
+  if (!t.allow_transit()) {
+    // Every leg in task mode: a missing edge has infinite time and never fits.
+    double dt = base_dt;
+    double dw = base_dw;
+    for (int i = 0; i < count; ++i) {
+      dt += t.time(a[i], b[i], kTask);
+      dw += t.weight(a[i], b[i], kTask);
+    }
+    d.ok = dt < kInfinity;
+    d.dt = dt;
+    d.dw = dw;
+    return d;
+  }
+  int choice[4];
   int nchoice = 0;
   double dt = base_dt;
   double dw = base_dw;
@@ -159,6 +172,25 @@ inline Delta or_opt_delta(const LegTable& t, const SearchRoute& r, int i, int e,
   const NodeIndex b[3] = {r.node(e + 1), first, r.node(p + 1)};
   return with_new_legs(t, base, -r.leg_weight(i - 1) - r.leg_weight(e) - r.leg_weight(p), a, b, 3,
                        slack);
+}
+
+/// Exchange the waypoints at positions p < q (both interior).
+inline Delta swap_delta(const LegTable& t, const SearchRoute& r, int p, int q,
+                        double slack) noexcept {
+  const NodeIndex u = r.node(p);
+  const NodeIndex v = r.node(q);
+  if (q == p + 1) {
+    const NodeIndex a[3] = {r.node(p - 1), v, u};
+    const NodeIndex b[3] = {v, u, r.node(q + 1)};
+    return with_new_legs(t, -r.leg_time(p - 1) - r.leg_time(p) - r.leg_time(q),
+                         -r.leg_weight(p - 1) - r.leg_weight(p) - r.leg_weight(q), a, b, 3, slack);
+  }
+  const NodeIndex a[4] = {r.node(p - 1), v, r.node(q - 1), u};
+  const NodeIndex b[4] = {v, r.node(p + 1), u, r.node(q + 1)};
+  return with_new_legs(
+      t, -r.leg_time(p - 1) - r.leg_time(p) - r.leg_time(q - 1) - r.leg_time(q),
+      -r.leg_weight(p - 1) - r.leg_weight(p) - r.leg_weight(q - 1) - r.leg_weight(q), a, b, 4,
+      slack);
 }
 
 /// Switch leg p between doing its task and transit (only legs with a choice).

@@ -60,6 +60,8 @@ class SearchRoute {
   /// Double bridge: A B C D -> A C B D for cut positions 0 < p1 < p2 < p3 < legs().
   void double_bridge(int p1, int p2, int p3);
   void set_mode(int p, std::uint8_t mode);
+  /// Exchanges the waypoints at positions p < q; modes: the new legs in swap_delta's order.
+  void swap(int p, int q, const std::uint8_t* modes);
 
   Route to_route() const;
 
