@@ -1,36 +1,65 @@
 #include "auvplan/io/files.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
-#include <unistd.h>
 
 #include "auvplan/model/errors.hpp"
 
 namespace auvplan {
+namespace {
+
+// No input auvplan reads comes near this (a complete 5000-waypoint mission is ~1 GB of
+// JSON only in pathological formatting); it stops /dev/zero or a wrong path from eating
+// all memory before any parser sees a byte.
+constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
+
+}  // namespace
 
 std::string read_text_file(const std::string& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path + ": is a directory, expected a file");
+  if (std::filesystem::is_directory(path, ec)) {
+    throw IoError(path + ": is a directory, expected a file");
+  }
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw IoError(path + ": cannot open for reading (" + std::strerror(errno) + ")");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
+  if (!in) {
+    const int err = errno;
+    throw IoError(path + ": cannot open for reading (" +
+                  (err != 0 ? std::strerror(err) : "unknown reason") + ")");
+  }
+  // Read in chunks rather than by file size: pipes and /dev/* report no useful size.
+  std::string out;
+  std::string chunk(std::size_t{1} << 20, '\0');
+  while (in) {
+    in.read(chunk.data(), static_cast<std::streamsize>(chunk.size()));
+    const auto got = static_cast<std::size_t>(in.gcount());
+    if (out.size() + got > kMaxFileBytes) {
+      throw InputError(path, "", fmt::format("file larger than {} MiB", kMaxFileBytes >> 20));
+    }
+    out.append(chunk.data(), got);
+  }
   if (in.bad()) throw IoError(path + ": read error");
-  return buffer.str();
+  return out;
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
+  // The temporary lives beside the target so that the rename stays on one filesystem.
   const std::string tmp = path + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+    if (!out) {
+      throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+    }
     out << content;
     out.flush();
     if (!out) {
+      out.close();
       std::remove(tmp.c_str());
       throw IoError(path + ": write failed");
     }

@@ -1,7 +1,11 @@
 #include "auvplan/io/mission_json.hpp"
 
 #include <fmt/format.h>
+
+#include <algorithm>
 #include <nlohmann/json.hpp>
+#include <unordered_set>
+#include <vector>
 
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/json_reader.hpp"
@@ -36,8 +40,10 @@ WaypointSpec parse_waypoint(const JsonObject& o) {
     g.lat = o.number("lat");
     g.lon = o.number("lon");
     g.depth = o.number_or("depth", 0.0);
-    if (g.lat < -90.0 || g.lat > 90.0) o.fail(o.path("lat"), fmt::format("must be in [-90, 90], got {}", g.lat));
-    if (g.lon < -180.0 || g.lon > 360.0) o.fail(o.path("lon"), fmt::format("must be in [-180, 360], got {}", g.lon));
+    if (g.lat < -90.0 || g.lat > 90.0)
+      o.fail(o.path("lat"), fmt::format("must be in [-90, 90], got {}", g.lat));
+    if (g.lon < -180.0 || g.lon > 360.0)
+      o.fail(o.path("lon"), fmt::format("must be in [-180, 360], got {}", g.lon));
     w.geo = g;
     w.z = g.depth;
   } else {
@@ -67,10 +73,105 @@ GeoPoint parse_origin(const JsonObject& o) {
   GeoPoint g;
   g.lat = o.number("lat");
   g.lon = o.number("lon");
-  if (g.lat < -90.0 || g.lat > 90.0) o.fail(o.path("lat"), fmt::format("must be in [-90, 90], got {}", g.lat));
-  if (g.lon < -180.0 || g.lon > 360.0) o.fail(o.path("lon"), fmt::format("must be in [-180, 360], got {}", g.lon));
+  if (g.lat < -90.0 || g.lat > 90.0)
+    o.fail(o.path("lat"), fmt::format("must be in [-90, 90], got {}", g.lat));
+  if (g.lon < -180.0 || g.lon > 360.0)
+    o.fail(o.path("lon"), fmt::format("must be in [-180, 360], got {}", g.lon));
   return g;
 }
+
+// What nlohmann's parser lets through but a strict reader must not: a repeated key in an
+// object (the last would silently win, hiding a typo or a merge accident) and nesting so
+// deep that recursive code (dump, copies) could overflow the stack. Tracks the JSON path as
+// it goes so that the error names where.
+class JsonStructureCheck {
+ public:
+  static constexpr std::size_t kMaxDepth = 256;
+
+  explicit JsonStructureCheck(std::string source) : source_(std::move(source)) {}
+
+  /// Where the parser is: "$.edges[3].task" (the first levels only when nested deeply).
+  std::string path() const {
+    constexpr std::size_t kShown = 12;
+    std::string out = "$";
+    for (std::size_t d = 0; d < depth_ && d < kShown; ++d) {
+      const Frame& f = frames_[d];
+      if (f.array) {
+        out += fmt::format("[{}]", f.index);
+      } else if (!f.key.empty()) {
+        out += "." + f.key;
+      }
+    }
+    if (depth_ > kShown) out += "...";
+    return out;
+  }
+
+  void on_event(json::parse_event_t event, const json& parsed) {
+    switch (event) {
+      case json::parse_event_t::object_start:
+      case json::parse_event_t::array_start:
+        if (depth_ == kMaxDepth) {
+          throw InputError(source_, path(),
+                           fmt::format("JSON nested deeper than {} levels", kMaxDepth));
+        }
+        if (depth_ == frames_.size()) frames_.emplace_back();
+        frames_[depth_].reset(event == json::parse_event_t::array_start);
+        ++depth_;
+        break;
+      case json::parse_event_t::key: {
+        Frame& f = frames_[depth_ - 1];
+        f.key = parsed.get<std::string>();
+        if (!f.insert_key()) {
+          throw InputError(source_, path(),
+                           "duplicate key (the JSON object repeats it; one would be ignored)");
+        }
+        break;
+      }
+      case json::parse_event_t::object_end:
+      case json::parse_event_t::array_end:
+        --depth_;
+        finished_value();
+        break;
+      case json::parse_event_t::value:
+        finished_value();
+        break;
+    }
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;
+    std::string key;
+    std::vector<std::string> keys;         // small objects: linear search
+    std::unordered_set<std::string> many;  // objects with many keys
+
+    void reset(bool is_array) {
+      array = is_array;
+      index = 0;
+      key.clear();
+      keys.clear();
+      many.clear();
+    }
+    bool insert_key() {
+      if (keys.size() < 16) {
+        if (std::find(keys.begin(), keys.end(), key) != keys.end()) return false;
+        keys.push_back(key);
+        return true;
+      }
+      if (many.empty()) many.insert(keys.begin(), keys.end());
+      return many.insert(key).second;
+    }
+  };
+
+  void finished_value() {
+    if (depth_ > 0 && frames_[depth_ - 1].array) ++frames_[depth_ - 1].index;
+  }
+
+  std::string source_;
+  std::vector<Frame> frames_;
+  std::size_t depth_ = 0;
+};
 
 json task_to_json(const TaskSpec& t) {
   json j = {{"priority", t.priority}, {"risk", t.risk}, {"duration", t.duration}};
@@ -78,33 +179,46 @@ json task_to_json(const TaskSpec& t) {
   return j;
 }
 
-json id_to_json(const std::string& id, bool numeric) {
-  if (numeric) return json(std::stoll(id));
-  return json(id);
-}
+json id_to_json(const std::string& id, bool numeric) { return id_json(id, numeric); }
 
 }  // namespace
 
 json parse_json_text(const std::string& text, const std::string& source) {
+  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
+    throw InputError(source, "", "empty file, expected a JSON document");
+  }
+  JsonStructureCheck check(source);
   try {
-    return json::parse(text);
+    return json::parse(text, [&check](int /*depth*/, json::parse_event_t event, json& parsed) {
+      check.on_event(event, parsed);
+      return true;
+    });
   } catch (const json::parse_error& e) {
-    // nlohmann's message names the byte offset; keep its explanation, drop its prefix.
+    // nlohmann's message names line and column; keep its explanation, drop its prefix.
     std::string what = e.what();
     const auto pos = what.find("parse error");
-    throw InputError(source, "", "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+    throw InputError(source, check.path(),
+                     "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const json::exception& e) {
+    // A number too large for a double ("1e400") is an out_of_range error, not a parse error.
+    std::string what = e.what();
+    const auto pos = what.find("] ");
+    throw InputError(source, check.path(),
+                     "invalid JSON: " + (pos == std::string::npos ? what : what.substr(pos + 2)));
   }
 }
 
 MissionSpec mission_spec_from_json(const json& doc, const std::string& source) {
   const JsonObject root(doc, source, "$");
-  root.allow_only({"format", "name", "description", "vehicle", "time_available", "start",
-                   "destination", "waypoints", "edges", "allow_transit", "origin", "currents",
-                   "no_go_zones", "bathymetry", "energy"});
+  // The format first: a route file or another document given by mistake is named as such,
+  // not reported as a list of unknown keys.
   const std::string format = root.string("format");
   if (format != kMissionFormat) {
     root.fail("$.format", fmt::format("expected \"{}\", got \"{}\"", kMissionFormat, format));
   }
+  root.allow_only({"format", "name", "description", "vehicle", "time_available", "start",
+                   "destination", "waypoints", "edges", "allow_transit", "origin", "currents",
+                   "no_go_zones", "bathymetry", "energy"});
   MissionSpec spec;
   spec.source = source;
   spec.name = root.has("name") ? root.string("name") : std::string("unnamed");
@@ -125,12 +239,14 @@ MissionSpec mission_spec_from_json(const json& doc, const std::string& source) {
   spec.waypoints.reserve(waypoints.size());
   int geo_count = 0;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    spec.waypoints.push_back(parse_waypoint({waypoints[i], source, fmt::format("$.waypoints[{}]", i)}));
+    spec.waypoints.push_back(
+        parse_waypoint({waypoints[i], source, fmt::format("$.waypoints[{}]", i)}));
     geo_count += spec.waypoints.back().geo ? 1 : 0;
   }
   if (geo_count != 0 && geo_count != static_cast<int>(spec.waypoints.size())) {
-    root.fail("$.waypoints", fmt::format("mixed frames: {} of {} waypoints use lat/lon, the others x/y",
-                                         geo_count, spec.waypoints.size()));
+    root.fail("$.waypoints",
+              fmt::format("mixed frames: {} of {} waypoints use lat/lon, the others x/y", geo_count,
+                          spec.waypoints.size()));
   }
   if (geo_count != 0 && !spec.origin) {
     root.fail("$.origin", "waypoints in lat/lon need a mission origin {\"lat\": .., \"lon\": ..}");
@@ -189,7 +305,8 @@ json mission_spec_to_json(const MissionSpec& spec) {
   doc["waypoints"] = std::move(wps);
   json edges = json::array();
   for (const auto& e : spec.edges) {
-    json j = {{"from", id_to_json(e.from, numeric[e.from])}, {"to", id_to_json(e.to, numeric[e.to])}};
+    json j = {{"from", id_to_json(e.from, numeric[e.from])},
+              {"to", id_to_json(e.to, numeric[e.to])}};
     if (e.task) j["task"] = task_to_json(*e.task);
     edges.push_back(std::move(j));
   }

@@ -1,7 +1,8 @@
 #include "auvplan/io/route_json.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/json_reader.hpp"
@@ -22,7 +23,8 @@ NodeIndex lookup_id(const json& v, const Mission& mission, const std::string& so
   const std::string id = json_id(v, source, path);
   const NodeIndex i = mission.find(id);
   if (i < 0) {
-    throw InputError(source, path, fmt::format("waypoint \"{}\" is not in mission \"{}\"", id, mission.name()));
+    throw InputError(source, path,
+                     fmt::format("waypoint \"{}\" is not in mission \"{}\"", id, mission.name()));
   }
   return i;
 }
@@ -31,8 +33,7 @@ NodeIndex lookup_id(const json& v, const Mission& mission, const std::string& so
 
 json waypoint_id_json(const Mission& mission, NodeIndex i) {
   const auto& w = mission.waypoint(i);
-  if (w.numeric_id) return json(std::stoll(w.id));
-  return json(w.id);
+  return id_json(w.id, w.numeric_id);
 }
 
 json route_to_json(const Mission& mission, const Route& route, const RouteMetrics& m) {
@@ -86,10 +87,20 @@ json solve_result_to_json(const Mission& mission, const SolveResult& r, const Ro
 
 Route route_from_json(const json& doc, const Mission& mission, const std::string& source) {
   const JsonObject root(doc, source, "$");
-  // A route file carries many informative keys; only format/route/transit_legs are read.
+  // A route file carries many informative keys (planner, status, metrics...) that other
+  // tools may extend, so unknown keys are allowed; but one within two edits of a key that
+  // is read ("transit_leg") is a typo that would silently change the route's meaning.
   const std::string format = root.string("format");
   if (format != kRouteFormat) {
     root.fail("$.format", fmt::format("expected \"{}\", got \"{}\"", kRouteFormat, format));
+  }
+  for (const auto& item : doc.items()) {
+    const std::string& key = item.key();
+    if (key == "format" || key == "route" || key == "transit_legs" || key == "mission") continue;
+    const std::string guess = closest_key(key, {"route", "transit_legs"});
+    if (!guess.empty()) {
+      root.fail("$." + key, "unknown key; did you mean \"" + guess + "\"?");
+    }
   }
   const json& ids = root.array("route");
   Route route;

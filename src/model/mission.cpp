@@ -1,7 +1,8 @@
 #include "auvplan/model/mission.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <unordered_set>
 
 #include "auvplan/model/errors.hpp"
@@ -9,8 +10,10 @@
 namespace auvplan {
 namespace {
 
-// Edges are stored in an int32 matrix; keep well inside what a planner can handle.
-constexpr std::size_t kMaxWaypoints = 20000;
+// The dense matrices cost 28 bytes per ordered pair (three doubles and an int32): 112 MB at
+// 2000 waypoints, 700 MB at this limit. Beyond it a mission is refused as input rather than
+// left to fail with an out-of-memory error.
+constexpr std::size_t kMaxWaypoints = 5000;
 
 std::string fmt_number(double v) { return fmt::format("{}", v); }
 
@@ -39,7 +42,8 @@ class Checker {
       fail(path + ".risk", "must be a percentage in (0, 100], got " + fmt_number(t.risk));
     }
     finite(t.duration, path + ".duration");
-    if (t.duration < 0.0) fail(path + ".duration", "must be >= 0 seconds, got " + fmt_number(t.duration));
+    if (t.duration < 0.0)
+      fail(path + ".duration", "must be >= 0 seconds, got " + fmt_number(t.duration));
   }
 
  private:
@@ -57,7 +61,11 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
   if (n == 0) check.fail(spec_.waypoints_path, "a mission needs at least one waypoint");
   if (n > kMaxWaypoints) {
     check.fail(spec_.waypoints_path,
-               fmt::format("{} waypoints, at most {} are supported", n, kMaxWaypoints));
+               fmt::format("{} waypoints, at most {} are supported (dense n x n matrices)", n,
+                           kMaxWaypoints));
+  }
+  if (spec_.edges.empty()) {
+    check.fail(spec_.edges_path, "a mission needs at least one edge (no route is possible)");
   }
 
   std::unordered_set<std::string> task_ids;
@@ -74,8 +82,10 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
     const auto& w = spec_.waypoints[i];
     const std::string path = fmt::format("{}[{}]", spec_.waypoints_path, i);
     if (w.id.empty()) check.fail(path + ".id", "must be a non-empty string or an integer");
-    if (!index_of_.emplace(w.id, static_cast<NodeIndex>(i)).second) {
-      check.fail(path + ".id", "duplicate waypoint id \"" + w.id + "\"");
+    if (const auto [it, fresh] = index_of_.emplace(w.id, static_cast<NodeIndex>(i)); !fresh) {
+      // 1 and "1" are the same id: integers are kept as their decimal text.
+      check.fail(path + ".id", fmt::format("duplicate waypoint id \"{}\" (also {}[{}])", w.id,
+                                           spec_.waypoints_path, it->second));
     }
     check.finite(w.x, path + ".x");
     check.finite(w.y, path + ".y");
@@ -120,8 +130,10 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
     const NodeIndex j = lookup(es.to, path + ".to");
     if (i == j) check.fail(path, "self-loop on waypoint \"" + es.from + "\"");
     if (edge_id_(idx(i), idx(j)) != kNoEdge) {
-      check.fail(path, fmt::format("duplicate edge \"{}\"-\"{}\" (first given as edge {})",
-                                   es.from, es.to, edge_id_(idx(i), idx(j))));
+      // Edges are undirected: a-b and b-a are the same edge.
+      check.fail(path,
+                 fmt::format("duplicate edge \"{}\"-\"{}\" (also {}[{}]; edges are undirected)",
+                             es.from, es.to, spec_.edges_path, edge_id_(idx(i), idx(j))));
     }
     Edge e;
     e.a = std::min(i, j);
@@ -136,6 +148,10 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
       const auto& q = spec_.waypoints[idx(j)];
       e.distance = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) +
                              (q.z - p.z) * (q.z - p.z));
+      if (!std::isfinite(e.distance)) {
+        check.fail(path, fmt::format("the distance \"{}\"-\"{}\" overflows (coordinates too large)",
+                                     es.from, es.to));
+      }
     }
     if (es.task) {
       check.task(*es.task, path + ".task");
@@ -155,6 +171,9 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
         if (std::isnan(transit) || transit < 0.0) {
           check.fail(path, "transit time must be >= 0 or +inf, got " + fmt_number(transit));
         }
+      } else if (!std::isfinite(transit)) {
+        check.fail(
+            path, fmt::format("the transit time {} m / {} m/s overflows", e.distance, spec_.speed));
       }
       transit_time_(idx(u), idx(v)) = transit;
       leg_time_(idx(u), idx(v)) = transit + (e.has_task ? e.task.duration : 0.0);

@@ -3,10 +3,9 @@
 // and unknown (misspelt) key becomes an InputError naming the source and the JSON path.
 
 #include <initializer_list>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 namespace auvplan {
 
@@ -48,6 +47,12 @@ double json_number(const nlohmann::json& v, const std::string& source, const std
 /// A waypoint-style id: a non-empty string or an integer (kept as its decimal text).
 std::string json_id(const nlohmann::json& v, const std::string& source, const std::string& path,
                     bool* numeric = nullptr);
+/// The entry of `known` at most two edits from `key` (the likeliest intended spelling), or
+/// "" when none is that close.
+std::string closest_key(const std::string& key, std::initializer_list<const char*> known);
+/// Id as the JSON value the file gave: an integer when `numeric` (any int64/uint64 text),
+/// else a string.
+nlohmann::json id_json(const std::string& id, bool numeric);
 /// The JSON type name for messages ("string", "number", ...).
 std::string json_type_name(const nlohmann::json& v);
 

@@ -13,12 +13,16 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// `text` with control characters (newlines in a user's id, say) escaped as \n, \t, \xNN,
+/// so that an error message is always exactly one line on a terminal.
+std::string one_line(const std::string& text);
+
 /// The user's input is wrong: a file, a field, a value. CLI exit code 2, HTTP 400.
 /// `where` is "<source>: <json path>" (either part may be empty).
 class InputError : public Error {
  public:
   InputError(std::string source, std::string path, const std::string& problem);
-  explicit InputError(const std::string& message) : Error(message) {}
+  explicit InputError(const std::string& message) : Error(one_line(message)) {}
 
   const std::string& source() const noexcept { return source_; }
   const std::string& path() const noexcept { return path_; }

@@ -1,0 +1,121 @@
+// `auvplan solve` on every malformed mission: exit code 2, one line on stderr naming the
+// file, and no output file (nor a leftover temporary) written.
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "cli/cli_run.hpp"
+
+namespace auvplan {
+namespace {
+
+using testing::run_cli;
+using testing::TempDir;
+
+std::vector<std::string> corpus_files() {
+  std::ifstream in(std::string(AUVPLAN_TEST_DATA) + "/bad/expected.txt");
+  std::vector<std::string> files;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    files.push_back(line.substr(0, line.find('\t')));
+  }
+  return files;
+}
+
+TEST(CliBadInput, SolveRejectsEveryCorpusFileWithExitCode2AndNoOutput) {
+  const auto files = corpus_files();
+  ASSERT_GE(files.size(), 30U);
+  for (const auto& name : files) {
+    SCOPED_TRACE(name);
+    const TempDir dir;
+    const std::string mission = std::string(AUVPLAN_TEST_DATA) + "/bad/" + name;
+    const auto r = run_cli({"solve", mission, "--out", dir.file("route.json"), "--planner", "ga",
+                            "--iterations", "5"});
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err_lines(), 1U) << r.err;
+    EXPECT_EQ(r.err.rfind("auvplan: error: ", 0), 0U) << r.err;
+    EXPECT_NE(r.err.find(mission), std::string::npos) << r.err;
+    EXPECT_TRUE(dir.entries().empty()) << "left behind: " << dir.entries().front();
+  }
+}
+
+TEST(CliBadInput, MissingMissionFileIsAnIoErrorExitCode3) {
+  const TempDir dir;
+  const auto r = run_cli({"solve", dir.file("no-such-mission.json"), "--out", dir.file("r.json")});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.err_lines(), 1U) << r.err;
+  EXPECT_NE(r.err.find("no-such-mission.json"), std::string::npos) << r.err;
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(CliBadInput, DirectoryAsMissionIsAnIoError) {
+  const TempDir dir;
+  const auto r = run_cli({"solve", dir.path().string()});
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.err_lines(), 1U) << r.err;
+}
+
+TEST(CliBadInput, UnknownOptionIsExitCode2OnOneLine) {
+  const auto r =
+      run_cli({"solve", std::string(AUVPLAN_TEST_DATA) + "/good/small.json", "--no-such-flag"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err_lines(), 1U) << r.err;
+}
+
+TEST(CliBadInput, UnknownPlannerIsExitCode2OnOneLine) {
+  const TempDir dir;
+  const auto r = run_cli({"solve", std::string(AUVPLAN_TEST_DATA) + "/good/small.json", "--planner",
+                          "simulated-annealing", "--out", dir.file("r.json")});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err_lines(), 1U) << r.err;
+  EXPECT_NE(r.err.find("simulated-annealing"), std::string::npos) << r.err;
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+TEST(CliBadInput, NewlineInAnIdStaysOnOneLine) {
+  const TempDir dir;
+  const std::string mission = dir.file("newline-id.json");
+  std::ofstream(mission) << R"({"format": "auvplan-mission/1", "vehicle": {"speed": 1},
+    "time_available": 10, "start": "a\nb", "destination": "c",
+    "waypoints": [{"id": "c", "x": 0, "y": 0}, {"id": "e", "x": 1, "y": 0}],
+    "edges": [{"from": "c", "to": "e"}]})";
+  const auto r = run_cli({"solve", mission});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err_lines(), 1U) << r.err;
+  EXPECT_NE(r.err.find(R"(unknown waypoint id "a\nb")"), std::string::npos) << r.err;
+}
+
+TEST(CliBadInput, LargeGarbageFileIsRejectedQuickly) {
+  // 50 MB that starts like JSON: the parser must stop at the first bad byte, not hang.
+  const TempDir dir;
+  const std::string mission = dir.file("garbage.json");
+  {
+    std::ofstream out(mission, std::ios::binary);
+    std::string block(1 << 20, '\0');
+    for (std::size_t k = 0; k < block.size(); ++k)
+      block[k] = static_cast<char>((k * 131 + 7) % 251);
+    block[0] = '{';
+    for (int k = 0; k < 50; ++k) out << block;
+  }
+  const auto r = run_cli({"solve", mission, "--out", dir.file("r.json")});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err_lines(), 1U) << r.err;
+  EXPECT_NE(r.err.find("invalid JSON"), std::string::npos) << r.err;
+}
+
+TEST(CliBadInput, DeeplyNestedArraysAreRejectedNotOverflowed) {
+  const TempDir dir;
+  const std::string mission = dir.file("nested.json");
+  std::ofstream(mission) << "{\"format\": \"auvplan-mission/1\", \"currents\": "
+                         << std::string(1000000, '[') << std::string(1000000, ']') << "}";
+  const auto r = run_cli({"solve", mission});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err_lines(), 1U) << r.err;
+  EXPECT_NE(r.err.find("nested deeper"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace auvplan
