@@ -1,0 +1,336 @@
+// The built-in repair of a previous route on a residual mission: keep what still can be
+// done, bridge what cannot, trim to the time left, then fill the slack greedily. It is the
+// warm start the planners get, and on its own (planner "repair") a sub-millisecond re-plan.
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <vector>
+
+#include "auvplan/replan/replan.hpp"
+
+namespace auvplan {
+namespace {
+
+constexpr double kEps = 1e-9;
+
+class Repair {
+ public:
+  explicit Repair(const Mission& m)
+      : m_(m),
+        n_(static_cast<NodeIndex>(m.size())),
+        leg_(m.leg_time_matrix().data().data()),
+        w_(m.edge_weight_matrix().data().data()),
+        budget_(m.time_available() * (1.0 + kTimeTolerance)),
+        in_(m.size(), 0) {}
+
+  Route run(const std::optional<Route>& suffix, const StopCondition& stop) {
+    const NodeIndex s = m_.start();
+    const NodeIndex d = m_.destination();
+    r_.assign(1, s);
+    std::fill(in_.begin(), in_.end(), 0);
+    in_[idx(s)] = 1;
+    if (suffix) {
+      for (std::size_t k = 1; k < suffix->nodes.size(); ++k) {
+        const NodeIndex v = suffix->nodes[k];
+        if (v < 0 || v >= n_ || v == d || in_[idx(v)] || m_.neighbours(v).empty()) continue;
+        const NodeIndex u = r_.back();
+        if (has(u, v)) {
+          push(v);
+        } else {
+          append_path(shortest_path(u, v));
+        }
+      }
+    }
+    if (!close_to_destination()) return fastest_route();
+    trim();
+    if (time() > budget_) return fastest_route();
+    improve(stop);
+    return Route{r_, {}};
+  }
+
+ private:
+  static std::size_t idx(NodeIndex i) { return static_cast<std::size_t>(i); }
+  double leg(NodeIndex a, NodeIndex b) const { return leg_[idx(a) * idx(n_) + idx(b)]; }
+  double w(NodeIndex a, NodeIndex b) const { return w_[idx(a) * idx(n_) + idx(b)]; }
+  bool has(NodeIndex a, NodeIndex b) const { return a != b && std::isfinite(leg(a, b)); }
+  double nt(NodeIndex v) const { return m_.node_time(v); }
+  double nw(NodeIndex v) const { return m_.node_weight(v); }
+  bool usable(NodeIndex v) const { return !in_[idx(v)] && !m_.neighbours(v).empty(); }
+
+  void push(NodeIndex v) {
+    r_.push_back(v);
+    in_[idx(v)] = 1;
+  }
+  void append_path(const std::vector<NodeIndex>& p) {
+    for (std::size_t k = 1; k < p.size(); ++k) push(p[k]);
+  }
+
+  double time() const {
+    double t = nt(r_.front());
+    for (std::size_t k = 1; k < r_.size(); ++k) {
+      t += leg(r_[k - 1], r_[k]);
+      if (!(k + 1 == r_.size() && r_[k] == r_.front())) t += nt(r_[k]);
+    }
+    return t;
+  }
+
+  // Fastest path from u to v through waypoints not yet on the route (v may be on it only
+  // when it is the closing destination); {} when there is none.
+  std::vector<NodeIndex> shortest_path(NodeIndex u, NodeIndex v) const {
+    std::vector<double> dist(idx(n_), kInfinity);
+    std::vector<NodeIndex> from(idx(n_), -1);
+    using Item = std::pair<double, NodeIndex>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+    dist[idx(u)] = 0.0;
+    heap.push({0.0, u});
+    const NodeIndex d = m_.destination();
+    while (!heap.empty()) {
+      const auto [du, x] = heap.top();
+      heap.pop();
+      if (du > dist[idx(x)]) continue;
+      if (x == v) break;
+      if (x != u && x == d) continue;  // the destination ends a route, never passes it
+      for (const NodeIndex y : m_.neighbours(x)) {
+        if (y != v && in_[idx(y)]) continue;
+        const double dy = du + leg(x, y) + (y == v ? 0.0 : nt(y));
+        if (dy < dist[idx(y)]) {
+          dist[idx(y)] = dy;
+          from[idx(y)] = x;
+          heap.push({dy, y});
+        }
+      }
+    }
+    if (u == v || !std::isfinite(dist[idx(v)])) return {};
+    std::vector<NodeIndex> p;
+    for (NodeIndex x = v; x != -1; x = from[idx(x)]) p.push_back(x);
+    std::reverse(p.begin(), p.end());
+    return p;
+  }
+
+  bool close_tour_from_start() {
+    // s -> x -> y -> s, the cheapest triangle: the smallest closed tour there is.
+    const NodeIndex s = r_.front();
+    double best = kInfinity;
+    NodeIndex bx = -1;
+    NodeIndex by = -1;
+    for (const NodeIndex x : m_.neighbours(s)) {
+      for (const NodeIndex y : m_.neighbours(x)) {
+        if (y == s || !has(y, s)) continue;
+        const double t = leg(s, x) + nt(x) + leg(x, y) + nt(y) + leg(y, s);
+        if (t < best) {
+          best = t;
+          bx = x;
+          by = y;
+        }
+      }
+    }
+    if (bx < 0) return false;
+    push(bx);
+    push(by);
+    r_.push_back(s);
+    return true;
+  }
+
+  bool close_to_destination() {
+    const NodeIndex d = m_.destination();
+    const bool closed = d == r_.front();
+    while (true) {
+      if (closed && r_.size() <= 2) {
+        // A closed tour needs two waypoints besides its start, else an edge repeats.
+        for (std::size_t k = 1; k < r_.size(); ++k) in_[idx(r_[k])] = 0;
+        r_.resize(1);
+        return close_tour_from_start();
+      }
+      const NodeIndex u = r_.back();
+      if (u == d && !closed) return true;
+      if (has(u, d)) {
+        r_.push_back(d);
+        in_[idx(d)] = 1;
+        return true;
+      }
+      const auto p = shortest_path(u, d);
+      if (!p.empty()) {
+        append_path(p);
+        return true;
+      }
+      if (r_.size() == 1) return false;
+      in_[idx(r_.back())] = 0;
+      r_.pop_back();
+    }
+  }
+
+  // Drops the waypoint that saves the most time per weight lost until the route fits.
+  void trim() {
+    double t = time();
+    while (t > budget_ && r_.size() > 2) {
+      std::size_t best_k = 0;
+      double best_ratio = -1.0;
+      double best_saved = 0.0;
+      const bool closed = r_.front() == r_.back();
+      for (std::size_t k = 1; k + 1 < r_.size(); ++k) {
+        if (closed && r_.size() <= 4) break;
+        const NodeIndex a = r_[k - 1];
+        const NodeIndex v = r_[k];
+        const NodeIndex b = r_[k + 1];
+        if (!has(a, b)) continue;
+        const double saved = leg(a, v) + nt(v) + leg(v, b) - leg(a, b);
+        if (saved <= 0.0) continue;
+        const double lost = std::max(w(a, v) + w(v, b) + nw(v) - w(a, b), 1e-12);
+        const double ratio = saved / lost;
+        if (ratio > best_ratio) {
+          best_ratio = ratio;
+          best_k = k;
+          best_saved = saved;
+        }
+      }
+      if (best_k == 0) return;
+      in_[idx(r_[best_k])] = 0;
+      r_.erase(r_.begin() + static_cast<std::ptrdiff_t>(best_k));
+      t -= best_saved;
+    }
+  }
+
+  Route fastest_route() {
+    r_.assign(1, m_.start());
+    std::fill(in_.begin(), in_.end(), 0);
+    in_[idx(m_.start())] = 1;
+    close_to_destination();
+    return Route{r_, {}};
+  }
+
+  bool best_insertion(double& t) {
+    double best_score = 0.0;
+    std::size_t best_k = 0;
+    NodeIndex best_v = -1;
+    double best_dt = 0.0;
+    for (NodeIndex v = 0; v < n_; ++v) {
+      if (!usable(v)) continue;
+      for (std::size_t k = 0; k + 1 < r_.size(); ++k) {
+        const NodeIndex a = r_[k];
+        const NodeIndex b = r_[k + 1];
+        if (!has(a, v) || !has(v, b)) continue;
+        const double dt = leg(a, v) + nt(v) + leg(v, b) - leg(a, b);
+        if (t + dt > budget_) continue;
+        const double dw = w(a, v) + w(v, b) + nw(v) - w(a, b);
+        if (dw <= kEps) continue;
+        const double score = dt <= kEps ? 1e300 * dw : dw / dt;
+        if (score > best_score) {
+          best_score = score;
+          best_k = k;
+          best_v = v;
+          best_dt = dt;
+        }
+      }
+    }
+    if (best_v < 0) return false;
+    r_.insert(r_.begin() + static_cast<std::ptrdiff_t>(best_k + 1), best_v);
+    in_[idx(best_v)] = 1;
+    t += best_dt;
+    return true;
+  }
+
+  bool best_swap(double& t) {
+    double best_dw = kEps;
+    std::size_t best_k = 0;
+    NodeIndex best_u = -1;
+    double best_dt = 0.0;
+    for (std::size_t k = 1; k + 1 < r_.size(); ++k) {
+      const NodeIndex a = r_[k - 1];
+      const NodeIndex v = r_[k];
+      const NodeIndex b = r_[k + 1];
+      const double t_old = leg(a, v) + nt(v) + leg(v, b);
+      const double w_old = w(a, v) + w(v, b) + nw(v);
+      for (NodeIndex u = 0; u < n_; ++u) {
+        if (!usable(u) || !has(a, u) || !has(u, b)) continue;
+        const double dt = leg(a, u) + nt(u) + leg(u, b) - t_old;
+        if (t + dt > budget_) continue;
+        const double dw = w(a, u) + w(u, b) + nw(u) - w_old;
+        if (dw > best_dw) {
+          best_dw = dw;
+          best_k = k;
+          best_u = u;
+          best_dt = dt;
+        }
+      }
+    }
+    if (best_u < 0) return false;
+    in_[idx(r_[best_k])] = 0;
+    r_[best_k] = best_u;
+    in_[idx(best_u)] = 1;
+    t += best_dt;
+    return true;
+  }
+
+  // First 2-opt move that shortens the route without losing weight (frees time to insert).
+  bool two_opt(double& t) {
+    const std::size_t L = r_.size();
+    if (L < 5) return false;
+    fwd_.assign(L, 0.0);
+    bwd_.assign(L, 0.0);
+    for (std::size_t k = 1; k < L; ++k) {
+      fwd_[k] = fwd_[k - 1] + leg(r_[k - 1], r_[k]);
+      bwd_[k] = bwd_[k - 1] + leg(r_[k], r_[k - 1]);
+    }
+    for (std::size_t i = 1; i + 2 < L; ++i) {
+      for (std::size_t j = i + 1; j + 1 < L; ++j) {
+        const NodeIndex a = r_[i - 1];
+        const NodeIndex b = r_[i];
+        const NodeIndex c = r_[j];
+        const NodeIndex d = r_[j + 1];
+        if (!has(a, c) || !has(b, d)) continue;
+        const double t_old = leg(a, b) + (fwd_[j] - fwd_[i]) + leg(c, d);
+        const double t_new = leg(a, c) + (bwd_[j] - bwd_[i]) + leg(b, d);
+        const double dw = w(a, c) + w(b, d) - w(a, b) - w(c, d);
+        if (t_new < t_old - 1e-7 && dw >= -kEps) {
+          std::reverse(r_.begin() + static_cast<std::ptrdiff_t>(i),
+                       r_.begin() + static_cast<std::ptrdiff_t>(j + 1));
+          t += t_new - t_old;
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  void improve(const StopCondition& stop) {
+    double t = time();
+    for (std::int64_t it = 0; !stop.time_is_up() && it < 100000; ++it) {
+      if (best_insertion(t) || two_opt(t) || best_swap(t)) continue;
+      break;
+    }
+  }
+
+  const Mission& m_;
+  NodeIndex n_;
+  const double* leg_;
+  const double* w_;
+  double budget_;
+  std::vector<char> in_;
+  std::vector<NodeIndex> r_;
+  std::vector<double> fwd_;
+  std::vector<double> bwd_;
+};
+
+}  // namespace
+
+Route repair_route(const Mission& residual, const std::optional<Route>& previous_suffix,
+                   const StopCondition& stop) {
+  return Repair(residual).run(previous_suffix, stop);
+}
+
+std::optional<Route> route_suffix(const Route& route, NodeIndex from) {
+  for (std::size_t k = 0; k < route.nodes.size(); ++k) {
+    if (route.nodes[k] != from) continue;
+    Route out;
+    out.nodes.assign(route.nodes.begin() + static_cast<std::ptrdiff_t>(k), route.nodes.end());
+    if (!route.transit.empty()) {
+      out.transit.assign(route.transit.begin() + static_cast<std::ptrdiff_t>(k),
+                         route.transit.end());
+    }
+    return out;
+  }
+  return std::nullopt;
+}
+
+}  // namespace auvplan
