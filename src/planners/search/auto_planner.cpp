@@ -14,6 +14,7 @@
 #include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/params.hpp"
 #include "auvplan/planners/search/construct.hpp"
+#include "auvplan/planners/search/crossover.hpp"
 #include "auvplan/planners/search/moves.hpp"
 #include "auvplan/planners/search/neighbours.hpp"
 
@@ -44,9 +45,14 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
   ParamReader in("auto", params);
   AutoParams p;
   p.neighbours = static_cast<int>(in.get_int("neighbours", p.neighbours, 0, 100000));
+  p.reorder_neighbours =
+      static_cast<int>(in.get_int("reorder_neighbours", p.reorder_neighbours, 0, 100000));
   p.search.or_opt_max = static_cast<int>(in.get_int("or_opt", p.search.or_opt_max, 0, 8));
   p.search.perturb_fraction = in.get_double("perturb", p.search.perturb_fraction, 1e-6, 1.0);
+  p.search.exchange_rate = in.get_double("rate", p.search.exchange_rate, 0.0, 100.0);
   p.accept = in.get_double("accept", p.accept, 0.0, 1.0);
+  p.pool = in.get_int("pool", p.pool, 1, 1000);
+  p.crossover = in.get_double("crossover", p.crossover, 0.0, 1.0);
   p.noise = in.get_double("noise", p.noise, 0.0, 10.0);
   p.restart = in.get_int("restart", p.restart, 1, std::int64_t{1} << 40);
   p.stall = in.get_int("stall", p.stall, 1, std::int64_t{1} << 40);
@@ -62,7 +68,8 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   const LegTable table(mission);
   const NeighbourLists neighbours(
       mission, params_.neighbours > 0 ? params_.neighbours : automatic_neighbours(mission.size()));
-  LocalSearch ls(table, neighbours, params_.search);
+  const NeighbourLists reorder(mission, params_.reorder_neighbours);
+  LocalSearch ls(table, neighbours, reorder, params_.search);
 
   // Starting point: the previous plan when it can be salvaged, else the quickest route.
   SearchRoute start;
@@ -88,6 +95,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
       return result;
     }
   }
+  ls.mark_all(start);
   ls.optimise(start);
 
   // Without any limit a run stops when every thread has stalled, or at the time cap.
@@ -103,11 +111,33 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   auto run = [&](int index) {
     Worker& w = workers[static_cast<std::size_t>(index)];
     try {
-      LocalSearch search(table, neighbours, params_.search);
+      LocalSearch search(table, neighbours, reorder, params_.search);
       Rng rng = Rng::stream(options.seed, static_cast<std::uint64_t>(index));
-      SearchRoute current = start;
+      const auto pool_size = static_cast<std::size_t>(params_.pool);
+      std::vector<SearchRoute> pool;
+      pool.reserve(pool_size);
+      pool.push_back(start);
       SearchRoute candidate = start;
+      std::vector<NodeIndex> scratch;
       w.best = start;
+      auto improve = [&](SearchRoute& r) {
+        if (!search.repair(r)) return false;
+        search.set_noise(&rng, params_.noise);
+        search.optimise(r);
+        search.release_tabu();
+        search.set_noise(nullptr, 0.0);
+        search.optimise(r);
+        return true;
+      };
+      auto duplicate = [&](const SearchRoute& r) {
+        for (const SearchRoute& q : pool) {
+          if (std::abs(q.weight() - r.weight()) <= kWeightEps &&
+              std::abs(q.time() - r.time()) <= kTimeEps) {
+            return true;
+          }
+        }
+        return false;
+      };
       std::int64_t idle = 0;
       for (std::int64_t it = 0;; ++it) {
         if (target_reached.load(std::memory_order_relaxed) ||
@@ -119,15 +149,36 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
           }
           break;
         }
-        candidate = current;
-        search.perturb(candidate, rng);
-        if (!search.repair(candidate)) candidate = current;
-        search.set_noise(&rng, params_.noise);
-        search.optimise(candidate);
-        search.release_tabu();
-        search.set_noise(nullptr, 0.0);
-        search.optimise(candidate);
         ++w.iterations;
+        if (pool.size() < pool_size) {
+          // Fill the elite pool with perturbed copies of the start.
+          candidate = start;
+          search.perturb(candidate, rng);
+          if (!improve(candidate)) candidate = start;
+          pool.push_back(candidate);
+        } else if (pool.size() >= 2 && rng.chance(params_.crossover)) {
+          const std::size_t i = rng.below(pool.size());
+          std::size_t j = rng.below(pool.size() - 1);
+          if (j >= i) ++j;
+          const bool child = crossover(table, pool[i], pool[j], rng, scratch, candidate);
+          if (child) search.mark_all(candidate);
+          if (!child || !improve(candidate)) {
+            candidate = pool[i];
+          }
+          std::size_t worst = 0;
+          for (std::size_t q = 1; q < pool.size(); ++q) {
+            if (better(pool[worst], pool[q])) worst = q;
+          }
+          if (better(candidate, pool[worst]) && !duplicate(candidate)) pool[worst] = candidate;
+        } else {
+          const std::size_t i = rng.below(pool.size());
+          candidate = pool[i];
+          search.perturb(candidate, rng);
+          if (!improve(candidate)) candidate = pool[i];
+          const bool keep = !better(pool[i], candidate) ||
+                            candidate.weight() >= pool[i].weight() * (1.0 - params_.accept);
+          if (keep && (pool.size() == 1 || !duplicate(candidate))) pool[i] = candidate;
+        }
         if (better(candidate, w.best)) {
           w.best = candidate;
           idle = 0;
@@ -138,11 +189,14 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
         } else {
           ++idle;
         }
-        if (!better(current, candidate) ||
-            candidate.weight() >= current.weight() * (1.0 - params_.accept)) {
-          current = candidate;
+        if (idle > 0 && idle % params_.restart == 0) {
+          // Bring the best back into the pool in place of the worst member.
+          std::size_t worst = 0;
+          for (std::size_t q = 1; q < pool.size(); ++q) {
+            if (better(pool[worst], pool[q])) worst = q;
+          }
+          if (!duplicate(w.best)) pool[worst] = w.best;
         }
-        if (idle > 0 && idle % params_.restart == 0) current = w.best;
         if (w.history.size() < kMaxHistory) w.history.push_back(w.best.weight());
       }
     } catch (...) {

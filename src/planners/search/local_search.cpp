@@ -13,12 +13,14 @@ constexpr double kNoSlack = -kInfinity;  // mode choice: the quickest combinatio
 }  // namespace
 
 LocalSearch::LocalSearch(const LegTable& table, const NeighbourLists& neighbours,
-                         LocalSearchParams params)
+                         const NeighbourLists& reorder, LocalSearchParams params)
     : t_(table),
       nb_(neighbours),
+      rb_(reorder),
       params_(params),
       tabu_(table.size(), 0),
-      pinned_(table.size(), 0) {}
+      pinned_(table.size(), 0),
+      dirty_(table.size(), 1) {}
 
 int LocalSearch::positions(const SearchRoute& r, NodeIndex v, int out[2]) const {
   const int q = r.position(v);
@@ -50,166 +52,189 @@ void LocalSearch::for_each_insert_leg(const SearchRoute& r, NodeIndex k, F&& f) 
 }
 
 void LocalSearch::optimise(SearchRoute& r) {
-  // Cheap moves first; the longer Or-opt segments only once nothing else improves.
-  for (;;) {
-    shorten(r, 1);
+  rate_ = r.time() > 0.0 ? params_.exchange_rate * r.weight() / r.time() : 0.0;
+  // With an exchange rate, reordering moves may trade weight for time, so the rounds are
+  // capped.
+  for (int round = 0; round < 64; ++round) {
+    shorten(r);
     if (add(r)) continue;
     if (exchange(r)) continue;
-    if (params_.or_opt_max > 1 && or_opt_pass(r, 2, params_.or_opt_max)) continue;
     break;
   }
 }
 
-bool LocalSearch::shorten(SearchRoute& r, int or_opt_max) {
+void LocalSearch::mark_all(const SearchRoute& r) {
+  for (int p = 0; p <= r.legs(); ++p) mark(r.node(p));
+}
+
+void LocalSearch::mark_at(const SearchRoute& r, int p) {
+  for (int q = std::max(0, p - 1); q <= std::min(r.legs(), p + 1); ++q) mark(r.node(q));
+}
+
+bool LocalSearch::shorten(SearchRoute& r) {
+  // Don't-look bits: only waypoints next to a change are searched from; a waypoint whose
+  // moves all fail is skipped until a later change touches it.
   bool any = false;
   for (;;) {
-    bool improved = removal_pass(r);
-    improved = two_opt_pass(r) || improved;
-    improved = swap_pass(r) || improved;
-    improved = or_opt_pass(r, 1, or_opt_max) || improved;
+    bool improved = false;
+    for (int p = 0; p <= r.legs(); ++p) {
+      const NodeIndex u = r.node(p);
+      if (dirty_[static_cast<std::size_t>(u)] == 0) continue;
+      if (moves_from(r, p)) {
+        improved = true;
+      } else {
+        dirty_[static_cast<std::size_t>(u)] = 0;
+      }
+    }
     if (!improved) break;
     any = true;
   }
   return any;
 }
 
-bool LocalSearch::removal_pass(SearchRoute& r) {
-  bool improved = false;
-  for (int p = 1; p < r.legs(); ++p) {
-    const double slack = t_.budget() - r.time();
-    const Delta d = remove_delta(t_, r, p, slack);
-    if (improves(d, slack)) {
-      r.remove(p, d.modes[0]);
-      improved = true;
-      --p;
-    }
-  }
-  return improved;
+bool LocalSearch::moves_from(SearchRoute& r, int p) {
+  return removal_at(r, p) || two_opt_at(r, p) || swap_at(r, p) || or_opt_at(r, p);
 }
 
-bool LocalSearch::two_opt_pass(SearchRoute& r) {
-  bool improved = false;
+bool LocalSearch::removal_at(SearchRoute& r, int p) {
+  if (p < 1 || p >= r.legs()) return false;
+  const double slack = t_.budget() - r.time();
+  const Delta d = remove_delta(t_, r, p, slack);
+  if (!improves(d, slack)) return false;
+  const NodeIndex a = r.node(p - 1);
+  const NodeIndex b = r.node(p + 1);
+  r.remove(p, d.modes[0]);
+  mark(a);
+  mark(b);
+  return true;
+}
+
+bool LocalSearch::two_opt_at(SearchRoute& r, int p) {
   auto attempt = [&](int i, int j) {
-    if (i < 0 || j < i + 2 || j > r.legs() - 1) return;
+    if (i < 0 || j < i + 2 || j > r.legs() - 1) return false;
     const double slack = t_.budget() - r.time();
     const Delta d = two_opt_delta(t_, r, i, j, slack);
-    if (improves(d, slack)) {
-      r.reverse(i, j, d.modes[0], d.modes[1]);
-      improved = true;
-    }
+    if (!reorders(d, slack)) return false;
+    mark(r.node(i));
+    mark(r.node(i + 1));
+    mark(r.node(j));
+    mark(r.node(j + 1));
+    r.reverse(i, j, d.modes[0], d.modes[1]);
+    return true;
   };
-  if (nb_.full()) {
-    for (int i = 0; i + 2 < r.legs(); ++i) {
-      for (int j = i + 2; j < r.legs(); ++j) attempt(i, j);
+  // The legs leaving and entering position p.
+  for (const int i : {p, p - 1}) {
+    if (i < 0 || i >= r.legs()) continue;
+    if (rb_.full()) {
+      for (int j = i + 2; j < r.legs(); ++j) {
+        if (attempt(i, j)) return true;
+      }
+      for (int j = 0; j + 2 <= i; ++j) {
+        if (attempt(j, i)) return true;
+      }
+      continue;
     }
-    return improved;
-  }
-  int qs[2];
-  for (int i = 0; i < r.legs(); ++i) {
-    // New leg i -> j: node(j) close to node(i).
-    for (const NodeIndex c : nb_.of(r.node(i))) {
+    int qs[2];
+    for (const NodeIndex c : rb_.of(r.node(i))) {
       const int count = positions(r, c, qs);
       for (int q = 0; q < count; ++q) {
         const int j = qs[q];
-        if (j > i + 1) {
-          attempt(i, j);
-        } else if (j < i - 1) {
-          attempt(j, i);
-        }
+        if (j > i + 1 ? attempt(i, j) : (j < i - 1 && attempt(j, i))) return true;
       }
     }
-    if (i + 1 > r.legs()) break;
-    // New leg i+1 -> j+1: node(j+1) close to node(i+1).
-    for (const NodeIndex c : nb_.of(r.node(i + 1))) {
+    for (const NodeIndex c : rb_.of(r.node(i + 1))) {
       const int count = positions(r, c, qs);
       for (int q = 0; q < count; ++q) {
         const int k = qs[q];
-        if (k - 1 > i + 1) {
-          attempt(i, k - 1);
-        } else if (k >= 1 && k < i) {
-          attempt(k - 1, i);
+        if (k - 1 > i + 1 ? attempt(i, k - 1) : (k >= 1 && k < i && attempt(k - 1, i))) {
+          return true;
         }
       }
     }
   }
-  return improved;
+  return false;
 }
 
-bool LocalSearch::swap_pass(SearchRoute& r) {
-  bool improved = false;
-  auto attempt = [&](int p, int q) {
-    if (p > q) std::swap(p, q);
-    if (p < 1 || q > r.legs() - 1 || p == q) return;
+bool LocalSearch::swap_at(SearchRoute& r, int p) {
+  if (p < 1 || p >= r.legs()) return false;
+  auto attempt = [&](int x, int y) {
+    if (x > y) std::swap(x, y);
+    if (x < 1 || y > r.legs() - 1 || x == y) return false;
     const double slack = t_.budget() - r.time();
-    const Delta d = swap_delta(t_, r, p, q, slack);
-    if (improves(d, slack)) {
-      r.swap(p, q, d.modes.data());
-      improved = true;
-    }
+    const Delta d = swap_delta(t_, r, x, y, slack);
+    if (!reorders(d, slack)) return false;
+    r.swap(x, y, d.modes.data());
+    mark_at(r, x);
+    mark_at(r, y);
+    return true;
   };
-  if (nb_.full()) {
-    for (int p = 1; p < r.legs(); ++p) {
-      for (int q = p + 1; q < r.legs(); ++q) attempt(p, q);
+  if (rb_.full()) {
+    for (int q = 1; q < r.legs(); ++q) {
+      if (q != p && attempt(p, q)) return true;
     }
-    return improved;
+    return false;
   }
   int qs[2];
-  for (int p = 1; p < r.legs(); ++p) {
-    for (const NodeIndex c : nb_.of(r.node(p))) {
-      const int count = positions(r, c, qs);
-      for (int k = 0; k < count; ++k) {
-        attempt(p, qs[k] - 1);
-        attempt(p, qs[k] + 1);
-      }
+  for (const NodeIndex c : rb_.of(r.node(p))) {
+    const int count = positions(r, c, qs);
+    for (int k = 0; k < count; ++k) {
+      if (attempt(p, qs[k] - 1) || attempt(p, qs[k] + 1)) return true;
     }
   }
-  return improved;
+  return false;
 }
 
-bool LocalSearch::or_opt_pass(SearchRoute& r, int min_len, int max_len) {
-  bool improved = false;
-  auto attempt = [&](int i, int e, int p, bool reversed) {
+bool LocalSearch::or_opt_at(SearchRoute& r, int p) {
+  auto attempt = [&](int i, int e, int to, bool reversed) {
     const int m = r.legs();
-    if (i < 1 || e > m - 1 || e < i || p < 0 || p > m - 1 || (p >= i - 1 && p <= e)) return false;
+    if (i < 1 || e > m - 1 || e < i || to < 0 || to > m - 1 || (to >= i - 1 && to <= e)) {
+      return false;
+    }
     const double slack = t_.budget() - r.time();
-    const Delta d = or_opt_delta(t_, r, i, e, p, reversed, slack);
-    if (!improves(d, slack)) return false;
-    r.move_segment(i, e, p, reversed, d.modes.data());
-    improved = true;
+    const Delta d = or_opt_delta(t_, r, i, e, to, reversed, slack);
+    if (!reorders(d, slack)) return false;
+    mark(r.node(i - 1));
+    mark(r.node(e + 1));
+    mark(r.node(to));
+    mark(r.node(to + 1));
+    mark(r.node(i));
+    mark(r.node(e));
+    r.move_segment(i, e, to, reversed, d.modes.data());
     return true;
   };
   int qs[2];
-  for (int len = min_len; len <= max_len; ++len) {
-    for (int i = 1; i + len - 1 <= r.legs() - 1; ++i) {
+  // Segments starting or ending at p.
+  for (int len = 1; len <= params_.or_opt_max; ++len) {
+    for (const int i : {p, p - len + 1}) {
       const int e = i + len - 1;
-      if (nb_.full()) {
-        for (int p = 0; p < r.legs(); ++p) {
-          if (attempt(i, e, p, false)) break;
-          if (len > 1 && attempt(i, e, p, true)) break;
+      if (i < 1 || e > r.legs() - 1) continue;
+      if (rb_.full()) {
+        for (int to = 0; to < r.legs(); ++to) {
+          if (attempt(i, e, to, false) || (len > 1 && attempt(i, e, to, true))) return true;
         }
+        if (len == 1) break;
         continue;
       }
-      bool moved = false;
-      const NodeIndex first = r.node(i);
-      const NodeIndex last = r.node(e);
-      for (const NodeIndex c : nb_.of(first)) {
+      for (const NodeIndex c : rb_.of(r.node(i))) {
         const int count = positions(r, c, qs);
-        for (int q = 0; q < count && !moved; ++q) {
-          moved = attempt(i, e, qs[q], false) || (len > 1 && attempt(i, e, qs[q] - 1, true));
+        for (int q = 0; q < count; ++q) {
+          if (attempt(i, e, qs[q], false) || (len > 1 && attempt(i, e, qs[q] - 1, true))) {
+            return true;
+          }
         }
-        if (moved) break;
       }
-      if (moved) continue;
-      for (const NodeIndex c : nb_.of(last)) {
+      for (const NodeIndex c : rb_.of(r.node(e))) {
         const int count = positions(r, c, qs);
-        for (int q = 0; q < count && !moved; ++q) {
-          moved = attempt(i, e, qs[q] - 1, false) || (len > 1 && attempt(i, e, qs[q], true));
+        for (int q = 0; q < count; ++q) {
+          if (attempt(i, e, qs[q] - 1, false) || (len > 1 && attempt(i, e, qs[q], true))) {
+            return true;
+          }
         }
-        if (moved) break;
       }
+      if (len == 1) break;
     }
   }
-  return improved;
+  return false;
 }
 
 bool LocalSearch::add(SearchRoute& r) {
@@ -239,6 +264,7 @@ bool LocalSearch::add(SearchRoute& r) {
     }
     if (best_k < 0) break;
     r.insert(best_p, best_k, best.modes[0], best.modes[1]);
+    mark_at(r, best_p + 1);
     any = true;
   }
   return any;
@@ -390,6 +416,7 @@ bool LocalSearch::exchange(SearchRoute& r) {
     return false;
   }
   if (r.time() > t_.budget()) repair(r);
+  mark_all(r);
   return true;
 }
 
@@ -441,8 +468,10 @@ bool LocalSearch::repair(SearchRoute& r) {
     }
     if (best_toggle) {
       r.set_mode(best_p, best_mode);
+      mark_at(r, best_p);
     } else {
       r.remove(best_p, best_mode);
+      mark_at(r, best_p);
     }
   }
   return true;
@@ -472,6 +501,7 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
       }
       if (best_p < 0) continue;
       r.insert(best_p, k, best.modes[0], best.modes[1]);
+      mark_at(r, best_p + 1);
       pinned_[static_cast<std::size_t>(k)] = stamp_;
       return;
     }
@@ -492,6 +522,11 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
     if (t_.usable(r.node(p1 - 1), r.node(p2)) && t_.usable(r.node(p3 - 1), r.node(p1)) &&
         t_.usable(r.node(p2 - 1), r.node(p3))) {
       r.double_bridge(p1, p2, p3);
+      // The joins now sit at p1-1, p1-1+(p3-p2) and p1-1+(p3-p1).
+      for (const int q : {p1 - 1, p1 - 1 + (p3 - p2), p1 - 1 + (p3 - p1)}) {
+        mark(r.node(q));
+        mark(r.node(q + 1));
+      }
       return;
     }
   }
@@ -504,6 +539,7 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
       if (d.ok) {
         tabu_[static_cast<std::size_t>(r.node(p))] = stamp_;
         r.remove(p, d.modes[0]);
+        mark_at(r, p);
       } else {
         ++p;
       }
@@ -516,6 +552,7 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
     if (d.ok) {
       tabu_[static_cast<std::size_t>(r.node(p))] = stamp_;
       r.remove(p, d.modes[0]);
+      mark_at(r, p);
     }
   }
 }

@@ -12,11 +12,14 @@ namespace auvplan::search {
 
 /// The planner's parameters (--param key=value), with their defaults and bounds.
 struct AutoParams {
-  int neighbours = 0;        ///< "neighbours": candidate list length, 0 = automatic
-  LocalSearchParams search;  ///< "or_opt" [0, 8] = 3, "perturb" (0, 1] = 0.3
-  double noise = 0.2;        ///< "noise": randomisation of the ratio insertion after a perturbation
-  double accept = 0.002;     ///< "accept": keep a worse route within this share of the current
-  std::int64_t restart = 150;  ///< "restart": back to the best after this many idle iterations
+  int neighbours = 0;           ///< "neighbours" [0, 100000]: candidate list length, 0 = automatic
+  int reorder_neighbours = 16;  ///< "reorder_neighbours": list length of 2-opt/Or-opt/swap, 0 = all
+  LocalSearchParams search;     ///< "or_opt", "perturb", "rate" (see LocalSearchParams)
+  double noise = 0.2;          ///< "noise" [0, 10]: randomised ratio insertion after a perturbation
+  double accept = 0.01;        ///< "accept" [0, 1]: keep a worse route within this share
+  std::int64_t pool = 4;       ///< "pool" [1, 1000]: elite routes each thread keeps
+  double crossover = 0.3;      ///< "crossover" [0, 1]: share of iterations that recombine
+  std::int64_t restart = 150;  ///< "restart": idle iterations before the best re-enters the pool
   std::int64_t stall = 4000;   ///< "stall": idle iterations per thread that end a default run
   double default_time = 1.0;   ///< "default_time": seconds cap of a run given no limit
 

@@ -11,6 +11,7 @@
 
 #include "auvplan/model/rng.hpp"
 #include "auvplan/planners/search/leg_table.hpp"
+#include "auvplan/planners/search/moves.hpp"
 #include "auvplan/planners/search/neighbours.hpp"
 #include "auvplan/planners/search/search_route.hpp"
 
@@ -19,17 +20,25 @@ namespace auvplan::search {
 struct LocalSearchParams {
   int or_opt_max = 3;             ///< longest segment Or-opt moves
   double perturb_fraction = 0.3;  ///< largest share of the route one perturbation removes
+  /// Reordering moves (2-opt, Or-opt, swap) accept dw - rate * dt > 0, rate being this
+  /// factor times the route's weight per time: time saved is worth weight (0: lexicographic).
+  double exchange_rate = 1.0;
 };
 
 class LocalSearch {
  public:
-  LocalSearch(const LegTable& table, const NeighbourLists& neighbours, LocalSearchParams params);
+  /// `neighbours` guide insertions, `reorder` the 2-opt, Or-opt and swap moves.
+  LocalSearch(const LegTable& table, const NeighbourLists& neighbours,
+              const NeighbourLists& reorder, LocalSearchParams params);
 
   /// Applies improving moves until none is left: shorten, add, exchange.
   void optimise(SearchRoute& r);
-  /// 2-opt, Or-opt (segments up to or_opt_max) and removals that gain weight or keep it
-  /// and save time, until none is left.
-  bool shorten(SearchRoute& r, int or_opt_max);
+  /// 2-opt, Or-opt, swaps and removals that gain weight or keep it and save time (with the
+  /// exchange rate: gain dw - rate * dt), searched from the waypoints marked as changed,
+  /// until none is left.
+  bool shorten(SearchRoute& r);
+  /// Marks every waypoint of r for the next shorten() (a route that is not a local optimum).
+  void mark_all(const SearchRoute& r);
   /// Ratio insertion: the unvisited waypoint with the highest weight per added time that
   /// fits, at its best position, until nothing fits.
   bool add(SearchRoute& r);
@@ -66,25 +75,36 @@ class LocalSearch {
   void for_each_insert_leg(const SearchRoute& r, NodeIndex k, F&& f) const;
   /// Positions of v: one, or two for a closed tour's start (0 and legs()).
   int positions(const SearchRoute& r, NodeIndex v, int out[2]) const;
-  bool two_opt_pass(SearchRoute& r);
-  bool or_opt_pass(SearchRoute& r, int min_len, int max_len);
-  bool removal_pass(SearchRoute& r);
-  bool swap_pass(SearchRoute& r);
+  bool moves_from(SearchRoute& r, int p);
+  bool removal_at(SearchRoute& r, int p);
+  bool two_opt_at(SearchRoute& r, int p);
+  bool swap_at(SearchRoute& r, int p);
+  bool or_opt_at(SearchRoute& r, int p);
+  void mark(NodeIndex v) noexcept { dirty_[static_cast<std::size_t>(v)] = 1; }
+  /// Marks the waypoints at positions p-1..p+1.
+  void mark_at(const SearchRoute& r, int p);
   static bool conflict(const Op& spend, const Op& free);
   void apply_pair(SearchRoute& r, const Op& spend, const Op* free);
 
   const LegTable& t_;
   const NeighbourLists& nb_;
+  const NeighbourLists& rb_;
   LocalSearchParams params_;
+  bool reorders(const Delta& d, double slack) const noexcept {
+    if (rate_ <= 0.0) return improves(d, slack);
+    return d.ok && d.dt <= slack && d.dw - rate_ * d.dt > kWeightEps;
+  }
   bool tabu(NodeIndex k) const noexcept { return tabu_[static_cast<std::size_t>(k)] == stamp_; }
 
   std::vector<Op> free_ops_;
   std::vector<Op> spend_ops_;
   std::vector<std::uint32_t> tabu_;
   std::vector<std::uint32_t> pinned_;
+  std::vector<std::uint8_t> dirty_;
   std::uint32_t stamp_ = 1;
   Rng* noise_rng_ = nullptr;
   double noise_ = 0.0;
+  double rate_ = 0.0;
 };
 
 }  // namespace auvplan::search
