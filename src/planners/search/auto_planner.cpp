@@ -49,6 +49,8 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
       static_cast<int>(in.get_int("reorder_neighbours", p.reorder_neighbours, 0, 100000));
   p.search.or_opt_max = static_cast<int>(in.get_int("or_opt", p.search.or_opt_max, 0, 8));
   p.search.perturb_fraction = in.get_double("perturb", p.search.perturb_fraction, 1e-6, 1.0);
+  p.search.perturb_max =
+      static_cast<int>(in.get_int("perturb_max", p.search.perturb_max, 1, 100000));
   p.search.exchange_rate = in.get_double("rate", p.search.exchange_rate, 0.0, 100.0);
   p.accept = in.get_double("accept", p.accept, 0.0, 1.0);
   p.pool = in.get_int("pool", p.pool, 1, 1000);

@@ -277,6 +277,15 @@ bool LocalSearch::conflict(const Op& spend, const Op& free) {
 }
 
 void LocalSearch::apply_pair(SearchRoute& r, const Op& spend, const Op* free) {
+  // The waypoints next to every changed leg are marked for the next shorten().
+  mark(r.node(spend.p));
+  mark(r.node(spend.p + 1));
+  if (spend.kind == Op::Insert) mark(spend.k);
+  if (free != nullptr) {
+    mark(r.node(free->p));
+    mark(r.node(free->kind == Op::Remove ? free->p - 1 : free->p + 1));
+    if (free->kind == Op::Remove) mark(r.node(free->p + 1));
+  }
   auto apply_spend = [&] {
     if (spend.kind == Op::Insert) {
       r.insert(spend.p, spend.k, spend.modes[0], spend.modes[1]);
@@ -410,13 +419,13 @@ bool LocalSearch::exchange(SearchRoute& r) {
     const NodeIndex a = r.node(rp_p - 1);
     r.remove(rp_p, t_.default_mode(a, r.node(rp_p + 1)));
     r.insert(rp_p - 1, rp_k, rp.modes[0], rp.modes[1]);
+    mark_at(r, rp_p);
   } else if (best_spend != nullptr) {
     apply_pair(r, *best_spend, direct ? nullptr : best_free);
   } else {
     return false;
   }
   if (r.time() > t_.budget()) repair(r);
-  mark_all(r);
   return true;
 }
 
@@ -481,7 +490,8 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
   const int interior = r.legs() - 1;
   if (interior <= 0) return;
   const auto most = static_cast<std::uint64_t>(
-      std::max(1.0, std::floor(params_.perturb_fraction * static_cast<double>(interior))));
+      std::clamp(std::floor(params_.perturb_fraction * static_cast<double>(interior)), 1.0,
+                 static_cast<double>(std::max(1, params_.perturb_max))));
   const std::uint64_t kind = rng.below(5);
   if (kind == 4) {
     // Force a random unvisited waypoint in at its quickest position, even over time; the

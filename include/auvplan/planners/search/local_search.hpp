@@ -20,6 +20,7 @@ namespace auvplan::search {
 struct LocalSearchParams {
   int or_opt_max = 3;             ///< longest segment Or-opt moves
   double perturb_fraction = 0.3;  ///< largest share of the route one perturbation removes
+  int perturb_max = 12;           ///< and at most this many waypoints
   /// Reordering moves (2-opt, Or-opt, swap) accept dw - rate * dt > 0, rate being this
   /// factor times the route's weight per time: time saved is worth weight (0: lexicographic).
   double exchange_rate = 1.0;
