@@ -16,7 +16,7 @@ auvplan_library(auvplan_exact DIRS planners/exact
 auvplan_library(auvplan_registry DIRS planners/registry
                 LINKS auvplan_paper auvplan_search auvplan_exact)
 # Scenario generator (paper-style missions, Monte Carlo topologies).
-auvplan_library(auvplan_scenario DIRS scenario LINKS auvplan_core)
+auvplan_library(auvplan_scenario DIRS scenario LINKS auvplan_core auvplan_registry)
 # The real ocean: geodesy, currents, no-go zones, bathymetry, energy.
 auvplan_library(auvplan_env DIRS env
                 LINKS auvplan_io GeographicLib::GeographicLib PkgConfig::NETCDF)
@@ -31,11 +31,14 @@ auvplan_library(auvplan_replan DIRS replan LINKS auvplan_registry auvplan_load)
 auvplan_library(auvplan_sim DIRS sim LINKS auvplan_replan auvplan_scenario)
 # HTTP planning service with its SQLite store.
 auvplan_library(auvplan_service DIRS service
-                LINKS auvplan_replan PkgConfig::SQLITE3 Threads::Threads)
+                LINKS auvplan_replan PkgConfig::SQLITE3 Threads::Threads cpp-httplib)
 if(TARGET auvplan_service AND HTTPLIB_INCLUDE_DIR)
   get_target_property(service_type auvplan_service TYPE)
   if(service_type STREQUAL "STATIC_LIBRARY")
     target_include_directories(auvplan_service SYSTEM PUBLIC ${HTTPLIB_INCLUDE_DIR})
+    # Debian's libcpp-httplib is compiled with these; the header must see the same layout.
+    target_compile_definitions(auvplan_service PUBLIC CPPHTTPLIB_OPENSSL_SUPPORT
+                               CPPHTTPLIB_ZLIB_SUPPORT CPPHTTPLIB_BROTLI_SUPPORT)
   endif()
 endif()
 
