@@ -1,7 +1,8 @@
 #include "auvplan/eval/validator.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 #include <set>
 #include <utility>
 
@@ -19,7 +20,8 @@ double spec_transit_time(const MissionSpec& spec, std::size_t u, std::size_t v) 
   } else {
     const auto& p = spec.waypoints[u];
     const auto& q = spec.waypoints[v];
-    d = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) + (q.z - p.z) * (q.z - p.z));
+    d = std::sqrt((q.x - p.x) * (q.x - p.x) + (q.y - p.y) * (q.y - p.y) +
+                  (q.z - p.z) * (q.z - p.z));
   }
   return d / spec.speed;
 }
@@ -42,15 +44,24 @@ std::string ValidationReport::summary() const {
 
 const char* to_string(Criterion c) noexcept {
   switch (c) {
-    case Criterion::Empty: return "empty";
-    case Criterion::WrongStart: return "wrong-start";
-    case Criterion::WrongEnd: return "wrong-end";
-    case Criterion::UnknownWaypoint: return "unknown-waypoint";
-    case Criterion::MissingEdge: return "missing-edge";
-    case Criterion::RepeatedNode: return "repeated-node";
-    case Criterion::RepeatedEdge: return "repeated-edge";
-    case Criterion::TransitNotAllowed: return "transit-not-allowed";
-    case Criterion::OverTime: return "over-time";
+    case Criterion::Empty:
+      return "empty";
+    case Criterion::WrongStart:
+      return "wrong-start";
+    case Criterion::WrongEnd:
+      return "wrong-end";
+    case Criterion::UnknownWaypoint:
+      return "unknown-waypoint";
+    case Criterion::MissingEdge:
+      return "missing-edge";
+    case Criterion::RepeatedNode:
+      return "repeated-node";
+    case Criterion::RepeatedEdge:
+      return "repeated-edge";
+    case Criterion::TransitNotAllowed:
+      return "transit-not-allowed";
+    case Criterion::OverTime:
+      return "over-time";
   }
   return "?";
 }
@@ -74,29 +85,35 @@ ValidationReport validate(const Mission& mission, const Route& route) {
   }
   for (std::size_t k = 0; k < nodes.size(); ++k) {
     if (nodes[k] < 0 || nodes[k] >= n) {
-      add(Criterion::UnknownWaypoint, fmt::format("waypoint index {} at position {} is not in the mission", nodes[k], k));
+      add(Criterion::UnknownWaypoint,
+          fmt::format("waypoint index {} at position {} is not in the mission", nodes[k], k));
       return report;
     }
   }
   const NodeIndex start = mission.find(spec.start);
   const NodeIndex dest = mission.find(spec.destination);
   if (nodes.front() != start) {
-    add(Criterion::WrongStart, fmt::format("starts at \"{}\", not at the start \"{}\"", id(nodes.front()), spec.start));
+    add(Criterion::WrongStart,
+        fmt::format("starts at \"{}\", not at the start \"{}\"", id(nodes.front()), spec.start));
   }
   if (nodes.back() != dest) {
-    add(Criterion::WrongEnd, fmt::format("ends at \"{}\", not at the destination \"{}\"", id(nodes.back()), spec.destination));
+    add(Criterion::WrongEnd, fmt::format("ends at \"{}\", not at the destination \"{}\"",
+                                         id(nodes.back()), spec.destination));
   }
   if (!route.transit.empty() && route.transit.size() != route.legs()) {
-    add(Criterion::TransitNotAllowed, fmt::format("{} transit flags for {} legs", route.transit.size(), route.legs()));
+    add(Criterion::TransitNotAllowed,
+        fmt::format("{} transit flags for {} legs", route.transit.size(), route.legs()));
   }
 
   // A waypoint may appear once, except a closed tour's final return to its start.
   std::set<NodeIndex> seen;
   for (std::size_t k = 0; k < nodes.size(); ++k) {
-    const bool closing = k + 1 == nodes.size() && k > 0 && nodes[k] == nodes.front() && start == dest;
+    const bool closing =
+        k + 1 == nodes.size() && k > 0 && nodes[k] == nodes.front() && start == dest;
     if (closing) continue;
     if (!seen.insert(nodes[k]).second) {
-      add(Criterion::RepeatedNode, fmt::format("waypoint \"{}\" visited more than once (position {})", id(nodes[k]), k));
+      add(Criterion::RepeatedNode,
+          fmt::format("waypoint \"{}\" visited more than once (position {})", id(nodes[k]), k));
     }
   }
 
@@ -115,18 +132,22 @@ ValidationReport validate(const Mission& mission, const Route& route) {
     const EdgeIndex e = mission.edge_index(nodes[k - 1], nodes[k]);
     const double transit = e == kNoEdge ? kInfinity : spec_transit_time(spec, h, u);
     if (e == kNoEdge || !std::isfinite(transit)) {
-      add(Criterion::MissingEdge, fmt::format("no usable edge \"{}\"-\"{}\" (leg {})", id(nodes[k - 1]), id(nodes[k]), k - 1));
+      add(Criterion::MissingEdge, fmt::format("no usable edge \"{}\"-\"{}\" (leg {})",
+                                              id(nodes[k - 1]), id(nodes[k]), k - 1));
       time = kInfinity;
       continue;
     }
     if (!used.insert({std::min(nodes[k - 1], nodes[k]), std::max(nodes[k - 1], nodes[k])}).second) {
-      add(Criterion::RepeatedEdge, fmt::format("edge \"{}\"-\"{}\" traversed more than once", id(nodes[k - 1]), id(nodes[k])));
+      add(Criterion::RepeatedEdge, fmt::format("edge \"{}\"-\"{}\" traversed more than once",
+                                               id(nodes[k - 1]), id(nodes[k])));
     }
     const auto& es = spec.edges[static_cast<std::size_t>(e)];
     time += transit;
     const bool transit_leg = route.is_transit(k - 1);
     if (transit_leg && !spec.allow_transit) {
-      add(Criterion::TransitNotAllowed, fmt::format("leg \"{}\"-\"{}\" is marked transit but the mission does not allow transit", id(nodes[k - 1]), id(nodes[k])));
+      add(Criterion::TransitNotAllowed,
+          fmt::format("leg \"{}\"-\"{}\" is marked transit but the mission does not allow transit",
+                      id(nodes[k - 1]), id(nodes[k])));
     }
     if (!transit_leg && es.task) {
       time += es.task->duration;
@@ -135,8 +156,11 @@ ValidationReport validate(const Mission& mission, const Route& route) {
   }
   report.travel_time = time;
   report.weight = weight;
-  if (!(time <= spec.time_available * (1.0 + kTimeTolerance))) {
-    add(Criterion::OverTime, fmt::format("travel time {:.1f} s exceeds the {:.1f} s available", time, spec.time_available));
+  // A route with a missing edge has no defined travel time: that is one violation, not two.
+  const bool time_known = !report.violates(Criterion::MissingEdge);
+  if (time_known && !(time <= spec.time_available * (1.0 + kTimeTolerance))) {
+    add(Criterion::OverTime, fmt::format("travel time {:.1f} s exceeds the {:.1f} s available",
+                                         time, spec.time_available));
   }
   return report;
 }
