@@ -26,6 +26,8 @@ bool is_instance_file(const fs::path& p) {
   std::string lower = name;
   for (char& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if (lower.rfind("readme", 0) == 0) return false;
+  // Route files sit beside their missions (auvplan solve -o x.route.json).
+  if (lower.size() > 11 && lower.ends_with(".route.json")) return false;
   const std::string ext = p.extension().string();
   return ext == ".json" || ext == ".oplib" || ext == ".txt";
 }

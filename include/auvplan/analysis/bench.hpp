@@ -97,8 +97,8 @@ struct BenchReport {
 /// Called after each run: the record, runs done so far, total runs planned.
 using BenchProgress = std::function<void(const RunRecord&, std::size_t, std::size_t)>;
 
-/// Instance files under `folder` (recursive: .json, .oplib, .txt; README* and hidden files
-/// skipped), as sorted relative paths; `folder` may also be one file. IoError when the
+/// Instance files under `folder` (recursive: .json, .oplib, .txt; README*, *.route.json and
+/// hidden files skipped), as sorted relative paths; `folder` may also be one file. IoError when the
 /// folder does not exist.
 std::vector<std::string> discover_instances(const std::string& folder);
 
