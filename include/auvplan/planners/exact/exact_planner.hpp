@@ -1,0 +1,39 @@
+#pragma once
+// The exact planner (`--planner exact`): branch-and-cut on COIN-OR CBC over CLP that proves
+// the optimum or reports the best route with a bound. Formulation, cuts, statuses and
+// parameters: docs/planner-exact.md.
+
+#include <cstdint>
+#include <string_view>
+
+#include "auvplan/planners/planner.hpp"
+
+namespace auvplan {
+
+/// Parameters of the exact planner (`--param key=value`).
+struct ExactParams {
+  bool warm_start = true;         ///< warm_start: start from the `auto` heuristic's route
+  double warm_start_time = -1.0;  ///< warm_start_time: heuristic's seconds (< 0: automatic)
+  bool heuristics = true;         ///< heuristics: CBC's primal heuristics (guarded)
+  std::int64_t strong = 5;        ///< strong: strong-branching candidates per node
+  double gap = 0.0;               ///< gap: stop at this relative gap (0: prove optimality)
+  std::int64_t log = 0;           ///< log: CBC log level (0-3), stderr
+};
+
+/// Reads ExactParams; InputError for unknown keys or out-of-range values.
+ExactParams parse_exact_params(const PlannerParams& params);
+
+class ExactPlanner final : public Planner {
+ public:
+  explicit ExactPlanner(ExactParams params) : params_(params) {}
+  std::string_view name() const noexcept override { return "exact"; }
+  /// Statuses: Optimal (bound == weight), Feasible (stopped with a gap; result.bound is the
+  /// best bound), Infeasible (proven: no route fits), Timeout (stopped with no route).
+  SolveResult solve(const Mission& mission, const StopCondition& stop,
+                    const SolveOptions& options) override;
+
+ private:
+  ExactParams params_;
+};
+
+}  // namespace auvplan

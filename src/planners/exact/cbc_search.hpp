@@ -1,0 +1,33 @@
+#pragma once
+// Branch-and-cut on CBC for an OpModel: lazy cuts through a CglCutGenerator, and an event
+// handler that rejects every candidate incumbent that is not a route (CBC checks heuristic
+// and strong-branching solutions only against the rows already in the LP).
+
+#include <cstdint>
+#include <vector>
+
+#include "auvplan/planners/exact/exact_planner.hpp"
+#include "auvplan/planners/stop_condition.hpp"
+#include "op_model.hpp"
+
+namespace auvplan::exact {
+
+struct CbcOutcome {
+  bool finished = false;  ///< the search ended by itself (not by a limit)
+  bool proven_infeasible = false;
+  double bound = kInfinity;    ///< best bound on the weight
+  Route route;                 ///< best route CBC accepted; empty if none
+  double weight = -kInfinity;  ///< its weight
+  std::int64_t nodes = 0;
+  std::int64_t cuts = 0;          ///< lazy cuts generated
+  std::int64_t rejected = 0;      ///< candidate incumbents killed by the guard
+  double lp_bound = kInfinity;    ///< LP relaxation before any cut
+  double root_bound = kInfinity;  ///< LP bound after the root's cutting-plane loop
+};
+
+/// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within
+/// stop's time limit. `warm` is a 0/1 vector of a feasible route (may be empty).
+CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double warm_weight,
+                   const StopCondition& stop, const ExactParams& params, bool verbose);
+
+}  // namespace auvplan::exact

@@ -1,0 +1,140 @@
+#include "auvplan/planners/exact/exact_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "auvplan/eval/validator.hpp"
+#include "auvplan/model/errors.hpp"
+#include "auvplan/planners/factories.hpp"
+#include "auvplan/planners/params.hpp"
+#include "cbc_search.hpp"
+#include "greedy.hpp"
+#include "op_model.hpp"
+
+namespace auvplan {
+namespace {
+
+constexpr double kOptimalityTolerance = 1e-6;
+
+struct Candidate {
+  Route route;
+  double weight = -kInfinity;
+  std::string source;
+};
+
+void offer(const Mission& mission, const Route& route, const std::string& source, Candidate& best) {
+  if (route.nodes.empty()) return;
+  const ValidationReport report = validate(mission, route);
+  if (report.ok() && report.weight > best.weight) best = {route, report.weight, source};
+}
+
+// The heuristic start: `auto` when this build has it, otherwise the greedy insertion.
+void heuristic_start(const Mission& mission, const exact::OpModel& model, const StopCondition& stop,
+                     const SolveOptions& options, const ExactParams& params, Candidate& best) {
+  bool have_auto = false;
+  if (params.warm_start) {
+    try {
+      auto planner = make_auto_planner({});
+      StopCondition sub;
+      // Automatic: about 0.1 ms per edge, within [0.02, 0.5] s.
+      double limit =
+          params.warm_start_time >= 0.0
+              ? params.warm_start_time
+              : std::clamp(1e-4 * static_cast<double>(mission.edges().size()), 0.02, 0.5);
+      if (stop.has_time_limit()) limit = std::min(limit, 0.2 * std::max(0.0, stop.remaining()));
+      sub.with_time_limit(limit);
+      SolveOptions o = options;
+      o.warm_start.reset();
+      o.verbose = false;
+      const SolveResult r = planner->solve(mission, sub, o);
+      have_auto = true;
+      if (r.found_feasible) offer(mission, r.route, "auto", best);
+    } catch (const InputError&) {
+      have_auto = false;  // `auto` not in this build: fall back to the greedy
+    }
+  }
+  if (!have_auto)
+    offer(mission, exact::greedy_route(mission, model.shortest_route()), "greedy", best);
+}
+
+}  // namespace
+
+ExactParams parse_exact_params(const PlannerParams& params) {
+  ParamReader r("exact", params);
+  ExactParams p;
+  p.warm_start = r.get_bool("warm_start", p.warm_start);
+  p.warm_start_time = r.get_double("warm_start_time", p.warm_start_time, -1.0, 3600.0);
+  p.heuristics = r.get_bool("heuristics", p.heuristics);
+  p.strong = r.get_int("strong", p.strong, 0, 100);
+  p.gap = r.get_double("gap", p.gap, 0.0, 1.0);
+  p.log = r.get_int("log", p.log, 0, 3);
+  r.finish();
+  return p;
+}
+
+SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& stop,
+                                const SolveOptions& options) {
+  SolveResult result;
+  result.planner = "exact";
+  const exact::OpModel model(mission);
+  if (model.trivially_infeasible()) {
+    result.status = SolveStatus::Infeasible;
+    result.bound = -kInfinity;
+    result.seconds = stop.elapsed();
+    return result;
+  }
+
+  Candidate best;
+  if (options.warm_start) offer(mission, *options.warm_start, "warm start", best);
+  offer(mission, model.shortest_route(), "shortest path", best);
+  heuristic_start(mission, model, stop, options, params_, best);
+  std::vector<double> warm;
+  if (!best.route.nodes.empty()) {
+    warm = model.encode(best.route);
+    // The model's weight of the encoded vector may exceed the route's (a free task done).
+    if (!warm.empty()) best.weight = std::max(best.weight, model.weight_of(warm.data()));
+  }
+  if (options.verbose) {
+    std::cerr << fmt::format(
+        "exact: {} columns ({} edges kept of {}), {} rows, {} model; start {:.4f} ({})\n",
+        model.columns().size(), model.pairs().size(), mission.edges().size(), model.rows().size(),
+        model.directed() ? "directed" : "undirected", best.weight,
+        best.source.empty() ? "none" : best.source);
+  }
+
+  const exact::CbcOutcome out =
+      exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose);
+  if (!out.route.nodes.empty()) offer(mission, out.route, "branch-and-cut", best);
+
+  result.iterations = out.nodes;
+  result.seconds = stop.elapsed();
+  result.found_feasible = !best.route.nodes.empty();
+  if (result.found_feasible) result.route = best.route;
+  if (!result.found_feasible) {
+    result.status = out.finished ? SolveStatus::Infeasible : SolveStatus::Timeout;
+    result.bound = out.finished ? -kInfinity : out.bound;
+  } else {
+    result.bound = std::max(best.weight, out.bound);
+    const bool closed_gap =
+        result.bound - best.weight <= kOptimalityTolerance * std::max(1.0, std::abs(best.weight));
+    result.status = out.finished && closed_gap ? SolveStatus::Optimal : SolveStatus::Feasible;
+    if (result.status == SolveStatus::Optimal) result.bound = best.weight;
+  }
+  if (options.verbose) {
+    std::cerr << fmt::format(
+        "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts, {} candidates "
+        "rejected, LP {:.4f}, root {:.4f}\n",
+        to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
+        out.rejected, out.lp_bound, out.root_bound);
+  }
+  return result;
+}
+
+std::unique_ptr<Planner> make_exact_planner(const PlannerParams& params) {
+  return std::make_unique<ExactPlanner>(parse_exact_params(params));
+}
+
+}  // namespace auvplan

@@ -1,9 +1,0 @@
-// Placeholder until the exact planner lands; replaced (deleted) by its implementation.
-#include "auvplan/model/errors.hpp"
-#include "auvplan/planners/factories.hpp"
-
-namespace auvplan {
-std::unique_ptr<Planner> make_exact_planner(const PlannerParams& /*params*/) {
-  throw InputError("", "--planner", "planner not available in this build yet");
-}
-}  // namespace auvplan

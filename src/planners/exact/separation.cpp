@@ -1,0 +1,332 @@
+#include "separation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace auvplan::exact {
+namespace {
+
+constexpr double kViolation = 1e-6;  // a cut must be violated by more than this
+constexpr double kSupport = 1e-9;    // edges below this value are not in the support graph
+constexpr std::size_t kMaxLogicalPerRound = 400;
+
+struct Scored {
+  double violation;
+  SparseRow row;
+};
+
+}  // namespace
+
+Separator::Separator(const OpModel& model) : model_(model) {
+  y_.assign(model.nodes(), 0.0);
+  parent_.assign(model.nodes(), 0);
+}
+
+double Separator::travel_value(const Pair& p) const {
+  double v = 0.0;
+  for (const int c : p.travel) {
+    if (c >= 0) v += x_[c];
+  }
+  return v;
+}
+
+int Separator::find(int i) {
+  while (parent_[static_cast<std::size_t>(i)] != i) {
+    parent_[static_cast<std::size_t>(i)] =
+        parent_[static_cast<std::size_t>(parent_[static_cast<std::size_t>(i)])];
+    i = parent_[static_cast<std::size_t>(i)];
+  }
+  return i;
+}
+
+int Separator::separate(const double* x, std::vector<SparseRow>& out) {
+  x_ = x;
+  ++stats_.rounds;
+  const std::size_t before = out.size();
+  const auto n = static_cast<NodeIndex>(model_.nodes());
+  const NodeIndex s = model_.start();
+  const NodeIndex d = model_.destination();
+  for (NodeIndex i = 0; i < n; ++i) {
+    const int c = model_.node_col(i);
+    y_[static_cast<std::size_t>(i)] = c >= 0 ? x[c] : 0.0;
+  }
+
+  // 1. Logical, edge-once and task-implies-travel cuts: cheap, checked on every pair.
+  std::vector<Scored> logical;
+  for (const Pair& p : model_.pairs()) {
+    const double v = travel_value(p);
+    auto travel_row = [&](double hi) {
+      SparseRow row;
+      for (const int c : p.travel) {
+        if (c >= 0) {
+          row.idx.push_back(c);
+          row.val.push_back(1.0);
+        }
+      }
+      row.lo = -kInfinity;
+      row.hi = hi;
+      return row;
+    };
+    for (const NodeIndex end : {p.a, p.b}) {
+      if (end == s || end == d) continue;  // y fixed to 1: covered by edge-once
+      const double yv = y_[static_cast<std::size_t>(end)];
+      if (v > yv + kViolation) {
+        SparseRow row = travel_row(0.0);
+        row.idx.push_back(model_.node_col(end));
+        row.val.push_back(-1.0);
+        logical.push_back({v - yv, std::move(row)});
+      }
+    }
+    if (model_.directed() && v > 1.0 + kViolation) logical.push_back({v - 1.0, travel_row(1.0)});
+    if (p.task >= 0 && x[p.task] > v + kViolation) {
+      SparseRow row = travel_row(0.0);
+      for (auto& val : row.val) val = -1.0;
+      row.idx.push_back(p.task);
+      row.val.push_back(1.0);
+      logical.push_back({x[p.task] - v, std::move(row)});
+    }
+  }
+  if (logical.size() > kMaxLogicalPerRound) {
+    std::nth_element(logical.begin(), logical.begin() + kMaxLogicalPerRound, logical.end(),
+                     [](const Scored& a, const Scored& b) { return a.violation > b.violation; });
+    logical.resize(kMaxLogicalPerRound);
+  }
+  for (auto& l : logical) out.push_back(std::move(l.row));
+  stats_.logical += static_cast<std::int64_t>(logical.size());
+
+  // 2. Connected components of the support graph (with the path's dummy edge d-s).
+  for (NodeIndex i = 0; i < n; ++i) parent_[static_cast<std::size_t>(i)] = i;
+  auto unite = [&](NodeIndex a, NodeIndex b) {
+    const int ra = find(a);
+    const int rb = find(b);
+    if (ra != rb) parent_[static_cast<std::size_t>(ra)] = rb;
+  };
+  if (!model_.closed()) unite(s, d);
+  for (const Pair& p : model_.pairs()) {
+    if (travel_value(p) > kSupport) unite(p.a, p.b);
+  }
+  const int root_s = find(s);
+  std::vector<std::uint8_t> in_s(static_cast<std::size_t>(n), 0);
+  std::vector<NodeIndex> best_in(static_cast<std::size_t>(n), -1);  // argmax y per component
+  for (NodeIndex i = 0; i < n; ++i) {
+    if (model_.node_col(i) < 0 || y_[static_cast<std::size_t>(i)] <= kViolation) continue;
+    const int r = find(i);
+    if (r == root_s) continue;
+    NodeIndex& b = best_in[static_cast<std::size_t>(r)];
+    if (b < 0 || y_[static_cast<std::size_t>(i)] > y_[static_cast<std::size_t>(b)]) b = i;
+  }
+  int components = 0;
+  for (NodeIndex r = 0; r < n; ++r) {
+    const NodeIndex k = best_in[static_cast<std::size_t>(r)];
+    if (k < 0) continue;
+    for (NodeIndex i = 0; i < n; ++i) in_s[static_cast<std::size_t>(i)] = find(i) == r ? 1 : 0;
+    add_gsec(in_s, k, out);
+    ++components;
+  }
+  stats_.component += components;
+  if (components > 0) return static_cast<int>(out.size() - before);
+
+  // 3. Exact GSEC separation: min s-k cut for every visited k, largest y first.
+  first_.assign(static_cast<std::size_t>(n), -1);
+  head_.clear();
+  cap_.clear();
+  next_.clear();
+  auto add_edge = [&](NodeIndex a, NodeIndex b, double c) {
+    for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, a}}) {
+      head_.push_back(v);
+      cap_.push_back(c);
+      next_.push_back(first_[static_cast<std::size_t>(u)]);
+      first_[static_cast<std::size_t>(u)] = static_cast<int>(head_.size()) - 1;
+    }
+  };
+  if (!model_.closed()) add_edge(s, d, 1.0);
+  for (const Pair& p : model_.pairs()) {
+    const double v = travel_value(p);
+    if (v > kSupport) add_edge(p.a, p.b, v);
+  }
+  std::vector<NodeIndex> order;
+  for (NodeIndex i = 0; i < n; ++i) {
+    if (i != s && model_.node_col(i) >= 0 && y_[static_cast<std::size_t>(i)] > kViolation) {
+      order.push_back(i);
+    }
+  }
+  std::stable_sort(order.begin(), order.end(), [&](NodeIndex a, NodeIndex b) {
+    return y_[static_cast<std::size_t>(a)] > y_[static_cast<std::size_t>(b)];
+  });
+  std::vector<std::uint8_t> covered(static_cast<std::size_t>(n), 0);
+  int mincuts = 0;
+  for (const NodeIndex k : order) {
+    if (covered[static_cast<std::size_t>(k)] != 0) continue;
+    const double need = 2.0 * y_[static_cast<std::size_t>(k)];
+    const double f = max_flow(k, need);
+    if (f >= need - kViolation) continue;
+    // Sink side: nodes not reachable from s in the residual graph (level_ < 0).
+    NodeIndex best = k;
+    for (NodeIndex i = 0; i < n; ++i) {
+      in_s[static_cast<std::size_t>(i)] = level_[static_cast<std::size_t>(i)] < 0 ? 1 : 0;
+      if (in_s[static_cast<std::size_t>(i)] != 0) {
+        covered[static_cast<std::size_t>(i)] = 1;
+        if (y_[static_cast<std::size_t>(i)] > y_[static_cast<std::size_t>(best)]) best = i;
+      }
+    }
+    add_gsec(in_s, best, out);
+    ++mincuts;
+  }
+  stats_.mincut += mincuts;
+  return static_cast<int>(out.size() - before);
+}
+
+// Dinic's algorithm; on return level_[i] >= 0 exactly for the nodes reachable from the
+// start in the final residual graph (when the flow is below `limit`).
+double Separator::max_flow(NodeIndex sink, double limit) {
+  const std::size_t n = model_.nodes();
+  const NodeIndex src = model_.start();
+  flow_cap_ = cap_;
+  level_.assign(n, -1);
+  iter_.assign(n, 0);
+  double total = 0.0;
+  auto bfs = [&]() {
+    std::fill(level_.begin(), level_.end(), -1);
+    queue_.clear();
+    queue_.push_back(src);
+    level_[static_cast<std::size_t>(src)] = 0;
+    for (std::size_t q = 0; q < queue_.size(); ++q) {
+      const int u = queue_[q];
+      for (int a = first_[static_cast<std::size_t>(u)]; a >= 0;
+           a = next_[static_cast<std::size_t>(a)]) {
+        const int v = head_[static_cast<std::size_t>(a)];
+        if (flow_cap_[static_cast<std::size_t>(a)] > kSupport &&
+            level_[static_cast<std::size_t>(v)] < 0) {
+          level_[static_cast<std::size_t>(v)] = level_[static_cast<std::size_t>(u)] + 1;
+          queue_.push_back(v);
+        }
+      }
+    }
+    return level_[static_cast<std::size_t>(sink)] >= 0;
+  };
+  // Iterative DFS pushing one augmenting path at a time along the level graph.
+  std::vector<int> path;
+  auto augment = [&]() -> double {
+    path.clear();
+    int u = src;
+    while (true) {
+      if (u == sink) {
+        double f = std::numeric_limits<double>::infinity();
+        for (const int a : path) f = std::min(f, flow_cap_[static_cast<std::size_t>(a)]);
+        for (const int a : path) {
+          flow_cap_[static_cast<std::size_t>(a)] -= f;
+          flow_cap_[static_cast<std::size_t>(a ^ 1)] += f;
+        }
+        return f;
+      }
+      int& a = iter_[static_cast<std::size_t>(u)];
+      while (a >= 0) {
+        const int v = head_[static_cast<std::size_t>(a)];
+        if (flow_cap_[static_cast<std::size_t>(a)] > kSupport &&
+            level_[static_cast<std::size_t>(v)] == level_[static_cast<std::size_t>(u)] + 1) {
+          break;
+        }
+        a = next_[static_cast<std::size_t>(a)];
+      }
+      if (a >= 0) {
+        path.push_back(a);
+        u = head_[static_cast<std::size_t>(a)];
+        continue;
+      }
+      // Dead end: retreat.
+      level_[static_cast<std::size_t>(u)] = -2;  // never enter again in this phase
+      if (path.empty()) return 0.0;
+      const int back = path.back();
+      path.pop_back();
+      u = head_[static_cast<std::size_t>(back ^ 1)];
+      iter_[static_cast<std::size_t>(u)] =
+          next_[static_cast<std::size_t>(iter_[static_cast<std::size_t>(u)])];
+    }
+  };
+  while (total < limit && bfs()) {
+    for (std::size_t i = 0; i < n; ++i) iter_[i] = first_[i];
+    while (total < limit) {
+      const double f = augment();
+      if (f <= 0.0) break;
+      total += f;
+    }
+  }
+  if (total < limit) bfs();  // leaves the source side marked for the caller
+  return total;
+}
+
+void Separator::add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k,
+                         std::vector<SparseRow>& out) {
+  // Nodes with y = 0 carry no support, so moving them across the cut changes neither its
+  // validity nor its violation: they are left out of both sides to keep the row sparse.
+  // side: 1 = S (holds k, not the start), 2 = the rest of the support (holds the start).
+  const std::size_t n = model_.nodes();
+  side_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto v = static_cast<NodeIndex>(i);
+    if (model_.node_col(v) < 0 || y_[i] <= kSupport) continue;
+    side_[i] = in_s[i] != 0 ? 1 : 2;
+  }
+  const bool path = !model_.closed();
+  const bool d_in_s = side_[static_cast<std::size_t>(model_.destination())] == 1;
+  // Forms: 0 cut x(delta(S)) with S = side 1; 1 inner on S; 2 inner on the rest; 3 cut
+  // with S = everything but side 2 (the same cut on the LP's support).
+  std::size_t nz[4] = {1, 0, 1, 1};
+  for (const Pair& p : model_.pairs()) {
+    const int sa = side_[static_cast<std::size_t>(p.a)];
+    const int sb = side_[static_cast<std::size_t>(p.b)];
+    const std::size_t cols = (p.travel[0] >= 0 ? 1U : 0U) + (p.travel[1] >= 0 ? 1U : 0U);
+    if ((sa == 1) != (sb == 1)) nz[0] += cols;
+    if ((sa == 2) != (sb == 2)) nz[3] += cols;
+    if (sa == 1 && sb == 1) nz[1] += cols;
+    if (sa == 2 && sb == 2) nz[2] += cols;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (side_[i] == 1 && static_cast<NodeIndex>(i) != k) ++nz[1];
+    if (side_[i] == 2) ++nz[2];
+  }
+  const int form = static_cast<int>(std::min_element(nz, nz + 4) - nz);
+  const bool cut_form = form == 0 || form == 3;
+  SparseRow row;
+  for (const Pair& p : model_.pairs()) {
+    const int sa = side_[static_cast<std::size_t>(p.a)];
+    const int sb = side_[static_cast<std::size_t>(p.b)];
+    bool take = false;
+    if (form == 0) take = (sa == 1) != (sb == 1);
+    if (form == 3) take = (sa == 2) != (sb == 2);
+    if (form == 1 || form == 2) take = sa == form && sb == form;
+    if (!take) continue;
+    for (const int c : p.travel) {
+      if (c >= 0) {
+        row.idx.push_back(c);
+        row.val.push_back(1.0);
+      }
+    }
+  }
+  if (cut_form) {
+    // x(delta(S)) >= 2 y_k - [the path's dummy edge d-s crosses].
+    row.idx.push_back(model_.node_col(k));
+    row.val.push_back(-2.0);
+    row.lo = path && d_in_s ? -1.0 : 0.0;
+    row.hi = kInfinity;
+  } else {
+    // S: x(E(S)) <= y(S) - y_k. The rest R (start in R, k not): x(E(R)) <= y(R) - y_k
+    // - [path and d in R].
+    for (std::size_t i = 0; i < n; ++i) {
+      if (side_[i] != form || static_cast<NodeIndex>(i) == k) continue;
+      row.idx.push_back(model_.node_col(static_cast<NodeIndex>(i)));
+      row.val.push_back(-1.0);
+    }
+    row.lo = -kInfinity;
+    row.hi = 0.0;
+    if (form == 2) {
+      row.idx.push_back(model_.node_col(k));
+      row.val.push_back(1.0);
+      row.hi = path && !d_in_s ? -1.0 : 0.0;
+    }
+  }
+  out.push_back(std::move(row));
+}
+
+}  // namespace auvplan::exact

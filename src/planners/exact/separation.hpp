@@ -1,0 +1,56 @@
+#pragma once
+// Separation of the exact planner's lazy constraints: logical cuts (an edge implies its
+// nodes), edge-once cuts (directed model), task-implies-travel cuts, and generalized
+// subtour elimination constraints (GSECs), by connected components first and then by
+// minimum s-k cuts (max-flow) on the support graph of the LP solution.
+
+#include <cstdint>
+#include <vector>
+
+#include "op_model.hpp"
+
+namespace auvplan::exact {
+
+struct SeparationStats {
+  std::int64_t rounds = 0;
+  std::int64_t logical = 0;
+  std::int64_t component = 0;
+  std::int64_t mincut = 0;
+};
+
+class Separator {
+ public:
+  explicit Separator(const OpModel& model);
+
+  /// Appends cuts violated by `x` (more than the tolerance) to `out`; returns how many.
+  /// Finds a violated cut whenever an integral x is not a route.
+  int separate(const double* x, std::vector<SparseRow>& out);
+
+  const SeparationStats& stats() const noexcept { return stats_; }
+
+ private:
+  // Max-flow from the start to `sink` on the support graph, stopping at `limit`.
+  double max_flow(NodeIndex sink, double limit);
+  void add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k, std::vector<SparseRow>& out);
+  double travel_value(const Pair& p) const;
+  int find(int i);
+
+  const OpModel& model_;
+  const double* x_ = nullptr;
+  std::vector<double> y_;
+  std::vector<int> parent_;
+  SeparationStats stats_;
+
+  // Support graph for max-flow (arc k and k^1 are the two directions of one edge).
+  std::vector<int> head_;
+  std::vector<double> cap_;
+  std::vector<double> flow_cap_;
+  std::vector<int> first_;
+  std::vector<int> next_;
+  std::vector<int> level_;
+  std::vector<int> iter_;
+  std::vector<int> queue_;
+  std::vector<int> side_;
+};
+
+}  // namespace auvplan::exact

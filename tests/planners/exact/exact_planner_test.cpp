@@ -1,0 +1,203 @@
+#include "auvplan/planners/exact/exact_planner.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <vector>
+
+#include "auvplan/eval/validator.hpp"
+#include "auvplan/model/errors.hpp"
+#include "auvplan/planners/registry.hpp"
+#include "planners/exact/instances.hpp"
+
+namespace auvplan {
+namespace {
+
+using test_exact::BruteForce;
+using test_exact::RandomKind;
+
+SolveResult solve_exact(const Mission& m, StopCondition stop = StopCondition{},
+                        const PlannerParams& params = {}, const SolveOptions& options = {}) {
+  auto planner = make_planner("exact", params);
+  return planner->solve(m, stop, options);
+}
+
+// Compares the exact planner with brute force on `count` random missions of one kind.
+void check_against_brute_force(const RandomKind& kind, std::uint64_t first_seed, int count) {
+  int feasible = 0;
+  for (int k = 0; k < count; ++k) {
+    const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
+    const Mission m(test_exact::random_spec(kind, seed));
+    const double optimum = BruteForce(m).solve();
+    const SolveResult r = solve_exact(m);
+    SCOPED_TRACE(fmt::format("seed {} n {} closed {} transit {} asymmetric {} nodes {}", seed,
+                             kind.n, kind.closed, kind.allow_transit, kind.asymmetric,
+                             kind.node_tasks));
+    if (optimum == -kInfinity) {
+      EXPECT_EQ(r.status, SolveStatus::Infeasible);
+      EXPECT_FALSE(r.found_feasible);
+      continue;
+    }
+    ++feasible;
+    ASSERT_EQ(r.status, SolveStatus::Optimal);
+    ASSERT_TRUE(r.found_feasible);
+    const ValidationReport report = validate(m, r.route);
+    ASSERT_TRUE(report.ok()) << report.summary();
+    EXPECT_NEAR(report.weight, optimum, 1e-6);
+    EXPECT_NEAR(r.bound, optimum, 1e-6);
+  }
+  EXPECT_GT(feasible, count / 4);  // the generator must not make only infeasible missions
+}
+
+TEST(ExactPlanner, EdgeProfitPathsMatchBruteForce) { check_against_brute_force({.n = 7}, 100, 30); }
+
+TEST(ExactPlanner, NodeAndEdgeProfitsMatchBruteForce) {
+  check_against_brute_force({.n = 7, .node_tasks = true}, 200, 25);
+}
+
+TEST(ExactPlanner, NodeProfitsOnlyMatchBruteForce) {
+  check_against_brute_force(
+      {.n = 8, .edge_probability = 0.8, .edge_tasks = false, .node_tasks = true}, 300, 20);
+}
+
+TEST(ExactPlanner, ClosedToursMatchBruteForce) {
+  check_against_brute_force({.n = 7, .closed = true}, 400, 25);
+  check_against_brute_force({.n = 7, .node_tasks = true, .closed = true}, 450, 15);
+}
+
+TEST(ExactPlanner, AllowTransitMatchesBruteForce) {
+  check_against_brute_force({.n = 6, .allow_transit = true}, 500, 25);
+  check_against_brute_force({.n = 6, .node_tasks = true, .closed = true, .allow_transit = true},
+                            550, 15);
+}
+
+TEST(ExactPlanner, AsymmetricTimesMatchBruteForce) {
+  check_against_brute_force({.n = 6, .asymmetric = true}, 600, 25);
+  check_against_brute_force({.n = 6, .closed = true, .asymmetric = true}, 650, 20);
+  check_against_brute_force({.n = 6, .node_tasks = true, .allow_transit = true, .asymmetric = true},
+                            700, 15);
+}
+
+TEST(ExactPlanner, SparseGraphsMatchBruteForce) {
+  check_against_brute_force({.n = 8, .edge_probability = 0.35}, 800, 25);
+  check_against_brute_force({.n = 8, .edge_probability = 0.4, .closed = true}, 850, 15);
+}
+
+TEST(ExactPlanner, MissionWithNoRouteInTimeIsInfeasible) {
+  MissionSpec spec = test_exact::random_spec({.n = 6, .edge_probability = 1.0}, 7);
+  spec.time_available = 1.0;  // no leg is that short
+  const Mission path(spec);
+  const SolveResult r = solve_exact(path);
+  EXPECT_EQ(r.status, SolveStatus::Infeasible);
+  EXPECT_FALSE(r.found_feasible);
+
+  spec.destination = spec.start;
+  const Mission tour(spec);
+  const SolveResult t = solve_exact(tour);
+  EXPECT_EQ(t.status, SolveStatus::Infeasible);
+  EXPECT_FALSE(t.found_feasible);
+}
+
+TEST(ExactPlanner, DisconnectedDestinationIsInfeasible) {
+  MissionSpec spec = test_exact::random_spec({.n = 5, .edge_probability = 1.0}, 9);
+  std::erase_if(spec.edges, [&](const EdgeSpec& e) {
+    return e.from == spec.destination || e.to == spec.destination;
+  });
+  spec.time_available = 1e6;
+  const Mission m(spec);
+  EXPECT_EQ(solve_exact(m).status, SolveStatus::Infeasible);
+}
+
+TEST(ExactPlanner, TourNeedsThreeWaypoints) {
+  // Only the triangle-free star around the start: [s, a, s] repeats an edge, so no tour.
+  MissionSpec spec = test_exact::random_spec({.n = 4, .edge_probability = 0.0}, 11);
+  spec.destination = spec.start;
+  spec.time_available = 1e6;
+  for (const char* to : {"w1", "w2", "w3"}) spec.edges.push_back({"w0", to, TaskSpec{"", 5, 1, 0}});
+  const Mission star(spec);
+  EXPECT_EQ(solve_exact(star).status, SolveStatus::Infeasible);
+  spec.edges.push_back({"w1", "w2", TaskSpec{"", 1, 1, 0}});
+  const Mission triangle(spec);
+  const SolveResult r = solve_exact(triangle);
+  ASSERT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_NEAR(validate(triangle, r.route).weight, 11.0, 1e-9);
+}
+
+TEST(ExactPlanner, TimeLimitedRunReturnsValidRouteAndBound) {
+  const Mission m(test_exact::paper_spec(40, 3));
+  StopCondition stop;
+  stop.with_time_limit(0.05);
+  const SolveResult r = solve_exact(m, stop);
+  ASSERT_TRUE(r.found_feasible);
+  const ValidationReport report = validate(m, r.route);
+  ASSERT_TRUE(report.ok()) << report.summary();
+  EXPECT_TRUE(r.status == SolveStatus::Feasible || r.status == SolveStatus::Optimal);
+  EXPECT_GE(r.bound, report.weight - 1e-9);
+  EXPECT_TRUE(std::isfinite(r.bound));
+}
+
+TEST(ExactPlanner, WarmStartIsNeverLost) {
+  const Mission m(test_exact::random_spec({.n = 7}, 123));
+  const SolveResult first = solve_exact(m);
+  ASSERT_EQ(first.status, SolveStatus::Optimal);
+  SolveOptions options;
+  options.warm_start = first.route;
+  const SolveResult again = solve_exact(m, StopCondition{}, {{"heuristics", "false"}}, options);
+  ASSERT_EQ(again.status, SolveStatus::Optimal);
+  EXPECT_NEAR(validate(m, again.route).weight, validate(m, first.route).weight, 1e-9);
+}
+
+TEST(ExactPlanner, WithoutWarmStartOrHeuristicsStillOptimal) {
+  const PlannerParams bare = {{"warm_start", "false"}, {"heuristics", "false"}, {"strong", "0"}};
+  for (std::uint64_t seed = 900; seed < 910; ++seed) {
+    const Mission m(test_exact::random_spec({.n = 7, .node_tasks = true}, seed));
+    const double optimum = BruteForce(m).solve();
+    const SolveResult r = solve_exact(m, StopCondition{}, bare);
+    if (optimum == -kInfinity) {
+      EXPECT_EQ(r.status, SolveStatus::Infeasible);
+      continue;
+    }
+    ASSERT_EQ(r.status, SolveStatus::Optimal) << seed;
+    EXPECT_NEAR(validate(m, r.route).weight, optimum, 1e-6) << seed;
+  }
+}
+
+TEST(ExactPlanner, RejectsUnknownAndOutOfRangeParameters) {
+  EXPECT_THROW(make_planner("exact", {{"no_such_key", "1"}}), InputError);
+  EXPECT_THROW(make_planner("exact", {{"gap", "2"}}), InputError);
+  EXPECT_THROW(make_planner("exact", {{"strong", "x"}}), InputError);
+  EXPECT_NO_THROW(make_planner("exact", {{"gap", "0.01"}, {"log", "0"}}));
+}
+
+// Paper-style G1/G2 proof times, run only on demand (AUVPLAN_EXACT_BENCH=1): prints, never
+// asserts on time. Seeds 1-10 of test_exact::paper_spec.
+TEST(ExactPlannerBench, PaperMissions) {
+  const char* env = std::getenv("AUVPLAN_EXACT_BENCH");
+  if (env == nullptr) GTEST_SKIP() << "set AUVPLAN_EXACT_BENCH=1 (or =50 / =100) to run";
+  const std::string which = env;
+  for (const int n : {50, 100}) {
+    if (which != "1" && which != std::to_string(n)) continue;
+    std::vector<double> times;
+    for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+      const Mission m(test_exact::paper_spec(n, seed));
+      StopCondition stop;
+      stop.with_time_limit(n == 50 ? 120.0 : 300.0);
+      const SolveResult r = solve_exact(m, stop);
+      ASSERT_TRUE(r.found_feasible);
+      const ValidationReport report = validate(m, r.route);
+      ASSERT_TRUE(report.ok()) << report.summary();
+      times.push_back(r.seconds);
+      std::printf("G%d seed %2d: %-8s weight %.4f bound %.4f  %6.2f s  %lld nodes  %zu waypoints\n",
+                  n == 50 ? 1 : 2, static_cast<int>(seed), to_string(r.status), report.weight,
+                  r.bound, r.seconds, static_cast<long long>(r.iterations), r.route.nodes.size());
+    }
+    std::sort(times.begin(), times.end());
+    std::printf("G%d median %.2f s, max %.2f s\n", n == 50 ? 1 : 2, 0.5 * (times[4] + times[5]),
+                times.back());
+  }
+}
+
+}  // namespace
+}  // namespace auvplan
