@@ -1,0 +1,22 @@
+#pragma once
+// Events that change a mission underway (docs/api.md): each updates a MissionState the way
+// the vehicle or the shore station reports it. Strictly parsed, like the state.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "auvplan/model/mission.hpp"
+#include "auvplan/replan/state.hpp"
+
+namespace auvplan {
+
+/// Applies one event document to `state`. Types: "position" (at / edge, elapsed),
+/// "task_done", "task_cancelled", "task_added", "task_changed", "edge_closed",
+/// "edge_slower", "time" (elapsed, time_available or time_remaining), "destination".
+/// Every event may carry "elapsed" (seconds since the start, never decreasing).
+/// InputError (source, JSON path) for a malformed event; ids are checked when the state
+/// is resolved against the mission (resolve_state).
+void apply_event(MissionState& state, const nlohmann::json& event, const Mission& mission,
+                 const std::string& source);
+
+}  // namespace auvplan

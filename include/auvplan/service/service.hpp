@@ -1,0 +1,85 @@
+#pragma once
+// The planning service (docs/api.md): missions, events and plans over a JSON HTTP API,
+// persisted in SQLite. Service holds the logic and is independent of HTTP; HttpServer
+// puts it on a socket with cpp-httplib.
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "auvplan/service/store.hpp"
+
+namespace auvplan::service {
+
+struct ServiceOptions {
+  std::string db;  ///< the SQLite file (the only file the service touches)
+  std::string host = "127.0.0.1";
+  int port = 8080;                    ///< 0: any free port
+  double plan_time_limit = 1.0;       ///< seconds; the most a request may ask for
+  std::size_t max_body = 16U << 20U;  ///< request body limit, bytes
+  std::string planner = "auto";       ///< default planner (a request may name another)
+  std::uint64_t seed = 1;
+  int threads = 1;  ///< planner threads per request
+};
+
+struct Response {
+  int status = 200;
+  std::string body;  ///< JSON
+};
+
+class Service {
+ public:
+  explicit Service(ServiceOptions options);
+  ~Service();
+  Service(const Service&) = delete;
+  Service& operator=(const Service&) = delete;
+
+  /// Routes one request. Never throws: errors become 4xx/5xx with {"error": "..."}.
+  /// Requests on different missions run concurrently; on one mission, one at a time.
+  Response handle(const std::string& method, const std::string& path, const std::string& body);
+
+  const ServiceOptions& options() const noexcept { return options_; }
+
+ private:
+  struct Live;
+  std::shared_ptr<Live> live(std::int64_t id);
+  void load(Live& entry, std::int64_t id);
+  Response create_mission(const std::string& body);
+  Response list_missions();
+  Response get_mission(std::int64_t id);
+  Response plan(std::int64_t id, const std::string& body);
+  Response post_event(std::int64_t id, const std::string& body);
+  Response current_plan(std::int64_t id);
+  Response history(std::int64_t id);
+
+  ServiceOptions options_;
+  Store store_;
+  std::mutex live_mutex_;
+  std::map<std::int64_t, std::shared_ptr<Live>> live_;
+};
+
+/// The service on a TCP socket.
+class HttpServer {
+ public:
+  explicit HttpServer(Service& service);
+  ~HttpServer();
+  HttpServer(const HttpServer&) = delete;
+  HttpServer& operator=(const HttpServer&) = delete;
+
+  /// Binds to options().host / port (0: a free port); returns the port. IoError if it cannot.
+  int bind();
+  /// Serves until stop(); returns after in-flight requests are answered.
+  void run();
+  /// Thread-safe; makes run() return.
+  void stop();
+  /// Blocks until the server accepts connections.
+  void wait_until_ready() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace auvplan::service

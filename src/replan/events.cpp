@@ -1,0 +1,125 @@
+#include "auvplan/replan/events.hpp"
+
+#include <fmt/format.h>
+
+#include "auvplan/io/json_reader.hpp"
+#include "auvplan/model/errors.hpp"
+
+namespace auvplan {
+
+using nlohmann::json;
+
+void apply_event(MissionState& s, const json& event, const Mission& mission,
+                 const std::string& source) {
+  const JsonObject o(event, source, "$");
+  const std::string type = o.string("type");
+  auto set_elapsed = [&]() {
+    if (!o.has("elapsed")) return;
+    const double t = o.number("elapsed");
+    if (t < s.elapsed) {
+      o.fail("$.elapsed",
+             fmt::format("time goes forward: {} s is before the last report ({} s)", t, s.elapsed));
+    }
+    s.elapsed = t;
+  };
+  if (s.visited.empty()) s.visited.push_back(mission.spec().start);
+  if (type == "position") {
+    o.allow_only({"type", "elapsed", "at", "edge"});
+    if (o.has("at") == o.has("edge"))
+      o.fail("$", "give exactly one of \"at\" (a waypoint) or \"edge\"");
+    set_elapsed();
+    if (o.has("at")) {
+      const std::string at = json_id(o.at("at"), source, "$.at");
+      if (s.on_edge && s.on_edge->to != at && s.on_edge->from != at) {
+        o.fail("$.at", fmt::format("the vehicle is on edge \"{}\"-\"{}\", it cannot be at \"{}\"",
+                                   s.on_edge->from, s.on_edge->to, at));
+      }
+      if (at != s.visited.back()) s.visited.push_back(at);
+      s.at = at;
+      s.on_edge.reset();
+    } else {
+      const JsonObject e = o.object("edge");
+      e.allow_only({"from", "to", "fraction"});
+      OnEdge oe;
+      oe.path = "$.edge";
+      oe.from = json_id(e.at("from"), source, "$.edge.from");
+      oe.to = json_id(e.at("to"), source, "$.edge.to");
+      oe.fraction = e.number_or("fraction", 0.0);
+      if (oe.fraction < 0.0 || oe.fraction > 1.0)
+        e.fail("$.edge.fraction", fmt::format("must be in [0, 1], got {}", oe.fraction));
+      if (oe.from == oe.to) e.fail("$.edge", "an edge joins two different waypoints");
+      if (oe.from != s.visited.back()) s.visited.push_back(oe.from);
+      s.at.reset();
+      s.on_edge = oe;
+    }
+  } else if (type == "task_done" || type == "task_cancelled") {
+    o.allow_only({"type", "elapsed", "task"});
+    set_elapsed();
+    TaskRef r = task_ref_from_json(o.at("task"), source, "$.task");
+    (type == "task_done" ? s.done : s.cancelled).push_back(std::move(r));
+  } else if (type == "task_added") {
+    o.allow_only({"type", "elapsed", "edge", "task"});
+    set_elapsed();
+    AddedTask a;
+    a.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
+    const JsonObject t = o.object("task");
+    t.allow_only({"id", "priority", "risk", "duration"});
+    if (t.has("id")) a.task.id = json_id(t.at("id"), source, "$.task.id");
+    a.task.priority = t.number("priority");
+    a.task.risk = t.number("risk");
+    a.task.duration = t.number_or("duration", 0.0);
+    s.added.push_back(std::move(a));
+  } else if (type == "task_changed") {
+    o.allow_only({"type", "elapsed", "task", "priority", "risk", "duration"});
+    set_elapsed();
+    TaskChange c;
+    c.task = task_ref_from_json(o.at("task"), source, "$.task");
+    c.priority = o.optional_number("priority");
+    c.risk = o.optional_number("risk");
+    c.duration = o.optional_number("duration");
+    if (!c.priority && !c.risk && !c.duration)
+      o.fail("$", "give at least one of \"priority\", \"risk\", \"duration\"");
+    s.changed.push_back(std::move(c));
+  } else if (type == "edge_closed") {
+    o.allow_only({"type", "elapsed", "edge"});
+    set_elapsed();
+    s.closed.push_back(edge_ref_from_json(o.at("edge"), source, "$.edge"));
+  } else if (type == "edge_slower") {
+    o.allow_only({"type", "elapsed", "edge", "factor"});
+    set_elapsed();
+    SlowEdge e;
+    e.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
+    e.factor = o.number("factor");
+    if (!(e.factor > 0.0)) o.fail("$.factor", fmt::format("must be > 0, got {}", e.factor));
+    s.slower.push_back(std::move(e));
+  } else if (type == "time") {
+    o.allow_only({"type", "elapsed", "time_available", "time_remaining"});
+    if (o.has("time_available") && o.has("time_remaining")) {
+      o.fail("$.time_remaining", "give either time_available or time_remaining, not both");
+    }
+    set_elapsed();
+    if (o.has("time_available")) {
+      const double t = o.number("time_available");
+      if (!(t > 0.0)) o.fail("$.time_available", fmt::format("must be > 0, got {}", t));
+      s.time_available = t;
+      s.time_remaining.reset();
+    }
+    if (o.has("time_remaining")) {
+      const double t = o.number("time_remaining");
+      if (t < 0.0) o.fail("$.time_remaining", fmt::format("must be >= 0, got {}", t));
+      // Kept as a total budget so that later position reports count down from it.
+      s.time_available = std::max(s.elapsed + t, 1e-9);
+      s.time_remaining.reset();
+    }
+  } else if (type == "destination") {
+    o.allow_only({"type", "elapsed", "destination"});
+    set_elapsed();
+    s.destination = json_id(o.at("destination"), source, "$.destination");
+  } else {
+    o.fail("$.type", "unknown event type \"" + type +
+                         "\"; expected one of: position, task_done, task_cancelled, task_added, "
+                         "task_changed, edge_closed, edge_slower, time, destination");
+  }
+}
+
+}  // namespace auvplan

@@ -1,0 +1,79 @@
+// The service on a socket: every request goes to Service::handle; httplib's own errors
+// (unknown method, body too large) get the same JSON error shape.
+
+#include <fmt/format.h>
+#include <httplib.h>
+
+#include <nlohmann/json.hpp>
+
+#include "auvplan/model/errors.hpp"
+#include "auvplan/service/service.hpp"
+
+namespace auvplan::service {
+
+struct HttpServer::Impl {
+  explicit Impl(Service& s) : service(s) {}
+  Service& service;
+  httplib::Server server;
+};
+
+HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)) {
+  auto& svr = impl_->server;
+  svr.set_payload_max_length(service.options().max_body);
+  svr.set_read_timeout(30, 0);
+  svr.set_write_timeout(30, 0);
+  const auto handler = [&service](const httplib::Request& req, httplib::Response& res) {
+    const Response r = service.handle(req.method, req.path, req.body);
+    res.status = r.status;
+    res.set_content(r.body, "application/json");
+  };
+  svr.Get(".*", handler);
+  svr.Post(".*", handler);
+  svr.Put(".*", handler);
+  svr.Delete(".*", handler);
+  svr.Patch(".*", handler);
+  const std::size_t max_body = service.options().max_body;
+  svr.set_error_handler([max_body](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    std::string message = fmt::format("HTTP {} for {} {}", res.status, req.method, req.path);
+    if (res.status == 413)
+      message = fmt::format("request body larger than the limit of {} bytes", max_body);
+    res.set_content(nlohmann::json{{"error", message}}.dump(), "application/json");
+  });
+  svr.set_exception_handler(
+      [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
+        std::string message = "internal error";
+        try {
+          std::rethrow_exception(ep);
+        } catch (const std::exception& e) {
+          message += std::string(": ") + e.what();
+        } catch (...) {
+        }
+        res.status = 500;
+        res.set_content(nlohmann::json{{"error", message}}.dump(), "application/json");
+      });
+}
+
+HttpServer::~HttpServer() = default;
+
+int HttpServer::bind() {
+  const auto& o = impl_->service.options();
+  int port = o.port;
+  if (port == 0) {
+    port = impl_->server.bind_to_any_port(o.host);
+  } else if (!impl_->server.bind_to_port(o.host, port)) {
+    port = -1;
+  }
+  if (port <= 0) throw IoError(fmt::format("cannot listen on {}:{}", o.host, o.port));
+  return port;
+}
+
+void HttpServer::run() { impl_->server.listen_after_bind(); }
+
+void HttpServer::stop() { impl_->server.stop(); }
+
+void HttpServer::wait_until_ready() const {
+  while (!impl_->server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+}  // namespace auvplan::service

@@ -1,0 +1,360 @@
+#include "auvplan/service/service.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "auvplan/env/prepare.hpp"
+#include "auvplan/io/json_reader.hpp"
+#include "auvplan/io/mission_json.hpp"
+#include "auvplan/io/route_json.hpp"
+#include "auvplan/model/errors.hpp"
+#include "auvplan/replan/events.hpp"
+#include "auvplan/replan/replan.hpp"
+
+namespace auvplan::service {
+
+using nlohmann::json;
+
+namespace {
+
+struct HttpError {
+  int status;
+  std::string message;
+};
+
+Response reply(int status, const json& body) { return {status, body.dump()}; }
+Response error(int status, const std::string& message) {
+  return reply(status, json{{"error", message}});
+}
+
+std::vector<std::string> split_path(const std::string& path) {
+  std::vector<std::string> out;
+  std::size_t i = 0;
+  while (i < path.size()) {
+    while (i < path.size() && path[i] == '/') ++i;
+    const std::size_t j = path.find('/', i);
+    const std::size_t end = j == std::string::npos ? path.size() : j;
+    if (end > i) out.push_back(path.substr(i, end - i));
+    i = end;
+  }
+  return out;
+}
+
+std::int64_t parse_id(const std::string& s) {
+  std::int64_t v = 0;
+  const auto [p, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || p != s.data() + s.size() || v <= 0) {
+    throw HttpError{404, fmt::format("no mission \"{}\" (mission ids are positive integers)", s)};
+  }
+  return v;
+}
+
+// The service reads no files: environment sections that name one are refused.
+void refuse_files(const json& v, const std::string& path) {
+  if (v.is_object()) {
+    for (const auto& item : v.items()) {
+      if (item.key() == "file") {
+        throw InputError("request body", path + ".file",
+                         "the service reads no files; prepare this mission offline (auvplan solve) "
+                         "or give the data inline");
+      }
+      refuse_files(item.value(), path + "." + item.key());
+    }
+  } else if (v.is_array()) {
+    for (std::size_t k = 0; k < v.size(); ++k) refuse_files(v[k], fmt::format("{}[{}]", path, k));
+  }
+}
+
+std::shared_ptr<const Mission> build_mission(const std::string& text, const std::string& source) {
+  MissionSpec spec = mission_spec_from_text(text, source);
+  for (const auto& [key, section] : spec.environment)
+    refuse_files(json::parse(section), "$." + key);
+  prepare_environment(spec);
+  return std::make_shared<const Mission>(std::move(spec));
+}
+
+json parse_body(const std::string& body, const std::string& source) {
+  return parse_json_text(body, source);
+}
+
+}  // namespace
+
+struct Service::Live {
+  std::mutex mutex;
+  bool loaded = false;
+  std::shared_ptr<const Mission> mission;
+  MissionState state;
+  std::optional<Route> plan;
+};
+
+Service::Service(ServiceOptions options) : options_(std::move(options)), store_(options_.db) {}
+Service::~Service() = default;
+
+std::shared_ptr<Service::Live> Service::live(std::int64_t id) {
+  {
+    const std::lock_guard lock(live_mutex_);
+    if (const auto it = live_.find(id); it != live_.end()) return it->second;
+  }
+  // Only missions that exist get an entry, so unknown ids cannot grow the map.
+  if (!store_.mission(id)) throw HttpError{404, fmt::format("no mission {}", id)};
+  const std::lock_guard lock(live_mutex_);
+  auto& slot = live_[id];
+  if (!slot) slot = std::make_shared<Live>();
+  return slot;
+}
+
+// Loads a mission's live state from the store on first use (also after a restart).
+void Service::load(Live& entry, std::int64_t id) {
+  if (entry.loaded) return;
+  const auto rec = store_.mission(id);
+  if (!rec) throw HttpError{404, fmt::format("no mission {}", id)};
+  entry.mission = build_mission(rec->mission_json, fmt::format("mission {}", id));
+  entry.state = state_from_json(json::parse(rec->state_json), "stored state");
+  if (const auto p = store_.current_plan(id)) {
+    entry.plan = route_from_json(json::parse(p->plan_json)["plan"], *entry.mission, "stored plan");
+  }
+  entry.loaded = true;
+}
+
+Response Service::handle(const std::string& method, const std::string& path,
+                         const std::string& body) {
+  try {
+    const auto parts = split_path(path);
+    auto allow = [&](const char* allowed) {
+      if (method.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ") != std::string::npos ||
+          std::string(allowed).find(method) == std::string::npos) {
+        throw HttpError{
+            405, fmt::format("method {} not allowed on {}; allowed: {}", method, path, allowed)};
+      }
+    };
+    if (parts.size() == 1 && parts[0] == "health") {
+      allow("GET");
+      return reply(200, json{{"status", "ok"}});
+    }
+    if (parts.empty() || parts[0] != "missions") {
+      throw HttpError{404, fmt::format("no such resource \"{}\"; see docs/api.md", path)};
+    }
+    if (parts.size() == 1) {
+      allow("GET POST");
+      return method == "POST" ? create_mission(body) : list_missions();
+    }
+    const std::int64_t id = parse_id(parts[1]);
+    if (parts.size() == 2) {
+      allow("GET");
+      return get_mission(id);
+    }
+    if (parts.size() == 3 && parts[2] == "plan") {
+      allow("GET POST");
+      return method == "POST" ? plan(id, body) : current_plan(id);
+    }
+    if (parts.size() == 3 && parts[2] == "events") {
+      allow("POST GET");
+      if (method == "GET") return history(id);
+      return post_event(id, body);
+    }
+    if (parts.size() == 3 && parts[2] == "history") {
+      allow("GET");
+      return history(id);
+    }
+    throw HttpError{404, fmt::format("no such resource \"{}\"; see docs/api.md", path)};
+  } catch (const HttpError& e) {
+    return error(e.status, e.message);
+  } catch (const InputError& e) {
+    return error(400, e.what());
+  } catch (const IoError& e) {
+    return error(500, std::string("storage: ") + e.what());
+  } catch (const std::exception& e) {
+    return error(500, std::string("internal error: ") + e.what());
+  }
+}
+
+Response Service::create_mission(const std::string& body) {
+  if (body.empty())
+    throw InputError("request body", "", "empty; expected an auvplan-mission/1 document");
+  const auto mission = build_mission(body, "request body");
+  MissionState state;
+  state.visited = {mission->spec().start};
+  const std::int64_t id = store_.create_mission(mission->name(), body, state_to_json(state).dump());
+  return reply(201, json{{"id", id},
+                         {"name", mission->name()},
+                         {"waypoints", mission->size()},
+                         {"edges", mission->edges().size()},
+                         {"plan", fmt::format("/missions/{}/plan", id)},
+                         {"events", fmt::format("/missions/{}/events", id)}});
+}
+
+Response Service::list_missions() {
+  json out = json::array();
+  for (const auto& m : store_.list_missions()) {
+    out.push_back({{"id", m.id},
+                   {"name", m.name},
+                   {"created", m.created},
+                   {"events", m.events},
+                   {"plans", m.plans}});
+  }
+  return reply(200, json{{"missions", out}});
+}
+
+Response Service::get_mission(std::int64_t id) {
+  const auto m = store_.mission(id);
+  if (!m) throw HttpError{404, fmt::format("no mission {}", id)};
+  return reply(200, json{{"id", m->id},
+                         {"name", m->name},
+                         {"created", m->created},
+                         {"events", m->events},
+                         {"plans", m->plans},
+                         {"state", json::parse(m->state_json)},
+                         {"mission", json::parse(m->mission_json)}});
+}
+
+namespace {
+
+struct PlanRequest {
+  std::string planner;
+  double time_limit = 0.0;
+  std::uint64_t seed = 1;
+  PlannerParams params;
+};
+
+PlanRequest parse_plan_request(const json& doc, const ServiceOptions& o,
+                               const std::string& source) {
+  PlanRequest r{o.planner, o.plan_time_limit, o.seed, {}};
+  if (doc.is_null()) return r;
+  const JsonObject root(doc, source, "$");
+  root.allow_only({"planner", "time_limit", "seed", "params"});
+  if (root.has("planner")) r.planner = root.string("planner");
+  if (root.has("time_limit")) {
+    r.time_limit = root.number("time_limit");
+    if (!(r.time_limit > 0.0) || r.time_limit > o.plan_time_limit) {
+      root.fail("$.time_limit",
+                fmt::format("must be in (0, {}] s (the server's --plan-time-limit), got {}",
+                            o.plan_time_limit, r.time_limit));
+    }
+  }
+  if (root.has("seed")) {
+    const json& s = root.at("seed");
+    if (!s.is_number_unsigned()) root.fail("$.seed", "expected a non-negative integer");
+    r.seed = s.get<std::uint64_t>();
+  }
+  if (root.has("params")) {
+    const JsonObject p = root.object("params");
+    for (const auto& item : p.json().items()) {
+      if (item.value().is_string()) {
+        r.params[item.key()] = item.value().get<std::string>();
+      } else if (item.value().is_number() || item.value().is_boolean()) {
+        r.params[item.key()] = item.value().dump();
+      } else {
+        p.fail(p.path(item.key().c_str()), "expected a string, number or boolean");
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+namespace {
+
+json run_replan(const Mission& mission, const MissionState& state,
+                const std::optional<Route>& previous, const PlanRequest& req, int threads) {
+  ReplanOptions ro;
+  ro.planner = req.planner;
+  ro.params = req.params;
+  ro.solve.seed = req.seed;
+  ro.solve.threads = threads;
+  StopCondition stop;
+  stop.with_time_limit(req.time_limit);
+  const ReplanResult r = replan(mission, state, previous, stop, ro);
+  return replan_result_to_json(r, req.seed);
+}
+
+}  // namespace
+
+Response Service::plan(std::int64_t id, const std::string& body) {
+  const auto entry = live(id);
+  const std::lock_guard lock(entry->mutex);
+  load(*entry, id);
+  const json doc = body.empty() ? json() : parse_body(body, "request body");
+  const PlanRequest req = parse_plan_request(doc, options_, "request body");
+  const json plan = run_replan(*entry->mission, entry->state, entry->plan, req, options_.threads);
+  const std::int64_t plan_id = store_.add_plan(id, json{{"plan", plan}}.dump());
+  entry->plan = route_from_json(plan, *entry->mission, "plan");
+  return reply(200, json{{"mission", id}, {"plan_id", plan_id}, {"plan", plan}});
+}
+
+Response Service::post_event(std::int64_t id, const std::string& body) {
+  const auto entry = live(id);
+  const std::lock_guard lock(entry->mutex);
+  load(*entry, id);
+  if (body.empty()) throw InputError("request body", "", "empty; expected an event object");
+  const json doc = parse_body(body, "request body");
+  // "replan": false records the event without planning (e.g. a burst of position fixes).
+  bool do_plan = true;
+  json event = doc;
+  if (doc.is_object() && doc.contains("replan")) {
+    if (!doc["replan"].is_boolean())
+      throw InputError("request body", "$.replan", "expected true or false");
+    do_plan = doc["replan"].get<bool>();
+    event.erase("replan");
+  }
+  MissionState next = entry->state;
+  apply_event(next, event, *entry->mission, "request body");
+  // Resolving checks every id of the new state against the mission before anything is stored.
+  std::optional<json> plan;
+  if (do_plan) {
+    plan = run_replan(*entry->mission, next, entry->plan,
+                      PlanRequest{options_.planner, options_.plan_time_limit, options_.seed, {}},
+                      options_.threads);
+  } else {
+    resolve_state(*entry->mission, next, entry->plan);
+  }
+  const auto [event_id, plan_id] = store_.add_event(
+      id, event.dump(), state_to_json(next).dump(),
+      plan ? std::optional<std::string>(json{{"plan", *plan}}.dump()) : std::nullopt);
+  entry->state = std::move(next);
+  if (plan) entry->plan = route_from_json(*plan, *entry->mission, "plan");
+  json out = {{"mission", id}, {"event_id", event_id}, {"state", state_to_json(entry->state)}};
+  if (plan) {
+    out["plan_id"] = plan_id;
+    out["plan"] = *plan;
+  }
+  return reply(201, out);
+}
+
+Response Service::current_plan(std::int64_t id) {
+  if (!store_.mission(id)) throw HttpError{404, fmt::format("no mission {}", id)};
+  const auto p = store_.current_plan(id);
+  if (!p)
+    throw HttpError{404, fmt::format("mission {} has no plan yet; POST /missions/{}/plan", id, id)};
+  json doc = json::parse(p->plan_json);
+  return reply(200, json{{"mission", id},
+                         {"plan_id", p->id},
+                         {"event_id", p->event_id ? json(*p->event_id) : json(nullptr)},
+                         {"created", p->created},
+                         {"plan", doc["plan"]}});
+}
+
+Response Service::history(std::int64_t id) {
+  if (!store_.mission(id)) throw HttpError{404, fmt::format("no mission {}", id)};
+  json events = json::array();
+  for (const auto& e : store_.events(id)) {
+    events.push_back({{"id", e.id}, {"created", e.created}, {"event", json::parse(e.event_json)}});
+  }
+  json plans = json::array();
+  for (const auto& p : store_.plans(id)) {
+    const json doc = json::parse(p.plan_json);
+    const json& plan = doc["plan"];
+    plans.push_back({{"id", p.id},
+                     {"event_id", p.event_id ? json(*p.event_id) : json(nullptr)},
+                     {"created", p.created},
+                     {"route", plan["route"]},
+                     {"replan", plan["replan"]}});
+  }
+  return reply(200, json{{"mission", id}, {"events", events}, {"plans", plans}});
+}
+
+}  // namespace auvplan::service

@@ -1,0 +1,272 @@
+#include "auvplan/service/store.hpp"
+
+#include <fmt/format.h>
+#include <sqlite3.h>
+
+#include "auvplan/model/errors.hpp"
+
+namespace auvplan::service {
+namespace {
+
+// A prepared statement that finalizes itself; every error becomes an IoError.
+class Statement {
+ public:
+  Statement(sqlite3* db, const char* sql) : db_(db) {
+    if (sqlite3_prepare_v2(db, sql, -1, &stmt_, nullptr) != SQLITE_OK) fail("prepare");
+  }
+  ~Statement() { sqlite3_finalize(stmt_); }
+  Statement(const Statement&) = delete;
+  Statement& operator=(const Statement&) = delete;
+
+  Statement& bind(int k, std::int64_t v) {
+    if (sqlite3_bind_int64(stmt_, k, v) != SQLITE_OK) fail("bind");
+    return *this;
+  }
+  Statement& bind(int k, const std::string& v) {
+    if (sqlite3_bind_text(stmt_, k, v.data(), static_cast<int>(v.size()), SQLITE_TRANSIENT) !=
+        SQLITE_OK) {
+      fail("bind");
+    }
+    return *this;
+  }
+  Statement& bind_null(int k) {
+    if (sqlite3_bind_null(stmt_, k) != SQLITE_OK) fail("bind");
+    return *this;
+  }
+  /// True while there is a row.
+  bool step() {
+    const int rc = sqlite3_step(stmt_);
+    if (rc == SQLITE_ROW) return true;
+    if (rc == SQLITE_DONE) return false;
+    fail("step");
+  }
+  std::int64_t integer(int c) const { return sqlite3_column_int64(stmt_, c); }
+  bool is_null(int c) const { return sqlite3_column_type(stmt_, c) == SQLITE_NULL; }
+  std::string text(int c) const {
+    const auto* p = reinterpret_cast<const char*>(sqlite3_column_text(stmt_, c));
+    return p == nullptr ? std::string()
+                        : std::string(p, static_cast<std::size_t>(sqlite3_column_bytes(stmt_, c)));
+  }
+
+ private:
+  [[noreturn]] void fail(const char* what) const {
+    throw IoError(fmt::format("database {}: {}", what, sqlite3_errmsg(db_)));
+  }
+  sqlite3* db_;
+  sqlite3_stmt* stmt_ = nullptr;
+};
+
+// BEGIN IMMEDIATE ... COMMIT, rolled back when an exception leaves the scope.
+class Transaction {
+ public:
+  explicit Transaction(sqlite3* db) : db_(db) { run("BEGIN IMMEDIATE"); }
+  ~Transaction() {
+    if (!done_) sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+  }
+  Transaction(const Transaction&) = delete;
+  Transaction& operator=(const Transaction&) = delete;
+  void commit() {
+    run("COMMIT");
+    done_ = true;
+  }
+
+ private:
+  void run(const char* sql) {
+    char* err = nullptr;
+    if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+      const std::string msg = err != nullptr ? err : "unknown error";
+      sqlite3_free(err);
+      throw IoError(fmt::format("database {}: {}", sql, msg));
+    }
+  }
+  sqlite3* db_;
+  bool done_ = false;
+};
+
+constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+
+}  // namespace
+
+Store::Store(const std::string& path) {
+  if (sqlite3_open_v2(path.c_str(), &db_,
+                      SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
+                      nullptr) != SQLITE_OK) {
+    const std::string msg = db_ != nullptr ? sqlite3_errmsg(db_) : "out of memory";
+    sqlite3_close(db_);
+    db_ = nullptr;
+    throw IoError(fmt::format("cannot open database \"{}\": {}", path, msg));
+  }
+  sqlite3_busy_timeout(db_, 5000);
+  try {
+    // WAL with synchronous=FULL: a commit is on disk before sqlite3_step returns.
+    exec("PRAGMA journal_mode=WAL");
+    exec("PRAGMA synchronous=FULL");
+    exec("PRAGMA foreign_keys=ON");
+    exec(
+        "CREATE TABLE IF NOT EXISTS missions (id INTEGER PRIMARY KEY, name TEXT NOT NULL, "
+        "created TEXT NOT NULL, mission_json TEXT NOT NULL, state_json TEXT NOT NULL)");
+    exec(
+        "CREATE TABLE IF NOT EXISTS events (id INTEGER PRIMARY KEY, mission_id INTEGER NOT NULL "
+        "REFERENCES missions(id), created TEXT NOT NULL, event_json TEXT NOT NULL)");
+    exec(
+        "CREATE TABLE IF NOT EXISTS plans (id INTEGER PRIMARY KEY, mission_id INTEGER NOT NULL "
+        "REFERENCES missions(id), event_id INTEGER REFERENCES events(id), created TEXT NOT NULL, "
+        "plan_json TEXT NOT NULL)");
+    exec("CREATE INDEX IF NOT EXISTS events_by_mission ON events(mission_id, id)");
+    exec("CREATE INDEX IF NOT EXISTS plans_by_mission ON plans(mission_id, id)");
+  } catch (...) {
+    sqlite3_close(db_);
+    throw;
+  }
+}
+
+Store::~Store() { sqlite3_close(db_); }
+
+void Store::exec(const char* sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
+    const std::string msg = err != nullptr ? err : "unknown error";
+    sqlite3_free(err);
+    throw IoError(fmt::format("database: {} ({})", msg, sql));
+  }
+}
+
+std::int64_t Store::create_mission(const std::string& name, const std::string& mission_json,
+                                   const std::string& state_json) {
+  const std::lock_guard lock(mutex_);
+  Transaction tx(db_);
+  Statement st(db_, fmt::format("INSERT INTO missions (name, created, mission_json, state_json) "
+                                "VALUES (?1, {}, ?2, ?3)",
+                                kNow)
+                        .c_str());
+  st.bind(1, name).bind(2, mission_json).bind(3, state_json).step();
+  const std::int64_t id = sqlite3_last_insert_rowid(db_);
+  tx.commit();
+  return id;
+}
+
+std::vector<MissionRecord> Store::list_missions() {
+  const std::lock_guard lock(mutex_);
+  Statement st(
+      db_,
+      "SELECT id, name, created, (SELECT COUNT(*) FROM events e WHERE e.mission_id = m.id), "
+      "(SELECT COUNT(*) FROM plans p WHERE p.mission_id = m.id) FROM missions m ORDER BY id");
+  std::vector<MissionRecord> out;
+  while (st.step()) {
+    MissionRecord r;
+    r.id = st.integer(0);
+    r.name = st.text(1);
+    r.created = st.text(2);
+    r.events = st.integer(3);
+    r.plans = st.integer(4);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::optional<MissionRecord> Store::mission(std::int64_t id) {
+  const std::lock_guard lock(mutex_);
+  Statement st(
+      db_,
+      "SELECT id, name, created, mission_json, state_json, "
+      "(SELECT COUNT(*) FROM events e WHERE e.mission_id = m.id), "
+      "(SELECT COUNT(*) FROM plans p WHERE p.mission_id = m.id) FROM missions m WHERE id = ?1");
+  st.bind(1, id);
+  if (!st.step()) return std::nullopt;
+  MissionRecord r;
+  r.id = st.integer(0);
+  r.name = st.text(1);
+  r.created = st.text(2);
+  r.mission_json = st.text(3);
+  r.state_json = st.text(4);
+  r.events = st.integer(5);
+  r.plans = st.integer(6);
+  return r;
+}
+
+std::int64_t Store::add_plan(std::int64_t mission_id, const std::string& plan_json) {
+  const std::lock_guard lock(mutex_);
+  Transaction tx(db_);
+  Statement st(db_, fmt::format("INSERT INTO plans (mission_id, event_id, created, plan_json) "
+                                "VALUES (?1, NULL, {}, ?2)",
+                                kNow)
+                        .c_str());
+  st.bind(1, mission_id).bind(2, plan_json).step();
+  const std::int64_t id = sqlite3_last_insert_rowid(db_);
+  tx.commit();
+  return id;
+}
+
+std::pair<std::int64_t, std::int64_t> Store::add_event(
+    std::int64_t mission_id, const std::string& event_json, const std::string& state_json,
+    const std::optional<std::string>& plan_json) {
+  const std::lock_guard lock(mutex_);
+  Transaction tx(db_);
+  Statement ev(
+      db_,
+      fmt::format("INSERT INTO events (mission_id, created, event_json) VALUES (?1, {}, ?2)", kNow)
+          .c_str());
+  ev.bind(1, mission_id).bind(2, event_json).step();
+  const std::int64_t event_id = sqlite3_last_insert_rowid(db_);
+  Statement up(db_, "UPDATE missions SET state_json = ?1 WHERE id = ?2");
+  up.bind(1, state_json).bind(2, mission_id).step();
+  std::int64_t plan_id = 0;
+  if (plan_json) {
+    Statement pl(db_, fmt::format("INSERT INTO plans (mission_id, event_id, created, plan_json) "
+                                  "VALUES (?1, ?2, {}, ?3)",
+                                  kNow)
+                          .c_str());
+    pl.bind(1, mission_id).bind(2, event_id).bind(3, *plan_json).step();
+    plan_id = sqlite3_last_insert_rowid(db_);
+  }
+  tx.commit();
+  return {event_id, plan_id};
+}
+
+namespace {
+PlanRecord plan_row(const Statement& st) {
+  PlanRecord p;
+  p.id = st.integer(0);
+  p.mission_id = st.integer(1);
+  if (!st.is_null(2)) p.event_id = st.integer(2);
+  p.created = st.text(3);
+  p.plan_json = st.text(4);
+  return p;
+}
+}  // namespace
+
+std::optional<PlanRecord> Store::current_plan(std::int64_t mission_id) {
+  const std::lock_guard lock(mutex_);
+  Statement st(
+      db_,
+      "SELECT id, mission_id, event_id, created, plan_json FROM plans WHERE mission_id = ?1 "
+      "ORDER BY id DESC LIMIT 1");
+  st.bind(1, mission_id);
+  if (!st.step()) return std::nullopt;
+  return plan_row(st);
+}
+
+std::vector<EventRecord> Store::events(std::int64_t mission_id) {
+  const std::lock_guard lock(mutex_);
+  Statement st(
+      db_,
+      "SELECT id, mission_id, created, event_json FROM events WHERE mission_id = ?1 ORDER BY id");
+  st.bind(1, mission_id);
+  std::vector<EventRecord> out;
+  while (st.step()) out.push_back({st.integer(0), st.integer(1), st.text(2), st.text(3)});
+  return out;
+}
+
+std::vector<PlanRecord> Store::plans(std::int64_t mission_id) {
+  const std::lock_guard lock(mutex_);
+  Statement st(
+      db_,
+      "SELECT id, mission_id, event_id, created, plan_json FROM plans WHERE mission_id = ?1 "
+      "ORDER BY id");
+  st.bind(1, mission_id);
+  std::vector<PlanRecord> out;
+  while (st.step()) out.push_back(plan_row(st));
+  return out;
+}
+
+}  // namespace auvplan::service

@@ -1,0 +1,317 @@
+// The service end to end over loopback: a real server on an ephemeral 127.0.0.1 port, real
+// HTTP requests, a real SQLite file in a temporary directory.
+
+#include "auvplan/service/service.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <thread>
+
+#include "auvplan/eval/validator.hpp"
+#include "auvplan/io/mission_json.hpp"
+#include "auvplan/io/route_json.hpp"
+#include "replan/fixtures.hpp"
+
+extern char** environ;
+
+namespace auvplan::service {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+fs::path temp_dir() {
+  std::string tmpl = (fs::temp_directory_path() / "auvplan-service-XXXXXX").string();
+  if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
+  return tmpl;
+}
+
+std::string square_json() { return mission_spec_to_json(testing::square_spec()).dump(); }
+std::string random_json(std::uint64_t seed) {
+  return mission_spec_to_json(testing::random_spec(seed, 30, 0.5, 0.7, 9000)).dump();
+}
+
+class Loopback : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = temp_dir();
+    ServiceOptions o;
+    o.db = (dir_ / "service.db").string();
+    o.port = 0;
+    o.host = "127.0.0.1";
+    o.plan_time_limit = 0.2;
+    o.max_body = 64 * 1024;
+    o.planner = "repair";
+    service_ = std::make_unique<Service>(o);
+    server_ = std::make_unique<HttpServer>(*service_);
+    port_ = server_->bind();
+    thread_ = std::thread([this] { server_->run(); });
+    server_->wait_until_ready();
+  }
+  void TearDown() override {
+    server_->stop();
+    thread_.join();
+    server_.reset();
+    service_.reset();
+    fs::remove_all(dir_);
+  }
+  httplib::Client client() const { return httplib::Client("127.0.0.1", port_); }
+  json post(const std::string& path, const std::string& body, int expect) {
+    auto res = client().Post(path.c_str(), body, "application/json");
+    EXPECT_TRUE(res) << path;
+    if (!res) return json();
+    EXPECT_EQ(res->status, expect) << path << " " << res->body;
+    return json::parse(res->body);
+  }
+  json get(const std::string& path, int expect) {
+    auto res = client().Get(path.c_str());
+    EXPECT_TRUE(res) << path;
+    if (!res) return json();
+    EXPECT_EQ(res->status, expect) << path << " " << res->body;
+    return json::parse(res->body);
+  }
+
+  fs::path dir_;
+  std::unique_ptr<Service> service_;
+  std::unique_ptr<HttpServer> server_;
+  std::thread thread_;
+  int port_ = 0;
+};
+
+TEST_F(Loopback, MissionLifecycle) {
+  const json created = post("/missions", square_json(), 201);
+  const int id = created["id"];
+  EXPECT_EQ(created["waypoints"], 4);
+  EXPECT_EQ(created["edges"], 5);
+  EXPECT_EQ(get("/missions", 200)["missions"].size(), 1u);
+  EXPECT_EQ(get(fmt::format("/missions/{}", id), 200)["mission"]["name"], "square");
+  get(fmt::format("/missions/{}/plan", id), 404);  // none yet
+
+  // Best route: A-B-C (weight 2 + 2 = 4, 230 s).
+  const json plan = post(fmt::format("/missions/{}/plan", id), "", 200);
+  EXPECT_EQ(plan["plan"]["route"], json::array({"A", "B", "C"}));
+  EXPECT_DOUBLE_EQ(plan["plan"]["metrics"]["weight"].get<double>(), 4.0);
+  EXPECT_EQ(get(fmt::format("/missions/{}/plan", id), 200)["plan_id"], plan["plan_id"]);
+
+  // Underway on A-B (110 s, half done at 30 s: B at 85 s), then B-C gets twice as slow.
+  json ev = post(
+      fmt::format("/missions/{}/events", id),
+      R"({"type": "position", "elapsed": 30, "edge": {"from": "A", "to": "B", "fraction": 0.5}})",
+      201);
+  EXPECT_EQ(ev["plan"]["route"], json::array({"A", "B", "C"}));
+  EXPECT_EQ(ev["state"]["visited"], json::array({"A"}));
+  ev = post(fmt::format("/missions/{}/events", id),
+            R"({"type": "edge_slower", "edge": ["B", "C"], "factor": 2})", 201);
+  EXPECT_DOUBLE_EQ(ev["plan"]["replan"]["planned_finish"].get<double>(), 30 + 55 + 220);
+  ev = post(fmt::format("/missions/{}/events", id),
+            R"({"type": "position", "elapsed": 90, "at": "B"})", 201);
+  EXPECT_EQ(ev["state"]["visited"], json::array({"A", "B"}));
+  ev = post(fmt::format("/missions/{}/events", id), R"({"type": "task_done", "task": "bc"})", 201);
+  EXPECT_DOUBLE_EQ(ev["plan"]["replan"]["planned_weight"].get<double>(), 0.0);
+  ev = post(fmt::format("/missions/{}/events", id),
+            R"({"type": "task_changed", "task": "ab", "priority": 8})", 201);
+  ev = post(fmt::format("/missions/{}/events", id), R"({"type": "time", "time_remaining": 500})",
+            201);
+  EXPECT_DOUBLE_EQ(ev["state"]["time_available"].get<double>(), 590.0);
+  ev = post(fmt::format("/missions/{}/events", id),
+            R"({"type": "edge_closed", "edge": ["A", "D"], "replan": false})", 201);
+  EXPECT_FALSE(ev.contains("plan"));
+
+  const json h = get(fmt::format("/missions/{}/history", id), 200);
+  ASSERT_EQ(h["events"].size(), 7u);
+  EXPECT_EQ(h["events"][3]["event"]["type"], "task_done");
+  EXPECT_EQ(h["plans"].size(), 7u);  // one plan request + six re-planning events
+  // Every stored plan reads back and its route passes the validator on the mission.
+  const Mission m(testing::square_spec());
+  for (const auto& p : h["plans"]) {
+    const Route r =
+        route_from_json(json{{"format", "auvplan-route/1"}, {"route", p["route"]}}, m, "<plan>");
+    const auto report = validate(m, r);
+    for (const auto& v : report.violations)
+      EXPECT_EQ(v.criterion, Criterion::OverTime) << v.message;
+  }
+}
+
+TEST_F(Loopback, MalformedRequestsGet4xxWithAReason) {
+  const int id = post("/missions", square_json(), 201)["id"];
+  auto expect_error = [&](const std::string& path, const std::string& body, int status,
+                          const std::string& needle) {
+    const json e = post(path, body, status);
+    ASSERT_TRUE(e.contains("error")) << e.dump();
+    EXPECT_NE(e["error"].get<std::string>().find(needle), std::string::npos) << e["error"];
+  };
+  expect_error("/missions", "{not json", 400, "invalid JSON");
+  expect_error("/missions", "", 400, "empty");
+  expect_error("/missions", R"({"format": "auvplan-mission/1"})", 400, "$.");
+  json spec = json::parse(square_json());
+  spec["speeed"] = 1;
+  expect_error("/missions", spec.dump(), 400, "$.speeed");
+  spec = json::parse(square_json());
+  spec["bathymetry"] = {{"file", "/etc/passwd"}};
+  expect_error("/missions", spec.dump(), 400, "reads no files");
+  const std::string ev = fmt::format("/missions/{}/events", id);
+  expect_error(ev, R"({"type": "teleport"})", 400, "unknown event type");
+  expect_error(ev, R"({"type": "position", "at": "Z"})", 400, "unknown waypoint \"Z\"");
+  expect_error(ev, R"({"type": "edge_closed", "edge": ["B", "D"]})", 400, "no edge");
+  expect_error(ev, R"({"type": "task_done", "task": "zz"})", 400, "no task");
+  expect_error(ev, R"({"type": "position", "at": "B", "colour": 1})", 400, "$.colour");
+  post(ev, R"({"type": "position", "at": "B", "elapsed": 5})", 201);
+  expect_error(ev, R"({"type": "position", "at": "C", "elapsed": 1})", 400, "time goes forward");
+  expect_error(fmt::format("/missions/{}/plan", id), R"({"time_limit": 50})", 400,
+               "plan-time-limit");
+  expect_error(fmt::format("/missions/{}/plan", id), R"({"planner": "magic"})", 400,
+               "unknown planner");
+  expect_error("/missions/999/plan", "", 404, "no mission 999");
+  expect_error("/missions/abc/plan", "", 404, "no mission");
+  expect_error("/nowhere", "", 404, "no such resource");
+  expect_error(fmt::format("/missions/{}", id), "{}", 405, "not allowed");
+  expect_error("/missions", std::string(70 * 1024, ' '), 413, "larger than the limit");
+  // Only the one good event was stored.
+  EXPECT_EQ(get(fmt::format("/missions/{}/history", id), 200)["events"].size(), 1u);
+}
+
+TEST_F(Loopback, ConcurrentClientsOnSeveralMissions) {
+  std::vector<int> ids;
+  for (int k = 0; k < 4; ++k) ids.push_back(post("/missions", random_json(10 + k), 201)["id"]);
+  std::atomic<int> failures{0};
+  std::vector<std::thread> clients;
+  for (int c = 0; c < 8; ++c) {
+    clients.emplace_back([&, c] {
+      httplib::Client cl("127.0.0.1", port_);
+      const int id = ids[static_cast<std::size_t>(c % 4)];
+      for (int r = 0; r < 5; ++r) {
+        const std::string body =
+            (r % 2 == 0) ? std::string("{}") : R"({"type": "time", "time_remaining": 8000})";
+        const std::string path = fmt::format("/missions/{}/{}", id, r % 2 == 0 ? "plan" : "events");
+        auto res = cl.Post(path.c_str(), body, "application/json");
+        if (!res || (res->status != 200 && res->status != 201)) ++failures;
+      }
+    });
+  }
+  for (auto& t : clients) t.join();
+  EXPECT_EQ(failures.load(), 0);
+  for (const int id : ids) {
+    const json h = get(fmt::format("/missions/{}/history", id), 200);
+    EXPECT_EQ(h["events"].size(), 4u);  // 2 clients x 2 events
+    EXPECT_EQ(h["plans"].size(), 10u);  // 2 clients x (3 plans + 2 event plans)
+  }
+}
+
+// The CLI server as a child process: kill -9 after acknowledged events, restart on the same
+// file, and every acknowledged event is still there; SIGTERM ends it cleanly.
+class ChildServer {
+ public:
+  explicit ChildServer(const std::string& db) {
+    int out[2];
+    if (pipe(out) != 0) throw std::runtime_error("pipe");
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_adddup2(&fa, out[1], 1);
+    posix_spawn_file_actions_addclose(&fa, out[0]);
+    std::vector<std::string> args = {AUVPLAN_CLI,
+                                     "serve",
+                                     "--db",
+                                     db,
+                                     "--port",
+                                     "0",
+                                     "--host",
+                                     "127.0.0.1",
+                                     "--planner",
+                                     "repair",
+                                     "--plan-time-limit",
+                                     "0.2"};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (posix_spawn(&pid_, AUVPLAN_CLI, &fa, nullptr, argv.data(), environ) != 0)
+      throw std::runtime_error("spawn");
+    posix_spawn_file_actions_destroy(&fa);
+    close(out[1]);
+    std::string line;
+    char c = 0;
+    while (read(out[0], &c, 1) == 1 && c != '\n') line += c;
+    close(out[0]);
+    const auto colon = line.rfind(':');
+    const auto space = line.find(' ', colon);
+    port_ = std::atoi(line.substr(colon + 1, space - colon - 1).c_str());
+    if (port_ <= 0) throw std::runtime_error("no port in: " + line);
+  }
+  int port() const { return port_; }
+  int stop(int signal) {
+    kill(pid_, signal);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    return status;
+  }
+
+ private:
+  pid_t pid_ = -1;
+  int port_ = 0;
+};
+
+TEST(ServiceRestart, KillNineLosesNothingAcknowledged) {
+  const fs::path dir = temp_dir();
+  const std::string db = (dir / "s.db").string();
+  int id = 0;
+  std::vector<std::string> acknowledged;
+  {
+    ChildServer child(db);
+    httplib::Client c("127.0.0.1", child.port());
+    auto res = c.Post("/missions", random_json(77), "application/json");
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 201);
+    id = json::parse(res->body)["id"];
+    const Mission m(testing::random_spec(77, 30, 0.5, 0.7, 9000));
+    res = c.Post(fmt::format("/missions/{}/plan", id).c_str(), "{}", "application/json");
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 200);
+    const json route = json::parse(res->body)["plan"]["route"];
+    for (std::size_t k = 1; k + 1 < route.size() && k < 6; ++k) {
+      const std::string body = json{
+          {"type", "position"},
+          {"elapsed", 100.0 * static_cast<double>(k)},
+          {"at", route[k]}}.dump();
+      res = c.Post(fmt::format("/missions/{}/events", id).c_str(), body, "application/json");
+      ASSERT_TRUE(res);
+      ASSERT_EQ(res->status, 201) << res->body;
+      acknowledged.push_back(body);
+    }
+    child.stop(SIGKILL);
+  }
+  ASSERT_FALSE(acknowledged.empty());
+  {
+    ChildServer child(db);
+    httplib::Client c("127.0.0.1", child.port());
+    auto res = c.Get(fmt::format("/missions/{}/history", id).c_str());
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 200);
+    const json h = json::parse(res->body);
+    ASSERT_EQ(h["events"].size(), acknowledged.size());
+    for (std::size_t k = 0; k < acknowledged.size(); ++k) {
+      EXPECT_EQ(h["events"][k]["event"], json::parse(acknowledged[k]));
+    }
+    EXPECT_EQ(h["plans"].size(), acknowledged.size() + 1);
+    // The live state was rebuilt from the store: the next event continues from it.
+    res = c.Post(fmt::format("/missions/{}/events", id).c_str(),
+                 R"({"type": "time", "elapsed": 1})", "application/json");
+    ASSERT_TRUE(res);
+    EXPECT_EQ(res->status, 400) << res->body;  // time cannot go back: the state survived
+    const int status = child.stop(SIGTERM);
+    EXPECT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+  }
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace auvplan::service
