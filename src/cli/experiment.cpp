@@ -1,9 +1,10 @@
-// auvplan experiment table2|montecarlo: the paper's experiments (section VI), as CSV and
+// auvplan experiment table2|fig7|montecarlo: the paper's experiments (section VI), as CSV and
 // as a table beside the paper's numbers. The runs live in the library
 // (auvplan/scenario/experiments.hpp); this file parses flags and prints.
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -96,13 +97,17 @@ void write_outputs(const CommonArgs& a, const ExperimentResult& result) {
   if (!a.summary_csv.empty()) write_file_atomic(a.summary_csv, aggregates_csv(result.aggregates));
 }
 
-std::string unavailable_note(const ExperimentResult& result) {
+std::string unavailable_note_of(const std::vector<PlannerAvailability>& planners) {
   std::string out;
-  for (const auto& p : result.planners) {
+  for (const auto& p : planners) {
     if (!p.available)
       out += fmt::format("  {} skipped: not available in this build\n", display(p.name));
   }
   return out;
+}
+
+std::string unavailable_note(const ExperimentResult& result) {
+  return unavailable_note_of(result.planners);
 }
 
 std::string rate(double r, std::size_t runs) {
@@ -228,11 +233,66 @@ int montecarlo_command(const ExperimentArgs& a) {
     row("weight", g.weight, "{:.2f}");
     row("tasks", g.tasks, "{:.1f}");
     row("CPU time (s)", g.seconds, "{:.3f}");
-    table.add_row({display(g.planner) + " feasible", rate(g.feasible_rate, g.runs), "", "", "",
-                   fmt::format("paper's rule {}", rate(g.best_cost_feasible_rate, g.runs))});
+    table.add_row({display(g.planner) + " feasible", rate(g.feasible_rate, g.runs)});
+    table.add_row(
+        {display(g.planner) + " feasible, paper's rule", rate(g.best_cost_feasible_rate, g.runs)});
+    if (result.aggregates.size() > 1) row("gap to best weight (%)", g.gap, "{:.2f}");
     table.add_rule();
   }
-  std::cout << table.render("") << unavailable_note(result);
+  std::cout << table.render("")
+            << "  gap: below the best weight any of these planners found on the same topology.\n"
+            << unavailable_note(result);
+  return kOk;
+}
+
+struct Fig7Args {
+  std::string scenario = "G2";
+  std::uint64_t scenario_seed = 1;
+  std::uint64_t seed = 1;
+  std::int64_t iterations = 250;
+  std::string csv;
+};
+
+int fig7_command(const Fig7Args& a) {
+  ConvergenceConfig config;
+  config.scenario = a.scenario;
+  config.scenario_seed = a.scenario_seed;
+  config.seed = a.seed;
+  for (auto& p : config.planners) p.iterations = a.iterations;
+  const ConvergenceResult result = run_convergence(config);
+  if (!a.csv.empty()) write_file_atomic(a.csv, convergence_csv(result));
+
+  std::cout << fmt::format(
+      "Fig. 7: best cost per iteration on {} ({} waypoints, {} edges), planner seed {}, up to {} "
+      "iterations\n\n",
+      result.scenario.name, result.scenario.waypoints, result.scenario.edges, a.seed, a.iterations);
+  std::vector<std::string> header{"iteration"};
+  for (const auto& r : result.runs) header.push_back(display(r.planner));
+  TextTable table(header);
+  std::size_t longest = 0;
+  for (const auto& r : result.runs) longest = std::max(longest, r.convergence.size());
+  for (std::size_t it : {0, 1, 2, 5, 10, 20, 50, 100, 150, 200, 250, 500, 1000}) {
+    if (it >= longest) continue;
+    std::vector<std::string> cells{fmt::format("{}", it)};
+    for (const auto& r : result.runs) {
+      cells.push_back(it < r.convergence.size() ? fmt::format("{:.5f}", r.convergence[it])
+                                                : std::string("(stopped)"));
+    }
+    table.add_row(std::move(cells));
+  }
+  table.add_rule();
+  std::vector<std::string> last{"final"};
+  std::vector<std::string> its{"iterations run"};
+  std::vector<std::string> weight{"weight / tasks"};
+  for (const auto& r : result.runs) {
+    last.push_back(r.convergence.empty() ? "-" : fmt::format("{:.5f}", r.convergence.back()));
+    its.push_back(fmt::format("{}", r.iterations));
+    weight.push_back(fmt::format("{:.2f} / {}", r.metrics.weight, r.metrics.tasks));
+  }
+  table.add_row(last);
+  table.add_row(its);
+  table.add_row(weight);
+  std::cout << table.render("") << unavailable_note_of(result.planners);
   return kOk;
 }
 
@@ -261,7 +321,7 @@ void add_common(CLI::App& app, CommonArgs& a, const std::string& default_planner
 }
 
 const CommandRegistration registration{Command{
-    "experiment", "reproduce the paper's experiments: table2 (Table II) or montecarlo (Fig. 8)",
+    "experiment", "reproduce the paper's experiments: table2 (Table II), fig7, montecarlo (Fig. 8)",
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<ExperimentArgs>();
       sub.require_subcommand(1);
@@ -280,9 +340,24 @@ const CommandRegistration registration{Command{
       mc->add_option("--runs", a->runs, "Monte Carlo runs")
           ->check(CLI::Range(1, 100000))
           ->capture_default_str();
-      return [a, t2, mc]() -> int {
+      auto f7args = std::make_shared<Fig7Args>();
+      CLI::App* f7 = sub.add_subcommand(
+          "fig7", "Fig. 7: best cost per iteration of PSO and GA on one graph (CSV for a plot)");
+      f7->add_option("--scenario", f7args->scenario, "preset (the paper's figure: 100 nodes)")
+          ->check(CLI::IsMember(scenario_preset_names()))
+          ->capture_default_str();
+      f7->add_option("--scenario-seed", f7args->scenario_seed, "generator seed of the graph")
+          ->capture_default_str();
+      f7->add_option("--seed", f7args->seed, "planner seed (the same for both)")
+          ->capture_default_str();
+      f7->add_option("--iterations", f7args->iterations, "iterations / generations")
+          ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000}))
+          ->capture_default_str();
+      f7->add_option("--csv", f7args->csv, "write iteration,PSO,GA best costs here");
+      return [a, t2, mc, f7, f7args]() -> int {
         if (t2->parsed()) return table2_command(*a);
         if (mc->parsed()) return montecarlo_command(*a);
+        if (f7->parsed()) return fig7_command(*f7args);
         return kBadInput;
       };
     }}};

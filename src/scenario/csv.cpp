@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "auvplan/scenario/experiments.hpp"
@@ -74,6 +75,26 @@ std::string aggregates_csv(const std::vector<Aggregate>& aggregates) {
     }
     out += fmt::format(",{},{},{},{}\n", num(a.feasible_rate), num(a.valid_rate),
                        num(a.best_cost_feasible_rate), a.reference_optimal ? 1 : 0);
+  }
+  return out;
+}
+
+std::string convergence_csv(const ConvergenceResult& result) {
+  std::string out = "iteration";
+  std::size_t longest = 0;
+  for (const auto& r : result.runs) {
+    out += ',';
+    out += field(r.planner);
+    longest = std::max(longest, r.convergence.size());
+  }
+  out += "\n";
+  for (std::size_t i = 0; i < longest; ++i) {
+    out += fmt::format("{}", i);
+    for (const auto& r : result.runs) {
+      out += ",";
+      if (i < r.convergence.size()) out += num(r.convergence[i]);
+    }
+    out += "\n";
   }
   return out;
 }

@@ -159,6 +159,7 @@ RunRecord run_planner_once(const Mission& mission, const PlannerSetup& setup, st
   const Route& best_cost = result.best_cost_route ? *result.best_cost_route : result.route;
   r.best_cost_route = ids_of(mission, best_cost);
   r.best_cost = evaluate(mission, best_cost, cost);
+  r.convergence = result.convergence;
   return r;
 }
 
@@ -230,6 +231,23 @@ ExperimentResult run_montecarlo(const MonteCarloConfig& config, const ProgressFn
   }
   out.runs = run_jobs(jobs, config.threads, config.cost, progress);
   out.aggregates = aggregate_runs(out.runs);
+  return out;
+}
+
+ConvergenceResult run_convergence(const ConvergenceConfig& config) {
+  ConvergenceResult out;
+  out.planners = check_planners(config.planners);
+  ScenarioSpec s = scenario_preset(config.scenario);
+  s.seed = config.scenario_seed;
+  MissionSpec spec = generate_scenario(s);
+  out.scenario = info_of(s, spec);
+  const Mission mission(std::move(spec));
+  for (const auto& p : available_setups(config.planners, out.planners)) {
+    RunRecord r = run_planner_once(mission, p, config.seed, config.cost);
+    r.scenario = s.name;
+    r.scenario_seed = s.seed;
+    out.runs.push_back(std::move(r));
+  }
   return out;
 }
 

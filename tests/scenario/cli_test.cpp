@@ -133,6 +133,8 @@ TEST(GenerateCli, HelpDescribesEveryOption) {
   EXPECT_NE(out.find("--seeds"), std::string::npos);
   ASSERT_EQ(cli("experiment montecarlo --help", &out), 0);
   EXPECT_NE(out.find("--runs"), std::string::npos);
+  ASSERT_EQ(cli("experiment fig7 --help", &out), 0);
+  EXPECT_NE(out.find("--iterations"), std::string::npos);
   ASSERT_EQ(cli("demo --help", &out), 0);
   EXPECT_NE(out.find("--save-mission"), std::string::npos);
 }

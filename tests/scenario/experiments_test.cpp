@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -207,6 +208,33 @@ TEST(MonteCarlo, DeterministicAcrossThreadCountsAndValidated) {
     if (a.found_feasible) {
       EXPECT_TRUE(a.valid) << a.planner << " run " << a.run << ": " << a.validation;
     }
+  }
+}
+
+TEST(Convergence, CurvesNeverRiseAndFillTheCsv) {
+  ConvergenceConfig c;
+  c.scenario = "montecarlo";
+  for (auto& p : c.planners) p.iterations = 20;
+  const ConvergenceResult r = run_convergence(c);
+  EXPECT_EQ(r.scenario.waypoints, 20);
+  std::size_t longest = 0;
+  for (const auto& run : r.runs) {
+    ASSERT_FALSE(run.convergence.empty()) << run.planner;
+    EXPECT_LE(run.convergence.size(), 21U) << run.planner;  // the start, then one per iteration
+    for (std::size_t i = 1; i < run.convergence.size(); ++i) {
+      EXPECT_LE(run.convergence[i], run.convergence[i - 1]) << run.planner << " at " << i;
+    }
+    longest = std::max(longest, run.convergence.size());
+    if (run.found_feasible) {
+      EXPECT_TRUE(run.valid) << run.validation;
+    }
+  }
+  const std::string csv = convergence_csv(r);
+  std::size_t lines = 0;
+  for (char ch : csv) lines += ch == '\n' ? 1 : 0;
+  EXPECT_EQ(lines, 1 + longest);
+  if (r.runs.size() == 2) {
+    EXPECT_EQ(csv.rfind("iteration,pso,ga\n0,", 0), 0U) << csv.substr(0, 40);
   }
 }
 

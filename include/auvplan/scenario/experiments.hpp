@@ -71,6 +71,7 @@ struct RunRecord {
   /// What the paper's rule (lowest cost seen, feasible or not) would have returned.
   std::string best_cost_route;
   RouteMetrics best_cost;
+  std::vector<double> convergence;  ///< the planner's best cost per iteration
 };
 
 /// Runs `setup` once on `mission` with `seed` (one planner thread).
@@ -149,6 +150,30 @@ ExperimentResult run_montecarlo(const MonteCarloConfig& config, const ProgressFn
 
 /// The topology seed of Monte Carlo run k (so `auvplan generate --seed` can recreate it).
 std::uint64_t montecarlo_topology_seed(std::uint64_t base_seed, std::size_t run);
+
+/// Fig. 7: the best cost per iteration of each planner on one graph, same seed.
+struct ConvergenceConfig {
+  std::string scenario = "G2";  ///< the paper's Fig. 7 graph has 100 nodes
+  std::uint64_t scenario_seed = 1;
+  /// 250 iterations each, as the paper's text says for the figure.
+  std::vector<PlannerSetup> planners = {
+      PlannerSetup{.name = "pso", .params = {}, .iterations = 250},
+      PlannerSetup{.name = "ga", .params = {}, .iterations = 250}};
+  std::uint64_t seed = 1;
+  CostParams cost;
+};
+
+struct ConvergenceResult {
+  ScenarioInfo scenario;
+  std::vector<PlannerAvailability> planners;
+  std::vector<RunRecord> runs;  ///< one per available planner, with its convergence curve
+};
+
+ConvergenceResult run_convergence(const ConvergenceConfig& config);
+
+/// "iteration,<planner>,<planner>..." with one line per iteration; a curve that ended
+/// early (a stall rule) leaves its later cells empty.
+std::string convergence_csv(const ConvergenceResult& result);
 
 /// One CSV line per run (header first).
 std::string runs_csv(const std::vector<RunRecord>& runs);
