@@ -132,7 +132,7 @@ int table2_command(const ExperimentArgs& a) {
 
   std::cout << fmt::format(
       "Table II reproduction: medians over {} planner seeds ({}..{}), one fixed graph per "
-      "scenario (generator seed {}); exact runs once per scenario.\n",
+      "scenario\n(generator seed {}); exact, if run, runs once per scenario.\n",
       a.seeds, a.common.base_seed, a.common.base_seed + static_cast<std::uint64_t>(a.seeds) - 1,
       a.scenario_seed);
   for (const auto& sc : result.scenarios) {

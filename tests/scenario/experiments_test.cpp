@@ -238,6 +238,31 @@ TEST(Convergence, CurvesNeverRiseAndFillTheCsv) {
   }
 }
 
+TEST(Table2, RunsEverySeedOnOneFixedGraphPerScenario) {
+  Table2Config c;
+  c.scenarios = {"G1"};
+  c.seeds = 2;
+  c.base_seed = 5;
+  c.threads = 2;
+  c.planners = {PlannerSetup{.name = "pso", .iterations = 5},
+                PlannerSetup{.name = "ga", .iterations = 5}};
+  const ExperimentResult r = run_table2(c);
+  ASSERT_EQ(r.scenarios.size(), 1U);
+  EXPECT_EQ(r.scenarios[0].edges, 1197);
+  std::size_t available = 0;
+  for (const auto& p : r.planners) available += p.available ? 1 : 0;
+  ASSERT_EQ(r.runs.size(), 2 * available);
+  EXPECT_EQ(r.aggregates.size(), available);
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    EXPECT_EQ(r.runs[i].scenario, "G1");
+    EXPECT_EQ(r.runs[i].scenario_seed, 1U);
+    EXPECT_EQ(r.runs[i].seed, 5 + i % 2);  // seeds base, base + 1 for every planner
+    if (r.runs[i].found_feasible) {
+      EXPECT_TRUE(r.runs[i].valid) << r.runs[i].validation;
+    }
+  }
+}
+
 TEST(TextTable, AlignsColumns) {
   TextTable t({"metric", "GA", "PSO"});
   t.add_row({"weight", "52.10", "8.00"});
