@@ -198,7 +198,12 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
   for (const TaskRef& r : state.cancelled) index.slot(up, r);
 
   ResolvedState out;
-  out.updated = std::make_shared<const Mission>(up);
+  const bool unchanged = state.added.empty() && state.changed.empty() && state.slower.empty() &&
+                         !state.destination && !state.time_available && !state.time_remaining;
+  // Nothing changed the mission itself: refer to it rather than validating a copy (the
+  // common case underway; saves a Mission construction per re-plan).
+  out.updated = unchanged ? std::shared_ptr<const Mission>(&mission, [](const Mission*) {})
+                          : std::make_shared<const Mission>(up);
   const Mission& m = *out.updated;
 
   // 2. The executed part.

@@ -19,6 +19,8 @@ namespace auvplan {
 struct ResolvedState {
   /// The mission as it is now: the state's added, changed and slowed tasks/edges, its new
   /// destination and time available; nothing removed (the executed part stays valid in it).
+  /// When the state changes none of these it is the resolved mission itself (not owned:
+  /// that mission must outlive this state).
   std::shared_ptr<const Mission> updated;
   /// What is left: start = current waypoint, time_available = time left, done/cancelled
   /// tasks removed (their edges stay, as transit), closed edges removed, and every waypoint

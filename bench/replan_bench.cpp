@@ -1,0 +1,174 @@
+// Re-planning latency and quality on G2-style missions (docs/replanning.md).
+//
+//   bench_replan_bench [--states 100] [--missions 5] [--planner auto] [--limit 0.005]
+//                      [--reference 1.0] [--seed 1]
+//
+// For each of `missions` G2 missions (100 waypoints, 4886 edges) a 1 s plan is flown for a
+// random number of legs with log-normal leg-time noise (cv 0.2), then random changes are
+// made (edges on the rest of the plan closed or slowed, tasks done, a lower battery
+// estimate). Each state is re-planned (a) with the repair alone and (b) with the planner,
+// warm-started, under `--limit` seconds; the reference is a cold `--reference`-second solve
+// of the same residual mission by the planner. Latency is the wall time of the whole
+// re-plan (state resolution, residual mission, repair, planner, stitching).
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "auvplan/eval/validator.hpp"
+#include "auvplan/model/rng.hpp"
+#include "auvplan/planners/registry.hpp"
+#include "auvplan/replan/replan.hpp"
+#include "auvplan/scenario/generator.hpp"
+
+namespace {
+
+using namespace auvplan;
+
+struct Sample {
+  double ms = 0.0;
+  double quality = 1.0;
+  bool feasible = true;
+};
+
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const double pos = p * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(pos);
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
+}
+
+MissionState random_state(const Mission& m, const Route& plan, Rng& rng) {
+  MissionState s;
+  s.source = "<bench>";
+  const std::size_t legs = plan.legs();
+  const std::size_t flown = legs <= 2 ? 0 : 1 + rng.below(legs - 2);
+  double t = 0.0;
+  for (std::size_t k = 0; k <= flown; ++k) {
+    s.visited.push_back(m.waypoint(plan.nodes[k]).id);
+    if (k > 0) t += rng.lognormal_mean_cv(m.leg_time(plan.nodes[k - 1], plan.nodes[k]), 0.2);
+  }
+  s.elapsed = t;
+  auto edge_ref = [&](std::size_t k) {
+    return EdgeRef{m.waypoint(plan.nodes[k]).id, m.waypoint(plan.nodes[k + 1]).id, "bench"};
+  };
+  // Changes on the rest of the plan, so that the re-plan has something to repair.
+  for (std::size_t k = flown + 1; k + 1 < plan.nodes.size(); ++k) {
+    if (rng.chance(0.15))
+      s.closed.push_back(edge_ref(k));
+    else if (rng.chance(0.1))
+      s.slower.push_back({edge_ref(k), 1.5});
+    else if (rng.chance(0.1) && m.edge(m.edge_index(plan.nodes[k], plan.nodes[k + 1])).has_task) {
+      s.done.push_back(TaskRef{TaskRef::Kind::Edge, "", m.waypoint(plan.nodes[k]).id,
+                               m.waypoint(plan.nodes[k + 1]).id, "bench"});
+    }
+  }
+  if (rng.chance(0.3)) s.time_remaining = 0.8 * std::max(0.0, m.time_available() - t);
+  return s;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int states = 100;
+  int missions = 5;
+  std::string planner = "auto";
+  double limit = 0.005;
+  double reference = 1.0;
+  std::uint64_t seed = 1;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string k = argv[i];
+    const char* v = argv[i + 1];
+    if (k == "--states")
+      states = std::atoi(v);
+    else if (k == "--missions")
+      missions = std::atoi(v);
+    else if (k == "--planner")
+      planner = v;
+    else if (k == "--limit")
+      limit = std::atof(v);
+    else if (k == "--reference")
+      reference = std::atof(v);
+    else if (k == "--seed")
+      seed = std::strtoull(v, nullptr, 10);
+    else {
+      fmt::print(stderr, "unknown option {}\n", k);
+      return 2;
+    }
+  }
+  std::vector<Sample> repair_samples;
+  std::vector<Sample> planner_samples;
+  int done = 0;
+  for (int mi = 0; mi < missions; ++mi) {
+    ScenarioSpec spec = scenario_preset("G2");
+    spec.seed = seed + static_cast<std::uint64_t>(mi);
+    const Mission mission(generate_scenario(spec));
+    StopCondition first_stop;
+    first_stop.with_time_limit(1.0);
+    SolveOptions so;
+    so.seed = seed;
+    const Route plan = make_planner(planner)->solve(mission, first_stop, so).route;
+    Rng rng = Rng::stream(seed, static_cast<std::uint64_t>(mi));
+    const int per_mission = states / missions + (mi < states % missions ? 1 : 0);
+    for (int si = 0; si < per_mission; ++si) {
+      const MissionState state = random_state(mission, plan, rng);
+      // Cold reference: the planner alone on the same residual mission, no warm start.
+      const ResolvedState rs = resolve_state(mission, state, plan);
+      StopCondition ref_stop;
+      ref_stop.with_time_limit(reference);
+      SolveOptions ref_options;
+      ref_options.seed = seed + 1000 + static_cast<std::uint64_t>(done);
+      const SolveResult ref = make_planner(planner)->solve(*rs.residual, ref_stop, ref_options);
+      const double ref_weight = ref.found_feasible ? validate(*rs.residual, ref.route).weight : 0.0;
+      for (const bool use_planner : {false, true}) {
+        ReplanOptions ro;
+        ro.planner = use_planner ? planner : "repair";
+        ro.solve.seed = seed;
+        StopCondition stop;
+        stop.with_time_limit(limit);
+        const ReplanResult r = replan(mission, state, plan, stop, ro);
+        Sample s;
+        s.ms = r.seconds * 1e3;
+        s.feasible = r.feasible;
+        s.quality = ref_weight > 0.0 ? r.planned_weight / ref_weight : (r.feasible ? 1.0 : 0.0);
+        (use_planner ? planner_samples : repair_samples).push_back(s);
+      }
+      ++done;
+      fmt::print(stderr, "\rreplan bench: {}/{} states", done, states);
+    }
+  }
+  fmt::print(stderr, "\n");
+  fmt::print(
+      "G2 missions: {}, mid-mission states: {}, re-plan limit {} ms, reference: cold {} {} s\n",
+      missions, states, limit * 1e3, planner, reference);
+  fmt::print("{:<16} {:>8} {:>8} {:>8} {:>12} {:>12} {:>10} {:>9}\n", "re-plan", "p50 ms", "p99 ms",
+             "max ms", "quality avg", "quality min", ">=99% ref", "feasible");
+  for (const auto& [name, samples] : {std::pair{std::string("repair"), &repair_samples},
+                                      std::pair{planner + " warm", &planner_samples}}) {
+    std::vector<double> ms;
+    std::vector<double> q;
+    int good = 0;
+    int feasible = 0;
+    for (const auto& s : *samples) {
+      ms.push_back(s.ms);
+      q.push_back(s.quality);
+      good += s.quality >= 0.99 - 1e-12 ? 1 : 0;
+      feasible += s.feasible ? 1 : 0;
+    }
+    double avg = 0.0;
+    for (const double x : q) avg += x;
+    avg /= static_cast<double>(std::max<std::size_t>(q.size(), 1));
+    fmt::print("{:<16} {:>8.3f} {:>8.3f} {:>8.3f} {:>12.4f} {:>12.4f} {:>9.0f}% {:>8.0f}%\n", name,
+               percentile(ms, 0.5), percentile(ms, 0.99), percentile(ms, 1.0), avg,
+               q.empty() ? 0.0 : *std::min_element(q.begin(), q.end()),
+               100.0 * good / static_cast<double>(std::max<std::size_t>(samples->size(), 1)),
+               100.0 * feasible / static_cast<double>(std::max<std::size_t>(samples->size(), 1)));
+  }
+  return 0;
+}
