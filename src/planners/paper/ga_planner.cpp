@@ -9,63 +9,15 @@
 
 #include "auvplan/model/rng.hpp"
 #include "auvplan/planners/factories.hpp"
+#include "auvplan/planners/paper/ga_operators.hpp"
 #include "auvplan/planners/paper/priority_decoder.hpp"
 #include "auvplan/planners/paper/route_evaluator.hpp"
 #include "auvplan/planners/params.hpp"
 #include "planners/paper/incumbents.hpp"
 
 namespace auvplan {
-namespace {
 
-using Chromosome = std::vector<NodeIndex>;
-
-// Two distinct interior positions (1 .. size-2) of a chromosome with at least two.
-std::pair<std::size_t, std::size_t> interior_pair(Rng& rng, std::size_t size) {
-  const std::size_t m = size - 2;
-  const std::size_t i = 1 + rng.below(m);
-  std::size_t j = 1 + rng.below(m - 1);
-  if (j >= i) ++j;
-  return {i, j};
-}
-
-// Section V.C.3: inversion, insertion and swap, on interior genes only so that the start
-// and the destination stay in place. Each applies independently with its own rate.
-void mutate(Rng& rng, const GaParams& p, Chromosome& c) {
-  if (c.size() < 4) return;  // fewer than two interior genes: nothing to rearrange
-  if (rng.chance(p.inversion_rate)) {
-    auto [i, j] = interior_pair(rng, c.size());
-    if (i > j) std::swap(i, j);
-    std::reverse(c.begin() + static_cast<std::ptrdiff_t>(i),
-                 c.begin() + static_cast<std::ptrdiff_t>(j) + 1);
-  }
-  if (rng.chance(p.insertion_rate)) {
-    // The gene at i is taken out and put back at position j.
-    const auto [i, j] = interior_pair(rng, c.size());
-    const auto b = c.begin();
-    const auto si = static_cast<std::ptrdiff_t>(i);
-    const auto sj = static_cast<std::ptrdiff_t>(j);
-    if (i < j) {
-      std::rotate(b + si, b + si + 1, b + sj + 1);
-    } else {
-      std::rotate(b + sj, b + si, b + si + 1);
-    }
-  }
-  if (rng.chance(p.swap_rate)) {
-    const auto [i, j] = interior_pair(rng, c.size());
-    std::swap(c[i], c[j]);
-  }
-}
-
-// Section V.C.3: uniform crossover over the interior positions the two parents share; each
-// gene pair is exchanged with probability `mix` (the paper's 0.5). Lengths are kept.
-void uniform_crossover(Rng& rng, double mix, Chromosome& a, Chromosome& b) {
-  const std::size_t shared = std::min(a.size(), b.size());
-  for (std::size_t k = 1; k + 1 < shared; ++k) {
-    if (rng.chance(mix)) std::swap(a[k], b[k]);
-  }
-}
-
-}  // namespace
+using paper::Chromosome;
 
 GaParams parse_ga_params(const PlannerParams& params) {
   ParamReader r("ga", params);
@@ -79,6 +31,7 @@ GaParams parse_ga_params(const PlannerParams& params) {
   p.swap_rate = r.get_double("swap_rate", p.swap_rate, 0.0, 1.0);
   p.elite = r.get_int("elite", p.elite, 0, p.population - 1);
   p.stall = r.get_int("stall", p.stall, 0, 1000000000);
+  p.immigrants = r.get_double("immigrants", p.immigrants, 0.0, 1.0);
   p.init_attempts = r.get_int("init_attempts", p.init_attempts, 1, 10000);
   r.finish();
   return p;
@@ -133,8 +86,8 @@ SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
   std::vector<double> wheel(pop);
   std::vector<std::size_t> order(pop);
   Chromosome child[2];
-  child[0].reserve(n + 1);
-  child[1].reserve(n + 1);
+  Chromosome scratch;
+  for (auto* c : {&child[0], &child[1], &scratch}) c->reserve(n + 1);
   // Roulette wheel (section V.C.2): slices proportional to fitness = 1 / cost.
   auto spin = [&] {
     const double r = rng.uniform() * wheel.back();
@@ -142,6 +95,8 @@ SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
     return std::min<std::size_t>(static_cast<std::size_t>(it - wheel.begin()), pop - 1);
   };
   const std::size_t max_attempts = 20 * pop;
+  const paper::MutationRates rates{params_.inversion_rate, params_.insertion_rate,
+                                   params_.swap_rate};
 
   std::int64_t generation = 0;
   std::int64_t since_improvement = 0;
@@ -164,15 +119,27 @@ SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
     }
 
     const double best_before = incumbents.best_cost();
+    // Immigrants: fresh decoder routes, new genetic material the operators cannot create.
+    const std::size_t immigrants_end = std::min(
+        pop, filled + static_cast<std::size_t>(params_.immigrants * static_cast<double>(pop)));
+    for (std::size_t tries = 0; filled < immigrants_end && tries < max_attempts; ++tries) {
+      for (double& u : priority) u = rng.uniform(-100.0, 100.0);
+      decoder.decode(priority, next[filled]);
+      const CandidateScore s = evaluator.score(next[filled]);
+      if (!s.structurally_valid()) continue;
+      incumbents.offer(next[filled], s);
+      next_cost[filled] = s.cost;
+      ++filled;
+    }
     std::size_t attempts = 0;
     while (filled < pop && attempts < max_attempts) {
       child[0] = current[spin()];
       child[1] = current[spin()];
       if (rng.chance(params_.crossover_rate))
-        uniform_crossover(rng, params_.mix, child[0], child[1]);
+        paper::uniform_crossover(rng, params_.mix, child[0], child[1], scratch);
       for (Chromosome& c : child) {
         ++attempts;
-        mutate(rng, params_, c);
+        paper::mutate(rng, rates, c);
         // Validation (section V.C.3): offspring breaking a structural criterion are dropped;
         // lateness is left to the cost's penalty.
         const CandidateScore s = evaluator.score(c);

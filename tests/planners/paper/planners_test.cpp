@@ -157,11 +157,18 @@ TEST_P(PaperPlanners, WarmStartIsNeverLost) {
 
 INSTANTIATE_TEST_SUITE_P(GaAndPso, PaperPlanners, ::testing::Values("ga", "pso"));
 
-// Every simple start->destination path, by depth-first search.
+// Every simple start->destination path (every simple cycle through the start for a closed
+// tour), by depth-first search.
 void enumerate_paths(const Mission& m, std::vector<NodeIndex>& path, std::vector<bool>& seen,
                      const std::function<void(const std::vector<NodeIndex>&)>& visit) {
   const NodeIndex u = path.back();
-  if (u == m.destination()) {
+  if (m.closed_tour()) {
+    if (path.size() >= 3 && m.has_edge(u, m.start())) {
+      path.push_back(m.start());
+      visit(path);
+      path.pop_back();
+    }
+  } else if (u == m.destination()) {
     visit(path);
     return;
   }
@@ -176,8 +183,9 @@ void enumerate_paths(const Mission& m, std::vector<NodeIndex>& path, std::vector
 }
 
 TEST(GaPlanner, FindsTheBruteForceOptimumOnTinyInstances) {
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
     RandomMissionOptions o;
+    o.closed = seed > 4;
     o.nodes = 8;
     o.edges = 16;
     o.box = 4000.0;
@@ -200,17 +208,24 @@ TEST(GaPlanner, FindsTheBruteForceOptimumOnTinyInstances) {
     ASSERT_TRUE(r.found_feasible) << "seed " << seed;
     EXPECT_NEAR(evaluate(m, r.route).cost, best, 1e-12)
         << "seed " << seed << " (" << feasible_paths << " feasible paths)";
+    // The plain GA (no immigrants) may stall above it on a sparse graph, never below.
+    const SolveResult plain = run("ga", m, seed, 150, {{"immigrants", "0"}});
+    ASSERT_TRUE(plain.found_feasible) << "seed " << seed;
+    EXPECT_GE(evaluate(m, plain.route).cost, best - 1e-12);
   }
 }
 
 TEST(PaperParams, DefaultsMatchTheDocumentation) {
   const GaParams ga = parse_ga_params({});
-  EXPECT_EQ(ga.population, 50);
+  EXPECT_EQ(ga.population, 100);
+  EXPECT_DOUBLE_EQ(ga.immigrants, 0.3);
+  EXPECT_EQ(ga.stall, 100);
   EXPECT_EQ(ga.iterations, 250);
   EXPECT_DOUBLE_EQ(ga.mix, 0.5);
   EXPECT_EQ(ga.elite, 2);
   const PsoParams pso = parse_pso_params({});
-  EXPECT_EQ(pso.particles, 50);
+  EXPECT_EQ(pso.particles, 100);
+  EXPECT_EQ(pso.stall, 0);
   EXPECT_EQ(pso.iterations, 250);
   EXPECT_DOUBLE_EQ(pso.position_bound, 100.0);
   EXPECT_DOUBLE_EQ(pso.init_velocity, 20.0);

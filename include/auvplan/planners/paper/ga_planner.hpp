@@ -12,15 +12,16 @@ namespace auvplan {
 
 /// GA parameters (`--param key=value`); defaults and bounds in docs/planners-paper.md.
 struct GaParams {
-  std::int64_t population = 50;     ///< chromosomes per generation, [2, 100000]
-  std::int64_t iterations = 250;    ///< generations when the StopCondition sets none; 0: none
-  double crossover_rate = 0.9;      ///< probability a selected pair is recombined, [0, 1]
-  double mix = 0.5;                 ///< uniform crossover: per-gene swap probability, [0, 1]
-  double inversion_rate = 0.2;      ///< probability an offspring gets an inversion, [0, 1]
-  double insertion_rate = 0.2;      ///< ... an insertion (one gene moved), [0, 1]
-  double swap_rate = 0.2;           ///< ... a swap of two genes, [0, 1]
-  std::int64_t elite = 2;           ///< best chromosomes copied unchanged, [0, population - 1]
-  std::int64_t stall = 100;         ///< stall generations (no better best cost), 0: off
+  std::int64_t population = 100;  ///< chromosomes per generation, [2, 100000]
+  std::int64_t iterations = 250;  ///< generations when the StopCondition sets none; 0: none
+  double crossover_rate = 0.9;    ///< probability a selected pair is recombined, [0, 1]
+  double mix = 0.5;               ///< uniform crossover: per-gene swap probability, [0, 1]
+  double inversion_rate = 0.2;    ///< probability an offspring gets an inversion, [0, 1]
+  double insertion_rate = 0.2;    ///< ... an insertion (one gene moved), [0, 1]
+  double swap_rate = 0.2;         ///< ... a swap of two genes, [0, 1]
+  std::int64_t elite = 2;         ///< best chromosomes copied unchanged, [0, population - 1]
+  std::int64_t stall = 100;       ///< stall generations (no better best cost), 0: off
+  double immigrants = 0.3;        ///< share of each generation drawn fresh from the decoder, [0, 1]
   std::int64_t init_attempts = 20;  ///< decoder draws per initial chromosome to find a
                                     ///< structurally valid route, [1, 10000]
 };

@@ -11,7 +11,7 @@ namespace auvplan {
 
 /// PSO parameters (`--param key=value`); defaults and bounds in docs/planners-paper.md.
 struct PsoParams {
-  std::int64_t particles = 50;    ///< swarm size, [2, 100000]
+  std::int64_t particles = 100;   ///< swarm size, [2, 100000]
   std::int64_t iterations = 250;  ///< when the StopCondition sets none; 0: none, [0, 1e9]
   double w = 0.7298;              ///< inertia weight omega of eq. 8, [0, 2]
   double w_damp = 1.0;            ///< omega *= w_damp after each iteration, [0.5, 1]
