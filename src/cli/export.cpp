@@ -7,6 +7,7 @@
 
 #include <iostream>
 
+#include "auvplan/env/prepare.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/load.hpp"
 #include "auvplan/io/route_json.hpp"
@@ -20,18 +21,25 @@ struct ExportArgs {
   std::string mission;
   std::string format;
   std::string out;
+  bool quiet = false;
 };
 
 int run_export(const ExportArgs& a) {
   const ExportFormat format = parse_export_format(a.format);
-  const Mission mission = load_problem(a.mission);
+  EnvironmentReport report;
+  const Mission mission = load_problem(a.mission, report);
+  if (!a.quiet) {
+    for (const auto& note : report.notes) std::cerr << "environment: " << note << "\n";
+  }
   const Route route = read_route_json(a.route, mission);
   const std::string text = export_route(mission, route, format);
   if (a.out.empty() || a.out == "-") {
     std::cout << text;
   } else {
     write_file_atomic(a.out, text);
-    std::cerr << fmt::format("wrote {} ({}, {} waypoints)\n", a.out, a.format, route.nodes.size());
+    if (!a.quiet)
+      std::cerr << fmt::format("wrote {} ({}, {} waypoints)\n", a.out, a.format,
+                               route.nodes.size());
   }
   return kOk;
 }
@@ -47,6 +55,7 @@ const CommandRegistration registration{Command{
                      "(QGroundControl .plan, ArduSub) | qgc-wpl (QGC WPL 110 text)")
           ->required();
       sub.add_option("--out,-o", args->out, "output file (default: standard output)");
+      sub.add_flag("--quiet,-q", args->quiet, "print nothing but errors");
       return [args] { return run_export(*args); };
     }}};
 

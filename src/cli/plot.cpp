@@ -6,6 +6,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "auvplan/env/prepare.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/load.hpp"
 #include "auvplan/io/mission_json.hpp"
@@ -21,11 +22,16 @@ struct PlotArgs {
   std::string route;
   std::string mission;
   std::string out;
+  bool quiet = false;
   std::string title;
 };
 
 int run_plot(const PlotArgs& a) {
-  const Mission mission = load_problem(a.mission);
+  EnvironmentReport report;
+  const Mission mission = load_problem(a.mission, report);
+  if (!a.quiet) {
+    for (const auto& note : report.notes) std::cerr << "environment: " << note << "\n";
+  }
   const nlohmann::json doc = parse_json_text(read_text_file(a.route), a.route);
   const Route route = route_from_json(doc, mission, a.route);
   PlotOptions options;
@@ -43,7 +49,7 @@ int run_plot(const PlotArgs& a) {
     }
   }
   write_file_atomic(a.out, plot_route_svg(mission, route, options));
-  std::cerr << fmt::format("wrote {}\n", a.out);
+  if (!a.quiet) std::cerr << fmt::format("wrote {}\n", a.out);
   return kOk;
 }
 
@@ -55,6 +61,7 @@ const CommandRegistration registration{Command{
       sub.add_option("--mission,-m", args->mission, "the mission it was planned for")->required();
       sub.add_option("--out,-o", args->out, "SVG file to write")->required();
       sub.add_option("--title", args->title, "page title (default: the mission name)");
+      sub.add_flag("--quiet,-q", args->quiet, "print nothing but errors");
       return [args] { return run_plot(*args); };
     }}};
 

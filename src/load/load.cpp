@@ -21,11 +21,17 @@ ProblemFormat detect_format(const std::string& text) {
 }
 
 Mission load_problem(const std::string& path) {
+  EnvironmentReport report;
+  return load_problem(path, report);
+}
+
+Mission load_problem(const std::string& path, EnvironmentReport& report) {
+  report = {};
   const std::string text = read_text_file(path);
   switch (detect_format(text)) {
     case ProblemFormat::MissionJson: {
       MissionSpec spec = mission_spec_from_text(text, path);
-      prepare_environment(spec);
+      report = prepare_environment(spec);
       return Mission(std::move(spec));
     }
     case ProblemFormat::Oplib:

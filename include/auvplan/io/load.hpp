@@ -16,4 +16,9 @@ ProblemFormat detect_format(const std::string& text);
 
 Mission load_problem(const std::string& path);
 
+struct EnvironmentReport;
+/// load_problem that also hands back what the environment step did (edges removed by
+/// no-go zones / bathymetry, unusable legs, the binding budget), for the terminal.
+Mission load_problem(const std::string& path, EnvironmentReport& report);
+
 }  // namespace auvplan
