@@ -22,6 +22,7 @@
 #include <memory>
 
 #include "auvplan/eval/validator.hpp"
+#include "greedy.hpp"
 #include "separation.hpp"
 
 namespace auvplan::exact {
@@ -95,6 +96,88 @@ class Guard final : public CbcEventHandler {
   std::shared_ptr<Shared> shared_;
 };
 
+// Rounds the node's LP solution into a route: walk from the start along the largest
+// travel values while the destination stays reachable in time, close the route by a
+// shortest way, then insert nodes greedily with scores biased by their y values.
+class LpRouteHeuristic final : public CbcHeuristic {
+ public:
+  LpRouteHeuristic(CbcModel& cbc, std::shared_ptr<Shared> shared)
+      : CbcHeuristic(cbc), shared_(std::move(shared)) {
+    setHeuristicName("lp-route");
+  }
+  CbcHeuristic* clone() const override { return new LpRouteHeuristic(*this); }
+  void resetModel(CbcModel* cbc) override { model_ = cbc; }
+  bool shouldHeurRun(int /*whereFrom*/) override { return true; }
+
+  int solution(double& objective, double* new_solution) override {
+    const OpModel& om = *shared_->model;
+    const Mission& m = om.mission();
+    const double* x = model_->solver()->getColSolution();
+    if (x == nullptr) return 0;
+    const auto n = static_cast<NodeIndex>(om.nodes());
+    const NodeIndex s = om.start();
+    const NodeIndex d = om.destination();
+    const double budget = m.time_available();
+    visited_.assign(static_cast<std::size_t>(n), 0);
+    Route seed;
+    seed.nodes.push_back(s);
+    visited_[static_cast<std::size_t>(s)] = 1;
+    double time = m.node_time(s);
+    NodeIndex cur = s;
+    while (true) {
+      NodeIndex next = -1;
+      double best = 0.05;
+      double leg_best = 0.0;
+      for (const int pi : om.pairs_at(cur)) {
+        const Pair& p = om.pairs()[static_cast<std::size_t>(pi)];
+        const NodeIndex v = p.a == cur ? p.b : p.a;
+        if (v == d || visited_[static_cast<std::size_t>(v)] != 0) continue;
+        const int c = om.directed() ? p.travel[p.a == cur ? 0 : 1] : p.travel[0];
+        if (c < 0 || x[c] <= best) continue;
+        const double leg = om.columns()[static_cast<std::size_t>(c)].time +
+                           (p.task >= 0 ? m.edge(p.edge).task.duration : 0.0);
+        if (time + leg + m.node_time(v) + om.time_to_destination(v) > budget) continue;
+        best = x[c];
+        next = v;
+        leg_best = leg;
+      }
+      if (next < 0) break;
+      time += leg_best + m.node_time(next);
+      visited_[static_cast<std::size_t>(next)] = 1;
+      seed.nodes.push_back(next);
+      cur = next;
+    }
+    // Close by the shortest way; give up when it crosses the walk.
+    for (NodeIndex v = om.toward_destination(cur); v >= 0; v = om.toward_destination(v)) {
+      if (v != d && visited_[static_cast<std::size_t>(v)] != 0) return 0;
+      seed.nodes.push_back(v);
+      if (v == d) break;
+      visited_[static_cast<std::size_t>(v)] = 1;
+    }
+    if (seed.nodes.back() != d) return 0;
+    if (om.closed() && seed.nodes.size() < 4) seed.nodes.clear();
+    bias_.assign(static_cast<std::size_t>(n), 0.2);
+    for (NodeIndex i = 0; i < n; ++i) {
+      const int c = om.node_col(i);
+      if (c >= 0) bias_[static_cast<std::size_t>(i)] += x[c];
+    }
+    const Route route = greedy_route(m, seed, &bias_);
+    if (route.nodes.empty()) return 0;
+    const std::vector<double> v = om.encode(route);
+    if (v.empty()) return 0;
+    const double w = om.weight_of(v.data());
+    if (-w >= objective - 1e-9) return 0;
+    std::copy(v.begin(), v.end(), new_solution);
+    objective = -w;
+    return 1;
+  }
+
+ private:
+  std::shared_ptr<Shared> shared_;
+  std::vector<std::uint8_t> visited_;
+  std::vector<double> bias_;
+};
+
 }  // namespace
 
 CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double warm_weight,
@@ -141,6 +224,20 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     solver.resolve();
   }
   out.root_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
+  // Root reduced-cost fixing: a column whose reduced cost alone takes the root bound below
+  // the incumbent can never be in a better route. This empties most of a dense graph.
+  if (!warm.empty() && solver.isProvenOptimal()) {
+    const double* rc = solver.getReducedCost();
+    const double* x = solver.getColSolution();
+    const double slack = out.root_bound - warm_weight;
+    for (int c = 0; c < ncols; ++c) {
+      if (x[c] < 1e-9 && cols[static_cast<std::size_t>(c)].lb == 0.0 && rc[c] > slack + 1e-6) {
+        solver.setColUpper(c, 0.0);
+        ++out.fixed;
+      }
+    }
+    solver.resolve();
+  }
   if (solver.isProvenPrimalInfeasible()) {
     out.finished = warm.empty();
     out.proven_infeasible = warm.empty();
@@ -171,6 +268,8 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   Guard guard(shared);
   cbc.passInEventHandler(&guard);
 
+  LpRouteHeuristic lp_route(cbc, shared);
+  cbc.addHeuristic(&lp_route);
   if (params.heuristics) {
     CbcRounding rounding(cbc);
     cbc.addHeuristic(&rounding);

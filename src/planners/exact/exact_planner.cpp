@@ -126,9 +126,9 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   if (options.verbose) {
     std::cerr << fmt::format(
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts, {} candidates "
-        "rejected, LP {:.4f}, root {:.4f}\n",
+        "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at the root\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
-        out.rejected, out.lp_bound, out.root_bound);
+        out.rejected, out.lp_bound, out.root_bound, out.fixed);
   }
   return result;
 }

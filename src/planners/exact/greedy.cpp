@@ -1,5 +1,6 @@
 #include "greedy.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -32,12 +33,12 @@ Leg price(const Mission& m, NodeIndex u, NodeIndex v) {
 
 }  // namespace
 
-Route greedy_route(const Mission& m, const Route& seed_route) {
+Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<double>* bias) {
   const auto n = static_cast<NodeIndex>(m.size());
   const NodeIndex s = m.start();
   const double budget = m.time_available();
   std::vector<NodeIndex> nodes = seed_route.nodes;
-  if (m.closed_tour()) {
+  if (m.closed_tour() && nodes.size() < 4) {
     // The best feasible triangle s-a-b-s.
     double best = -1.0;
     for (const NodeIndex a : m.neighbours(s)) {
@@ -56,48 +57,115 @@ Route greedy_route(const Mission& m, const Route& seed_route) {
     }
   }
   if (nodes.size() < 2) return {};
+  auto evaluate = [&](const std::vector<NodeIndex>& r, double& t, double& w) {
+    t = 0.0;
+    w = 0.0;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      const bool closing = m.closed_tour() && k + 1 == r.size();
+      if (!closing) {
+        t += m.node_time(r[k]);
+        w += m.node_weight(r[k]);
+      }
+      if (k > 0) {
+        const Leg leg = price(m, r[k - 1], r[k]);
+        t += leg.time;
+        w += leg.weight;
+      }
+    }
+  };
   std::vector<std::uint8_t> in_route(static_cast<std::size_t>(n), 0);
   double time = 0.0;
-  for (std::size_t k = 0; k < nodes.size(); ++k) {
-    const bool closing = m.closed_tour() && k + 1 == nodes.size();
-    if (!closing) time += m.node_time(nodes[k]);
-    in_route[static_cast<std::size_t>(nodes[k])] = 1;
-    if (k > 0) time += price(m, nodes[k - 1], nodes[k]).time;
-  }
+  double weight = 0.0;
+  evaluate(nodes, time, weight);
   if (!(time <= budget)) return {};
+  for (const NodeIndex v : nodes) in_route[static_cast<std::size_t>(v)] = 1;
 
-  while (true) {
-    double best_score = 0.0;
-    NodeIndex best_node = -1;
-    std::size_t best_pos = 0;
-    double best_dt = 0.0;
-    for (NodeIndex k = 0; k < n; ++k) {
-      if (in_route[static_cast<std::size_t>(k)] != 0) continue;
-      for (std::size_t j = 0; j + 1 < nodes.size(); ++j) {
-        const NodeIndex u = nodes[j];
-        const NodeIndex v = nodes[j + 1];
-        const Leg uk = price(m, u, k);
-        if (!std::isfinite(uk.time)) continue;
-        const Leg kv = price(m, k, v);
-        if (!std::isfinite(kv.time)) continue;
-        const Leg uv = price(m, u, v);
-        const double dt = uk.time + kv.time + m.node_time(k) - uv.time;
-        if (time + dt > budget) continue;
-        const double dw = uk.weight + kv.weight + m.node_weight(k) - uv.weight;
-        if (dw <= 1e-12) continue;
-        const double score = dw / std::max(dt, 1e-9);
-        if (score > best_score) {
-          best_score = score;
-          best_node = k;
-          best_pos = j + 1;
-          best_dt = dt;
+  // Cheapest-ratio insertion until nothing more fits.
+  auto insert_all = [&](std::vector<NodeIndex>& r, double& t) {
+    while (true) {
+      double best_score = 0.0;
+      NodeIndex best_node = -1;
+      std::size_t best_pos = 0;
+      double best_dt = 0.0;
+      for (NodeIndex k = 0; k < n; ++k) {
+        if (in_route[static_cast<std::size_t>(k)] != 0) continue;
+        for (std::size_t j = 0; j + 1 < r.size(); ++j) {
+          const NodeIndex u = r[j];
+          const NodeIndex v = r[j + 1];
+          const Leg uk = price(m, u, k);
+          if (!std::isfinite(uk.time)) continue;
+          const Leg kv = price(m, k, v);
+          if (!std::isfinite(kv.time)) continue;
+          const Leg uv = price(m, u, v);
+          const double dt = uk.time + kv.time + m.node_time(k) - uv.time;
+          if (t + dt > budget) continue;
+          const double dw = uk.weight + kv.weight + m.node_weight(k) - uv.weight;
+          if (dw <= 1e-12) continue;
+          double score = dw / std::max(dt, 1e-9);
+          if (bias != nullptr) score *= (*bias)[static_cast<std::size_t>(k)];
+          if (score > best_score) {
+            best_score = score;
+            best_node = k;
+            best_pos = j + 1;
+            best_dt = dt;
+          }
+        }
+      }
+      if (best_node < 0) return;
+      r.insert(r.begin() + static_cast<std::ptrdiff_t>(best_pos), best_node);
+      in_route[static_cast<std::size_t>(best_node)] = 1;
+      t += best_dt;
+    }
+  };
+
+  // Local search: insertion, then 2-opt (shorter for the same weight, or heavier), then
+  // drop-and-refill of single nodes, until no move improves.
+  constexpr double kEps = 1e-9;
+  for (int round = 0; round < 100; ++round) {
+    insert_all(nodes, time);
+    evaluate(nodes, time, weight);
+    bool improved = false;
+    for (std::size_t i = 1; i + 1 < nodes.size() && !improved; ++i) {
+      for (std::size_t j = i + 1; j + 1 < nodes.size() && !improved; ++j) {
+        if (!m.has_edge(nodes[i - 1], nodes[j]) || !m.has_edge(nodes[i], nodes[j + 1])) continue;
+        std::vector<NodeIndex> r = nodes;
+        std::reverse(r.begin() + static_cast<std::ptrdiff_t>(i),
+                     r.begin() + static_cast<std::ptrdiff_t>(j) + 1);
+        double t2 = 0.0;
+        double w2 = 0.0;
+        evaluate(r, t2, w2);
+        if (!std::isfinite(t2) || t2 > budget) continue;
+        if (w2 > weight + kEps || (w2 >= weight - kEps && t2 < time - 1e-6)) {
+          nodes = std::move(r);
+          time = t2;
+          weight = w2;
+          improved = true;
         }
       }
     }
-    if (best_node < 0) break;
-    nodes.insert(nodes.begin() + static_cast<std::ptrdiff_t>(best_pos), best_node);
-    in_route[static_cast<std::size_t>(best_node)] = 1;
-    time += best_dt;
+    for (std::size_t i = 1; i + 1 < nodes.size() && !improved; ++i) {
+      if (!m.has_edge(nodes[i - 1], nodes[i + 1])) continue;
+      if (m.closed_tour() && nodes.size() <= 4) break;
+      std::vector<NodeIndex> r = nodes;
+      const NodeIndex dropped = r[i];
+      r.erase(r.begin() + static_cast<std::ptrdiff_t>(i));
+      double t2 = 0.0;
+      double w2 = 0.0;
+      evaluate(r, t2, w2);
+      if (!std::isfinite(t2) || t2 > budget) continue;
+      in_route[static_cast<std::size_t>(dropped)] = 1;  // not re-inserted by this refill
+      insert_all(r, t2);
+      evaluate(r, t2, w2);
+      if (w2 > weight + kEps && t2 <= budget) {
+        nodes = std::move(r);
+        time = t2;
+        weight = w2;
+        improved = true;
+      }
+      std::fill(in_route.begin(), in_route.end(), 0);
+      for (const NodeIndex v : nodes) in_route[static_cast<std::size_t>(v)] = 1;
+    }
+    if (!improved) break;
   }
 
   Route route;

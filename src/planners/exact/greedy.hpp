@@ -1,6 +1,8 @@
 #pragma once
 // A simple ratio-insertion route, the exact planner's own start when `auto` is missing.
 
+#include <vector>
+
 #include "auvplan/model/mission.hpp"
 #include "auvplan/model/route.hpp"
 
@@ -8,7 +10,10 @@ namespace auvplan::exact {
 
 /// A feasible route built by cheapest-ratio insertion from `seed_route` (the shortest path,
 /// or empty for a closed tour: then the best triangle through the start is tried first).
-/// Returns an empty route when nothing feasible is found.
-Route greedy_route(const Mission& mission, const Route& seed_route);
+/// `bias` (one factor per node, optional) multiplies each insertion's profit-per-time
+/// score, so that an LP solution can steer the choice. Returns an empty route when nothing
+/// feasible is found.
+Route greedy_route(const Mission& mission, const Route& seed_route,
+                   const std::vector<double>* bias = nullptr);
 
 }  // namespace auvplan::exact

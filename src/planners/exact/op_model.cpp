@@ -108,7 +108,8 @@ OpModel::OpModel(const Mission& mission) : mission_(&mission) {
   auto entry_fwd = [&](NodeIndex i) { return m.node_time(i); };
   std::vector<NodeIndex> pred;
   const std::vector<double> fwd = dijkstra(m, start_, true, fwd_blocked, entry_fwd, &pred);
-  const std::vector<double> back = dijkstra(m, dest_, false, blocked, entry, nullptr);
+  back_ = dijkstra(m, dest_, false, blocked, entry, &toward_dest_);
+  const std::vector<double>& back = back_;
   const auto at = [](const std::vector<double>& v, NodeIndex i) {
     return v[static_cast<std::size_t>(i)];
   };

@@ -72,6 +72,19 @@ class OpModel {
   /// The 0/1 vector of a route; empty when the route uses something the model lacks.
   std::vector<double> encode(const Route& route) const;
 
+  /// Pairs incident to node i.
+  const std::vector<int>& pairs_at(NodeIndex i) const noexcept {
+    return pairs_at_[static_cast<std::size_t>(i)];
+  }
+  /// Shortest time from i to the destination (node times after i), +infinity if none.
+  double time_to_destination(NodeIndex i) const noexcept {
+    return back_[static_cast<std::size_t>(i)];
+  }
+  /// The next node on a shortest way from i to the destination, -1 at the destination.
+  NodeIndex toward_destination(NodeIndex i) const noexcept {
+    return toward_dest_[static_cast<std::size_t>(i)];
+  }
+
   /// Travel columns of the pair joining i and j; -1 if none.
   int pair_of(NodeIndex i, NodeIndex j) const;
 
@@ -88,6 +101,8 @@ class OpModel {
   std::vector<SparseRow> rows_;
   std::vector<std::vector<int>> pairs_at_;  ///< pairs incident to each node
   Route shortest_;
+  std::vector<double> back_;
+  std::vector<NodeIndex> toward_dest_;
 };
 
 }  // namespace auvplan::exact

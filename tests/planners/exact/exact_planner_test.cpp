@@ -25,13 +25,14 @@ SolveResult solve_exact(const Mission& m, StopCondition stop = StopCondition{},
 }
 
 // Compares the exact planner with brute force on `count` random missions of one kind.
-void check_against_brute_force(const RandomKind& kind, std::uint64_t first_seed, int count) {
+void check_against_brute_force(const RandomKind& kind, std::uint64_t first_seed, int count,
+                               const PlannerParams& params = {}) {
   int feasible = 0;
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
     const Mission m(test_exact::random_spec(kind, seed));
     const double optimum = BruteForce(m).solve();
-    const SolveResult r = solve_exact(m);
+    const SolveResult r = solve_exact(m, StopCondition{}, params);
     SCOPED_TRACE(fmt::format("seed {} n {} closed {} transit {} asymmetric {} nodes {}", seed,
                              kind.n, kind.closed, kind.allow_transit, kind.asymmetric,
                              kind.node_tasks));
@@ -83,6 +84,14 @@ TEST(ExactPlanner, AsymmetricTimesMatchBruteForce) {
 TEST(ExactPlanner, SparseGraphsMatchBruteForce) {
   check_against_brute_force({.n = 8, .edge_probability = 0.35}, 800, 25);
   check_against_brute_force({.n = 8, .edge_probability = 0.4, .closed = true}, 850, 15);
+}
+
+// CBC's own heuristics and strong branching propose incumbents the LP rows alone accept;
+// the guard must reject the ones that are not routes.
+TEST(ExactPlanner, GuardedCbcHeuristicsMatchBruteForce) {
+  const PlannerParams cbc = {{"heuristics", "true"}, {"strong", "5"}, {"warm_start", "false"}};
+  check_against_brute_force({.n = 8, .node_tasks = true}, 1000, 20, cbc);
+  check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 1100, 15, cbc);
 }
 
 TEST(ExactPlanner, MissionWithNoRouteInTimeIsInfeasible) {
@@ -144,7 +153,8 @@ TEST(ExactPlanner, WarmStartIsNeverLost) {
   ASSERT_EQ(first.status, SolveStatus::Optimal);
   SolveOptions options;
   options.warm_start = first.route;
-  const SolveResult again = solve_exact(m, StopCondition{}, {{"heuristics", "false"}}, options);
+  const SolveResult again =
+      solve_exact(m, StopCondition{}, {{"heuristics", "true"}, {"strong", "5"}}, options);
   ASSERT_EQ(again.status, SolveStatus::Optimal);
   EXPECT_NEAR(validate(m, again.route).weight, validate(m, first.route).weight, 1e-9);
 }

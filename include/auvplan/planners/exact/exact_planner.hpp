@@ -14,8 +14,8 @@ namespace auvplan {
 struct ExactParams {
   bool warm_start = true;         ///< warm_start: start from the `auto` heuristic's route
   double warm_start_time = -1.0;  ///< warm_start_time: heuristic's seconds (< 0: automatic)
-  bool heuristics = true;         ///< heuristics: CBC's primal heuristics (guarded)
-  std::int64_t strong = 5;        ///< strong: strong-branching candidates per node
+  bool heuristics = false;        ///< heuristics: also CBC's own primal heuristics (guarded)
+  std::int64_t strong = 0;        ///< strong: strong-branching candidates per node
   double gap = 0.0;               ///< gap: stop at this relative gap (0: prove optimality)
   std::int64_t log = 0;           ///< log: CBC log level (0-3), stderr
 };
