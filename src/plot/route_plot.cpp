@@ -41,6 +41,12 @@ double nice_step(double range, int target) {
   return 10.0 * mag;
 }
 
+// Rounded for a label; never "-0".
+double tick_value(double v) {
+  const double r = std::round(v * 1000.0) / 1000.0;
+  return r == 0.0 ? 0.0 : r;
+}
+
 std::string num(double v) { return fmt::format("{:.1f}", v); }
 
 void frame(std::string& out, const Box& b, const std::string& title) {
@@ -60,7 +66,7 @@ void ticks(std::string& out, const Axes& a, double xscale, double yscale, const 
         "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{2}\" stroke=\"#eeeeee\"/>"
         "<text x=\"{0}\" y=\"{3}\" font-size=\"10\" text-anchor=\"middle\">{4:g}</text>\n",
         num(a.sx(x)), num(a.box.y), num(a.box.y + a.box.h), num(a.box.y + a.box.h + 13),
-        std::round(x * xscale * 1000.0) / 1000.0);
+        tick_value(x * xscale));
   }
   const double ys = nice_step((a.y1 - a.y0) * yscale, 5) / yscale;
   for (double y = std::ceil(a.y0 / ys) * ys; y_ticks && y <= a.y1 + 1e-9; y += ys) {
@@ -68,7 +74,7 @@ void ticks(std::string& out, const Axes& a, double xscale, double yscale, const 
         "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"#eeeeee\"/>"
         "<text x=\"{3}\" y=\"{4}\" font-size=\"10\" text-anchor=\"end\">{5:g}</text>\n",
         num(a.box.x), num(a.sy(y)), num(a.box.x + a.box.w), num(a.box.x - 4), num(a.sy(y) + 3),
-        std::round(y * yscale * 1000.0) / 1000.0);
+        tick_value(y * yscale));
   }
   out += fmt::format("<text x=\"{}\" y=\"{}\" font-size=\"10\" text-anchor=\"end\">{}</text>\n",
                      num(a.box.x + a.box.w), num(a.box.y + a.box.h + 26), xml_escape(xunit));
