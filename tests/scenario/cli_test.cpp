@@ -18,8 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One folder per test: ctest may run these tests in parallel.
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "auvplan_scenario_cli";
+  const auto* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::path(::testing::TempDir()) / "auvplan_scenario_cli" /
+                       (std::string(test->test_suite_name()) + "." + test->name());
   fs::create_directories(dir);
   const fs::path p = dir / name;
   fs::remove(p);
