@@ -1,9 +1,6 @@
 #include "auvplan/planners/paper/ga_planner.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
-#include <cstdio>
 #include <numeric>
 #include <vector>
 
@@ -49,6 +46,7 @@ SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
   PriorityDecoder decoder(mission);
   RouteEvaluator evaluator(mission, options.cost);
   paper::Incumbents incumbents;
+  paper::Progress progress(options.verbose, "ga");
   SolveResult result;
   result.planner = "ga";
 
@@ -165,10 +163,7 @@ SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
     ++generation;
     since_improvement = incumbents.best_cost() < best_before ? 0 : since_improvement + 1;
     result.convergence.push_back(incumbents.best_cost());
-    if (options.verbose && generation % 50 == 0) {
-      fmt::print(stderr, "ga: generation {} best cost {:.6f} best feasible {:.6f}\n", generation,
-                 incumbents.best_cost(), incumbents.best_feasible_cost());
-    }
+    progress.report(generation, incumbents, timer);
   }
 
   result.iterations = generation;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cstdio>
+
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
 
@@ -50,6 +52,15 @@ IterationBudget IterationBudget::make(const StopCondition& stop, std::int64_t ow
                      "--iterations or stall=N");
   }
   return b;
+}
+
+void Progress::report(std::int64_t iteration, const Incumbents& incumbents, const RunTimer& timer) {
+  if (!enabled_) return;
+  const double now = timer.seconds();
+  if (now < next_) return;
+  next_ = now + 1.0;
+  fmt::print(stderr, "{}: {:.1f} s, iteration {}, best cost {:.6f}, best feasible {:.6f}\n",
+             planner_, now, iteration, incumbents.best_cost(), incumbents.best_feasible_cost());
 }
 
 }  // namespace auvplan::paper

@@ -64,4 +64,16 @@ class RunTimer {
   std::chrono::steady_clock::time_point started_;
 };
 
+/// Progress lines on stderr (SolveOptions::verbose), at most one a second.
+class Progress {
+ public:
+  Progress(bool enabled, const char* planner) : enabled_(enabled), planner_(planner) {}
+  void report(std::int64_t iteration, const Incumbents& incumbents, const RunTimer& timer);
+
+ private:
+  bool enabled_;
+  const char* planner_;
+  double next_ = 1.0;
+};
+
 }  // namespace auvplan::paper

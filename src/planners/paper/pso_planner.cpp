@@ -1,9 +1,6 @@
 #include "auvplan/planners/paper/pso_planner.hpp"
 
-#include <fmt/format.h>
-
 #include <algorithm>
-#include <cstdio>
 #include <vector>
 
 #include "auvplan/model/rng.hpp"
@@ -45,6 +42,7 @@ SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
   PriorityDecoder decoder(mission);
   RouteEvaluator evaluator(mission, options.cost);
   paper::Incumbents incumbents;
+  paper::Progress progress(options.verbose, "pso");
   SolveResult result;
   result.planner = "pso";
 
@@ -124,10 +122,7 @@ SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
     ++iteration;
     since_improvement = improved ? 0 : since_improvement + 1;
     result.convergence.push_back(incumbents.best_cost());
-    if (options.verbose && iteration % 50 == 0) {
-      fmt::print(stderr, "pso: iteration {} best cost {:.6f} best feasible {:.6f}\n", iteration,
-                 incumbents.best_cost(), incumbents.best_feasible_cost());
-    }
+    progress.report(iteration, incumbents, timer);
   }
 
   result.iterations = iteration;
