@@ -35,6 +35,7 @@ struct ExperimentArgs {
   CommonArgs common;
   int seeds = 10;
   std::uint64_t scenario_seed = 1;
+  bool vary_graph = false;
   std::string scenarios = "G1,G2";
   int runs = 100;
 };
@@ -123,6 +124,7 @@ int table2_command(const ExperimentArgs& a) {
   Table2Config config;
   config.scenarios = split_list(a.scenarios, "--scenarios");
   config.scenario_seed = a.scenario_seed;
+  config.vary_graph = a.vary_graph;
   config.planners = setups(a.common, default_table2_planners());
   config.seeds = a.seeds;
   config.base_seed = a.common.base_seed;
@@ -130,11 +132,19 @@ int table2_command(const ExperimentArgs& a) {
   const ExperimentResult result = run_table2(config, progress_printer(a.common.quiet));
   write_outputs(a.common, result);
 
-  std::cout << fmt::format(
-      "Table II reproduction: medians over {} planner seeds ({}..{}), one fixed graph per "
-      "scenario\n(generator seed {}); exact, if run, runs once per scenario.\n",
-      a.seeds, a.common.base_seed, a.common.base_seed + static_cast<std::uint64_t>(a.seeds) - 1,
-      a.scenario_seed);
+  const std::uint64_t last_seed = a.common.base_seed + static_cast<std::uint64_t>(a.seeds) - 1;
+  if (a.vary_graph) {
+    std::cout << fmt::format(
+        "Table II reproduction: medians over {} graphs per scenario (generator seeds {}..{}), "
+        "each with\nplanner seed {}..{}; exact, if run, once per graph.\n",
+        a.seeds, a.scenario_seed, a.scenario_seed + static_cast<std::uint64_t>(a.seeds) - 1,
+        a.common.base_seed, last_seed);
+  } else {
+    std::cout << fmt::format(
+        "Table II reproduction: medians over {} planner seeds ({}..{}), one fixed graph per "
+        "scenario\n(generator seed {}); exact, if run, runs once per scenario.\n",
+        a.seeds, a.common.base_seed, last_seed, a.scenario_seed);
+  }
   for (const auto& sc : result.scenarios) {
     std::vector<const Aggregate*> columns;
     for (const auto& ag : result.aggregates) {
@@ -196,6 +206,8 @@ int table2_command(const ExperimentArgs& a) {
           return value(g.gap.median, "{:.2f}") + (g.reference_optimal ? "" : "*");
         },
         {});
+    row("reached best weight",
+        [](const Aggregate& g) { return fmt::format("{}/{}", g.reached_reference, g.runs); }, {});
     std::cout << "\n" << table.render("");
   }
   std::cout << "\n  weight = sum of priority/risk (eq. 5); cost = eq. 10 (lower is better).\n"
@@ -334,6 +346,9 @@ const CommandRegistration registration{Command{
       t2->add_option("--scenarios", a->scenarios, "comma-separated presets")->capture_default_str();
       t2->add_option("--scenario-seed", a->scenario_seed, "generator seed of the G1/G2 graphs")
           ->capture_default_str();
+      t2->add_flag("--vary-graph", a->vary_graph,
+                   "a new graph per seed index k (generator seed scenario-seed + k) instead of "
+                   "one fixed graph");
       CLI::App* mc = sub.add_subcommand(
           "montecarlo", "Fig. 8: a new random 20-waypoint topology per run, GA and PSO");
       add_common(*mc, a->common, "pso,ga");

@@ -64,7 +64,7 @@ std::string aggregates_csv(const std::vector<Aggregate>& aggregates) {
       out += fmt::format(",{}_{}", m, stat);
     }
   }
-  out += ",feasible_rate,valid_rate,best_cost_feasible_rate,reference_optimal\n";
+  out += ",feasible_rate,valid_rate,best_cost_feasible_rate,reference_optimal,reached_reference\n";
   for (const auto& a : aggregates) {
     out += fmt::format("{},{},{}", field(a.scenario), field(a.planner), a.runs);
     for (const Summary* s : {&a.seconds, &a.cost, &a.travel_time, &a.distance, &a.weight, &a.tasks,
@@ -73,8 +73,9 @@ std::string aggregates_csv(const std::vector<Aggregate>& aggregates) {
       out += fmt::format(",{},{},{},{},{}", num(s->mean), num(s->sd), num(s->min), num(s->median),
                          num(s->max));
     }
-    out += fmt::format(",{},{},{},{}\n", num(a.feasible_rate), num(a.valid_rate),
-                       num(a.best_cost_feasible_rate), a.reference_optimal ? 1 : 0);
+    out += fmt::format(",{},{},{},{},{}\n", num(a.feasible_rate), num(a.valid_rate),
+                       num(a.best_cost_feasible_rate), a.reference_optimal ? 1 : 0,
+                       a.reached_reference);
   }
   return out;
 }

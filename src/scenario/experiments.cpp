@@ -175,21 +175,29 @@ ExperimentResult run_table2(const Table2Config& config, const ProgressFn& progre
   out.planners = check_planners(config.planners);
   const std::vector<PlannerSetup> planners = available_setups(config.planners, out.planners);
 
-  std::vector<std::unique_ptr<Mission>> missions;
-  for (const auto& name : config.scenarios) {
-    ScenarioSpec s = scenario_preset(name);
-    s.seed = config.scenario_seed;
-    MissionSpec spec = generate_scenario(s);
-    out.scenarios.push_back(info_of(s, spec));
-    missions.push_back(std::make_unique<Mission>(std::move(spec)));
+  // missions[m][g]: scenario m, graph g (one graph, or one per seed index with vary_graph).
+  const int graphs = config.vary_graph ? config.seeds : 1;
+  std::vector<std::vector<std::unique_ptr<Mission>>> missions(config.scenarios.size());
+  std::vector<std::vector<std::uint64_t>> graph_seeds(config.scenarios.size());
+  for (std::size_t m = 0; m < config.scenarios.size(); ++m) {
+    for (int g = 0; g < graphs; ++g) {
+      ScenarioSpec s = scenario_preset(config.scenarios[m]);
+      s.seed = config.scenario_seed + static_cast<std::uint64_t>(g);
+      MissionSpec spec = generate_scenario(s);
+      if (g == 0) out.scenarios.push_back(info_of(s, spec));
+      graph_seeds[m].push_back(s.seed);
+      missions[m].push_back(std::make_unique<Mission>(std::move(spec)));
+    }
   }
 
   std::vector<Job> jobs;
   for (std::size_t m = 0; m < missions.size(); ++m) {
     for (const auto& p : planners) {
-      const int runs = p.once_per_scenario ? 1 : config.seeds;
+      // A deterministic planner runs once per graph; the others once per seed index.
+      const int runs = p.once_per_scenario ? graphs : config.seeds;
       for (int k = 0; k < runs; ++k) {
-        jobs.push_back({missions[m].get(), out.scenarios[m].name, out.scenarios[m].seed, &p,
+        const auto g = static_cast<std::size_t>(config.vary_graph ? k : 0);
+        jobs.push_back({missions[m][g].get(), out.scenarios[m].name, graph_seeds[m][g], &p,
                         static_cast<std::size_t>(k),
                         config.base_seed + static_cast<std::uint64_t>(k)});
       }

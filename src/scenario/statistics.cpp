@@ -83,6 +83,7 @@ std::vector<Aggregate> aggregate_runs(const std::vector<RunRecord>& runs) {
       const auto ref = best_weight.find(mk);
       if (r->metrics.feasible && r->valid && ref != best_weight.end() && ref->second > 0.0) {
         gap.push_back(100.0 * (ref->second - r->metrics.weight) / ref->second);
+        if (r->metrics.weight >= ref->second * (1.0 - 1e-9)) ++a.reached_reference;
       }
     }
     const auto n = static_cast<double>(g.size());

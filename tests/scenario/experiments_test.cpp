@@ -94,6 +94,9 @@ TEST(Aggregate, GroupsInOrderWithRatesMediansAndGaps) {
   EXPECT_DOUBLE_EQ(ga.gap.min, 37.5);
   EXPECT_DOUBLE_EQ(ga.gap.max, 50.0);
   EXPECT_TRUE(ga.reference_optimal);
+  EXPECT_EQ(ga.reached_reference, 0U);
+  EXPECT_EQ(ag[3].reached_reference, 1U);
+  EXPECT_EQ(ag[2].reached_reference, 1U);
   EXPECT_DOUBLE_EQ(ag[1].gap.median, 62.5);
   // G2: the only run is its own reference, nothing proven.
   EXPECT_DOUBLE_EQ(ag[2].gap.median, 0.0);
@@ -261,6 +264,25 @@ TEST(Table2, RunsEverySeedOnOneFixedGraphPerScenario) {
       EXPECT_TRUE(r.runs[i].valid) << r.runs[i].validation;
     }
   }
+}
+
+TEST(Table2, VaryGraphGivesEachSeedItsOwnGraph) {
+  Table2Config c;
+  c.scenarios = {"G1"};
+  c.seeds = 3;
+  c.scenario_seed = 10;
+  c.vary_graph = true;
+  PlannerSetup once{.name = "ga", .iterations = 3};
+  once.once_per_scenario = true;
+  c.planners = {PlannerSetup{.name = "pso", .iterations = 3}, once};
+  const ExperimentResult r = run_table2(c);
+  for (const auto& run : r.runs) {
+    EXPECT_EQ(run.scenario_seed, 10 + run.run) << run.planner;  // once per graph, too
+    EXPECT_EQ(run.seed, 1 + run.run);
+  }
+  std::size_t available = 0;
+  for (const auto& p : r.planners) available += p.available ? 1 : 0;
+  EXPECT_EQ(r.runs.size(), 3 * available);
 }
 
 TEST(TextTable, AlignsColumns) {

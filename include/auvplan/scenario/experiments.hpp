@@ -96,6 +96,8 @@ struct Aggregate {
   /// optimum when `reference_optimal`); over runs with a feasible route.
   Summary gap;
   bool reference_optimal = false;
+  /// Runs whose feasible weight reaches the reference (within a relative 1e-9).
+  std::size_t reached_reference = 0;
 };
 
 /// Groups runs by (scenario, planner) in order of first appearance. The gap reference is
@@ -125,6 +127,9 @@ std::vector<PlannerSetup> default_table2_planners();
 struct Table2Config {
   std::vector<std::string> scenarios = {"G1", "G2"};  ///< preset names
   std::uint64_t scenario_seed = 1;  ///< one fixed graph per scenario, like the paper's
+  /// Instead: a new graph per seed index k (generator seed scenario_seed + k), on which
+  /// every planner runs with seed base_seed + k (exact: once per graph).
+  bool vary_graph = false;
   std::vector<PlannerSetup> planners = default_table2_planners();
   int seeds = 10;
   std::uint64_t base_seed = 1;  ///< seed index k runs with planner seed base_seed + k
