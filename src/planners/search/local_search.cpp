@@ -52,6 +52,9 @@ void LocalSearch::for_each_insert_leg(const SearchRoute& r, NodeIndex k, F&& f) 
 }
 
 void LocalSearch::optimise(SearchRoute& r) {
+  // Trading weight for time can end below a feasible input; never return worse than it.
+  const bool fits = r.time() <= t_.budget();
+  if (fits) input_ = r;
   rate_ = r.time() > 0.0 ? params_.exchange_rate * r.weight() / r.time() : 0.0;
   // With an exchange rate, reordering moves may trade weight for time, so the rounds are
   // capped.
@@ -61,6 +64,7 @@ void LocalSearch::optimise(SearchRoute& r) {
     if (exchange(r)) continue;
     break;
   }
+  if (fits && (input_.weight() > r.weight() + kWeightEps || r.time() > t_.budget())) r = input_;
 }
 
 void LocalSearch::mark_all(const SearchRoute& r) {
@@ -97,7 +101,7 @@ bool LocalSearch::moves_from(SearchRoute& r, int p) {
 }
 
 bool LocalSearch::removal_at(SearchRoute& r, int p) {
-  if (p < 1 || p >= r.legs()) return false;
+  if (p < 1 || p >= r.legs() || pinned(r.node(p))) return false;
   const double slack = t_.budget() - r.time();
   const Delta d = remove_delta(t_, r, p, slack);
   if (!improves(d, slack)) return false;
@@ -322,6 +326,7 @@ bool LocalSearch::exchange(SearchRoute& r) {
 
   free_ops_.clear();
   for (int p = 1; p < m; ++p) {
+    if (pinned(r.node(p))) continue;
     for (const double s : {kInfinity, kNoSlack}) {
       const Delta d = remove_delta(t_, r, p, s);
       if (d.ok && d.dt < -kTimeEps)
@@ -408,6 +413,7 @@ bool LocalSearch::exchange(SearchRoute& r) {
     }
   };
   for (int p = 1; p < m; ++p) {
+    if (pinned(r.node(p))) continue;
     if (nb_.full()) {
       for (NodeIndex k = 0; k < n; ++k) try_replace(p, k);
     } else {
@@ -437,7 +443,7 @@ bool LocalSearch::repair(SearchRoute& r) {
     bool best_toggle = false;
     std::uint8_t best_mode = kTask;
     for (int p = 1; p < m; ++p) {
-      if (pinned_[static_cast<std::size_t>(r.node(p))] == stamp_) continue;
+      if (pinned(r.node(p))) continue;
       const Delta d = remove_delta(t_, r, p, kNoSlack);
       if (!d.ok || d.dt >= -kTimeEps) continue;
       const double key = d.dw / d.dt;  // weight lost per time saved (both negative: >= 0)
@@ -486,13 +492,71 @@ bool LocalSearch::repair(SearchRoute& r) {
   return true;
 }
 
+bool LocalSearch::insert_through(SearchRoute& r, NodeIndex k) {
+  double best_dt = kInfinity;
+  int best_p = -1;
+  NodeIndex best_j = -1;
+  bool j_first = false;
+  for (int p = 0; p < r.legs(); ++p) {
+    const NodeIndex a = r.node(p);
+    const NodeIndex b = r.node(p + 1);
+    for (const NodeIndex j : nb_.of(k)) {
+      if (r.visited(j)) continue;
+      for (const bool first : {true, false}) {
+        const NodeIndex x = first ? j : k;
+        const NodeIndex y = first ? k : j;
+        if (!t_.usable(a, x) || !t_.usable(x, y) || !t_.usable(y, b)) continue;
+        const double dt =
+            t_.time(a, x, kTask) + t_.time(x, y, kTask) + t_.time(y, b, kTask) - r.leg_time(p);
+        if (dt < best_dt) {
+          best_dt = dt;
+          best_p = p;
+          best_j = j;
+          j_first = first;
+        }
+      }
+    }
+  }
+  if (best_p < 0) return false;
+  const NodeIndex x = j_first ? best_j : k;
+  const NodeIndex y = j_first ? k : best_j;
+  r.insert(best_p, x, t_.default_mode(r.node(best_p), x), t_.default_mode(x, r.node(best_p + 1)));
+  r.insert(best_p + 1, y, t_.default_mode(x, y), t_.default_mode(y, r.node(best_p + 2)));
+  mark_at(r, best_p + 1);
+  mark_at(r, best_p + 2);
+  pinned_[static_cast<std::size_t>(k)] = stamp_;
+  pinned_[static_cast<std::size_t>(best_j)] = stamp_;
+  return true;
+}
+
+bool LocalSearch::restart_small(SearchRoute& r, Rng& rng) {
+  // A closed tour of three legs cannot lose a waypoint: start afresh from a random triangle
+  // through the start that fits, if one is found in a few draws.
+  const auto n = static_cast<std::uint64_t>(t_.size());
+  const NodeIndex s = t_.start();
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    const auto a = static_cast<NodeIndex>(rng.below(n));
+    const auto b = static_cast<NodeIndex>(rng.below(n));
+    if (a == s || b == s || a == b) continue;
+    if (!t_.usable(s, a) || !t_.usable(a, b) || !t_.usable(b, s)) continue;
+    const NodeIndex nodes[4] = {s, a, b, s};
+    scratch_route_.assign(t_, nodes, {});
+    if (!repair(scratch_route_)) continue;
+    r = scratch_route_;
+    mark_all(r);
+    return true;
+  }
+  return false;
+}
+
 void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
+  if (t_.closed_tour() && r.legs() <= 3 && restart_small(r, rng)) return;
   const int interior = r.legs() - 1;
-  if (interior <= 0) return;
   const auto most = static_cast<std::uint64_t>(
       std::clamp(std::floor(params_.perturb_fraction * static_cast<double>(interior)), 1.0,
                  static_cast<double>(std::max(1, params_.perturb_max))));
-  const std::uint64_t kind = rng.below(5);
+  // Nothing to remove from a bare start -> destination: only an insertion can perturb it.
+  const std::uint64_t kind = interior <= 0 ? 4 : rng.below(5);
   if (kind == 4) {
     // Force a random unvisited waypoint in at its quickest position, even over time; the
     // repair then makes room around it (it is pinned until release_tabu()).
@@ -509,12 +573,17 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
           best_p = p;
         }
       }
-      if (best_p < 0) continue;
-      r.insert(best_p, k, best.modes[0], best.modes[1]);
-      mark_at(r, best_p + 1);
-      pinned_[static_cast<std::size_t>(k)] = stamp_;
-      return;
+      if (best_p >= 0) {
+        r.insert(best_p, k, best.modes[0], best.modes[1]);
+        mark_at(r, best_p + 1);
+        pinned_[static_cast<std::size_t>(k)] = stamp_;
+        return;
+      }
+      // No leg has both ends next to k (sparse graphs): reach it through one more unvisited
+      // waypoint j, as a -> j -> k -> b or a -> k -> j -> b.
+      if (insert_through(r, k)) return;
     }
+    if (interior <= 0) return;
   }
   if (kind == 3 && r.legs() >= 8) {
     // Double bridge on three distinct cut positions in 1..legs().

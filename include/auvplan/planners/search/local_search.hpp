@@ -76,6 +76,9 @@ class LocalSearch {
   void for_each_insert_leg(const SearchRoute& r, NodeIndex k, F&& f) const;
   /// Positions of v: one, or two for a closed tour's start (0 and legs()).
   int positions(const SearchRoute& r, NodeIndex v, int out[2]) const;
+  /// Inserts unvisited k together with one unvisited neighbour j at the quickest leg.
+  bool insert_through(SearchRoute& r, NodeIndex k);
+  bool restart_small(SearchRoute& r, Rng& rng);
   bool moves_from(SearchRoute& r, int p);
   bool removal_at(SearchRoute& r, int p);
   bool two_opt_at(SearchRoute& r, int p);
@@ -95,8 +98,12 @@ class LocalSearch {
     if (rate_ <= 0.0) return improves(d, slack);
     return d.ok && d.dt <= slack && d.dw - rate_ * d.dt > kWeightEps;
   }
+  /// Forced in by the last perturbation: kept on the route until release_tabu().
+  bool pinned(NodeIndex k) const noexcept { return pinned_[static_cast<std::size_t>(k)] == stamp_; }
   bool tabu(NodeIndex k) const noexcept { return tabu_[static_cast<std::size_t>(k)] == stamp_; }
 
+  SearchRoute scratch_route_;
+  SearchRoute input_;  ///< optimise()'s input, returned if the search ended below it
   std::vector<Op> free_ops_;
   std::vector<Op> spend_ops_;
   std::vector<std::uint32_t> tabu_;

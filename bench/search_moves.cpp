@@ -1,0 +1,168 @@
+// Google Benchmark of the auto planner's move evaluation on a G2-sized paper mission
+// (100 waypoints, 98% of pairs joined, a task on every edge): every delta is O(1), so the
+// time per evaluation does not grow with the route length (compare the route sizes).
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+#include "auvplan/model/mission.hpp"
+#include "auvplan/model/rng.hpp"
+#include "auvplan/planners/search/leg_table.hpp"
+#include "auvplan/planners/search/local_search.hpp"
+#include "auvplan/planners/search/moves.hpp"
+#include "auvplan/planners/search/neighbours.hpp"
+#include "auvplan/planners/search/search_route.hpp"
+
+namespace {
+
+using namespace auvplan;
+using namespace auvplan::search;
+
+Mission paper_mission(int n, std::uint64_t seed) {
+  Rng rng(seed);
+  MissionSpec s;
+  s.source = "bench";
+  s.name = "g2-like";
+  s.speed = 3.0;
+  s.time_available = 25200.0;
+  for (int i = 0; i < n; ++i) {
+    WaypointSpec w;
+    w.id = std::to_string(i + 1);
+    w.x = rng.uniform(0.0, 10000.0);
+    w.y = rng.uniform(0.0, 10000.0);
+    w.z = rng.uniform(0.0, 100.0);
+    s.waypoints.push_back(w);
+  }
+  int k = 0;
+  for (int a = 0; a < n; ++a) {
+    for (int b = a + 1; b < n; ++b) {
+      if (!rng.chance(0.98)) continue;
+      TaskSpec t;
+      t.id = "t" + std::to_string(++k);
+      t.priority = static_cast<double>(rng.between(1, 10));
+      t.risk = static_cast<double>(rng.between(1, 5));
+      t.duration = rng.uniform(60.0, 600.0);
+      s.edges.push_back({std::to_string(a + 1), std::to_string(b + 1), t});
+    }
+  }
+  s.start = "1";
+  s.destination = std::to_string(n);
+  return Mission(std::move(s));
+}
+
+struct Fixture {
+  Mission mission = paper_mission(100, 7);
+  LegTable table{mission};
+
+  /// A route through `interior` waypoints in index order (feasibility is irrelevant here).
+  SearchRoute route(int interior) const {
+    std::vector<NodeIndex> nodes{mission.start()};
+    for (NodeIndex v = 1; v <= interior; ++v) nodes.push_back(v);
+    nodes.push_back(mission.destination());
+    SearchRoute r;
+    r.assign(table, nodes, {});
+    return r;
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+void BM_InsertDelta(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const SearchRoute r = f.route(static_cast<int>(state.range(0)));
+  const NodeIndex k = 98;  // not on the route
+  int p = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(insert_delta(f.table, r, k, p, 1e9));
+    if (++p == r.legs()) p = 0;
+  }
+}
+BENCHMARK(BM_InsertDelta)->Arg(10)->Arg(40)->Arg(90);
+
+void BM_RemoveDelta(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const SearchRoute r = f.route(static_cast<int>(state.range(0)));
+  int p = 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(remove_delta(f.table, r, p, 1e9));
+    if (++p == r.legs()) p = 1;
+  }
+}
+BENCHMARK(BM_RemoveDelta)->Arg(10)->Arg(40)->Arg(90);
+
+void BM_TwoOptDelta(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const SearchRoute r = f.route(static_cast<int>(state.range(0)));
+  // Reversals of every length: the reversed-segment time comes from prefix sums.
+  int i = 0;
+  int j = 2;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(two_opt_delta(f.table, r, i, j, 1e9));
+    if (++j >= r.legs()) {
+      if (++i + 2 >= r.legs()) i = 0;
+      j = i + 2;
+    }
+  }
+}
+BENCHMARK(BM_TwoOptDelta)->Arg(10)->Arg(40)->Arg(90);
+
+void BM_OrOptDelta(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const SearchRoute r = f.route(static_cast<int>(state.range(0)));
+  const int i = 3;
+  const int e = 5;
+  int p = e + 1;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(or_opt_delta(f.table, r, i, e, p, true, 1e9));
+    if (++p >= r.legs()) p = e + 1;
+  }
+}
+BENCHMARK(BM_OrOptDelta)->Arg(10)->Arg(40)->Arg(90);
+
+void BM_SwapDelta(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const SearchRoute r = f.route(static_cast<int>(state.range(0)));
+  int q = 3;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(swap_delta(f.table, r, 1, q, 1e9));
+    if (++q >= r.legs()) q = 3;
+  }
+}
+BENCHMARK(BM_SwapDelta)->Arg(10)->Arg(40)->Arg(90);
+
+// For contrast: applying a move rebuilds the prefix sums, O(route length).
+void BM_ApplyInsertRemove(benchmark::State& state) {
+  const Fixture& f = fixture();
+  SearchRoute r = f.route(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    r.insert(1, 98, kTask, kTask);
+    r.remove(2, kTask);
+    benchmark::DoNotOptimize(r.time());
+  }
+}
+BENCHMARK(BM_ApplyInsertRemove)->Arg(10)->Arg(40)->Arg(90);
+
+// One full local search from the trivial route start -> destination.
+void BM_LocalSearchFromScratch(benchmark::State& state) {
+  const Fixture& f = fixture();
+  const NeighbourLists all(f.mission, 0);
+  const NeighbourLists reorder(f.mission, 16);
+  LocalSearch ls(f.table, all, reorder, LocalSearchParams{});
+  const std::vector<NodeIndex> nodes{f.mission.start(), f.mission.destination()};
+  for (auto _ : state) {
+    SearchRoute r;
+    r.assign(f.table, nodes, {});
+    ls.mark_all(r);
+    ls.optimise(r);
+    benchmark::DoNotOptimize(r.weight());
+  }
+}
+BENCHMARK(BM_LocalSearchFromScratch)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

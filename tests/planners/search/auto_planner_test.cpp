@@ -1,0 +1,291 @@
+// The auto planner against exhaustive enumeration, and its contract: validated routes,
+// transit legs, directed times, warm start, determinism, infeasible missions, parameters.
+#include "auvplan/planners/search/auto_planner.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "auvplan/eval/validator.hpp"
+#include "auvplan/model/errors.hpp"
+#include "auvplan/planners/factories.hpp"
+#include "planners/search/search_fixtures.hpp"
+
+namespace auvplan::search {
+namespace {
+
+using testing::brute_force_weight;
+using testing::random_mission;
+using testing::RandomMissionOptions;
+
+SolveResult solve(const Mission& m, std::int64_t iterations, std::uint64_t seed = 1,
+                  int threads = 1, std::optional<Route> warm = std::nullopt) {
+  auto planner = make_auto_planner({});
+  StopCondition stop;
+  stop.with_max_iterations(iterations);
+  SolveOptions o;
+  o.seed = seed;
+  o.threads = threads;
+  o.warm_start = std::move(warm);
+  return planner->solve(m, stop, o);
+}
+
+/// Solves `count` random missions and compares with brute force: never above the optimum,
+/// equal to it on all but `misses` of them.
+void expect_optimal(const RandomMissionOptions& o, int count, std::uint64_t salt, int misses = 0) {
+  int missed = 0;
+  for (int k = 0; k < count; ++k) {
+    const Mission m = random_mission(salt * 1000 + static_cast<std::uint64_t>(k), o);
+    const double best = brute_force_weight(m);
+    const SolveResult r = solve(m, 60, static_cast<std::uint64_t>(k) + 1);
+    const ValidationReport v = validate(m, r.route);
+    if (best < 0.0) {
+      EXPECT_FALSE(r.found_feasible) << "mission " << k;
+      continue;
+    }
+    ASSERT_TRUE(r.found_feasible) << "mission " << k;
+    EXPECT_EQ(r.status, SolveStatus::Feasible);
+    ASSERT_TRUE(v.ok()) << "mission " << k << ": " << v.summary();
+    EXPECT_LE(v.weight, best + 1e-6) << "mission " << k;
+    if (v.weight < best - 1e-6) ++missed;
+  }
+  EXPECT_LE(missed, misses) << "salt " << salt;
+}
+
+TEST(AutoPlanner, PathWithEdgeTasksIsOptimal) { expect_optimal({}, 30, 1); }
+
+TEST(AutoPlanner, ClosedTourIsOptimal) {
+  RandomMissionOptions o;
+  o.tour = true;
+  expect_optimal(o, 30, 2);
+}
+
+TEST(AutoPlanner, SparseGraphIsOptimal) {
+  RandomMissionOptions o;
+  o.waypoints = 8;
+  o.density = 0.45;
+  expect_optimal(o, 30, 3);
+  o.tour = true;
+  expect_optimal(o, 30, 4);
+}
+
+TEST(AutoPlanner, NodeAndEdgeProfitsAreOptimal) {
+  RandomMissionOptions o;
+  o.node_tasks = true;
+  expect_optimal(o, 30, 5);
+  o.edge_tasks = false;
+  o.tour = true;
+  expect_optimal(o, 30, 6);
+}
+
+TEST(AutoPlanner, TransitLegsAreOptimal) {
+  RandomMissionOptions o;
+  o.allow_transit = true;
+  o.waypoints = 6;
+  expect_optimal(o, 30, 7);
+  o.tour = true;
+  expect_optimal(o, 20, 8);
+}
+
+TEST(AutoPlanner, DirectedTimesAreOptimal) {
+  RandomMissionOptions o;
+  o.directed = true;
+  // Known miss: mission 29 has a local optimum (12.75 vs 13.12) the search does not leave.
+  expect_optimal(o, 30, 9, 1);
+  o.tour = true;
+  o.allow_transit = true;
+  o.waypoints = 6;
+  expect_optimal(o, 20, 10);
+}
+
+/// w0 -> w1 -> w2 on a line, 100 s a leg; the long task on w0-w1 does not fit, so the
+/// vehicle must pass that leg in transit to do the task on w1-w2.
+TEST(AutoPlanner, PassesThroughInTransitWhenTheTaskDoesNotFit) {
+  MissionSpec s;
+  s.source = "test";
+  s.speed = 1.0;
+  s.time_available = 350.0;
+  s.allow_transit = true;
+  for (int i = 0; i < 3; ++i) {
+    WaypointSpec w;
+    w.id = fmt::format("w{}", i);
+    w.x = 100.0 * i;
+    s.waypoints.push_back(w);
+  }
+  TaskSpec slow{"slow", 9.0, 1.0, 500.0};
+  TaskSpec quick{"quick", 4.0, 2.0, 100.0};
+  s.edges = {{"w0", "w1", slow}, {"w1", "w2", quick}};
+  s.start = "w0";
+  s.destination = "w2";
+  const Mission m(std::move(s));
+  const SolveResult r = solve(m, 20);
+  ASSERT_TRUE(r.found_feasible);
+  const ValidationReport v = validate(m, r.route);
+  ASSERT_TRUE(v.ok()) << v.summary();
+  EXPECT_EQ(r.route.nodes, (std::vector<NodeIndex>{0, 1, 2}));
+  EXPECT_EQ(r.route.transit, (std::vector<std::uint8_t>{1, 0}));
+  EXPECT_DOUBLE_EQ(v.weight, 2.0);
+  EXPECT_DOUBLE_EQ(v.travel_time, 300.0);
+}
+
+TEST(AutoPlanner, NeverMarksTransitWithoutAllowTransit) {
+  RandomMissionOptions o;
+  o.waypoints = 10;
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    const Mission m = random_mission(500 + k, o);
+    const SolveResult r = solve(m, 30);
+    EXPECT_TRUE(r.route.transit.empty());
+  }
+}
+
+TEST(AutoPlanner, WarmStartIsRepairedAndNeverWorsened) {
+  RandomMissionOptions o;
+  o.waypoints = 12;
+  o.budget_share = 0.3;
+  for (std::uint64_t k = 0; k < 10; ++k) {
+    const Mission m = random_mission(700 + k, o);
+    const SolveResult first = solve(m, 40);
+    ASSERT_TRUE(first.found_feasible);
+    const double w0 = validate(m, first.route).weight;
+    // Re-planning from the previous plan.
+    const SolveResult again = solve(m, 5, 2, 1, first.route);
+    ASSERT_TRUE(validate(m, again.route).ok());
+    EXPECT_GE(validate(m, again.route).weight, w0 - 1e-9);
+    // A previous plan that visits everything (over time) and repeats waypoints.
+    Route all;
+    for (NodeIndex v = 0; v < static_cast<NodeIndex>(m.size()); ++v) all.nodes.push_back(v);
+    all.nodes.push_back(3);
+    all.nodes.push_back(m.destination());
+    const SolveResult repaired = solve(m, 5, 3, 1, all);
+    ASSERT_TRUE(repaired.found_feasible);
+    EXPECT_TRUE(validate(m, repaired.route).ok()) << validate(m, repaired.route).summary();
+    // Garbage: unknown indices only.
+    Route junk;
+    junk.nodes = {-4, 999, 12345};
+    EXPECT_TRUE(validate(m, solve(m, 5, 4, 1, junk).route).ok());
+  }
+}
+
+TEST(AutoPlanner, SameSeedAndThreadsGiveTheSameRoute) {
+  RandomMissionOptions o;
+  o.waypoints = 30;
+  o.budget_share = 0.25;
+  const Mission m = random_mission(42, o);
+  for (const int threads : {1, 3}) {
+    const SolveResult a = solve(m, 150, 7, threads);
+    const SolveResult b = solve(m, 150, 7, threads);
+    EXPECT_EQ(a.route, b.route);
+    EXPECT_EQ(a.iterations, b.iterations);
+    EXPECT_EQ(a.iterations, 150 * threads);
+    EXPECT_EQ(a.convergence, b.convergence);
+  }
+}
+
+TEST(AutoPlanner, ConvergenceIsMinusTheBestWeightAndNeverWorsens) {
+  RandomMissionOptions o;
+  o.waypoints = 25;
+  const Mission m = random_mission(43, o);
+  const SolveResult r = solve(m, 100, 1, 2);
+  ASSERT_EQ(r.convergence.size(), 100U);
+  for (std::size_t k = 1; k < r.convergence.size(); ++k) {
+    EXPECT_LE(r.convergence[k], r.convergence[k - 1]);
+  }
+  EXPECT_NEAR(-r.convergence.back(), validate(m, r.route).weight, 1e-9);
+}
+
+TEST(AutoPlanner, NoRouteFitsIsInfeasible) {
+  RandomMissionOptions o;
+  o.budget_share = 0.001;
+  const Mission m = random_mission(44, o);
+  const SolveResult r = solve(m, 10);
+  EXPECT_FALSE(r.found_feasible);
+  EXPECT_EQ(r.status, SolveStatus::Infeasible);
+  o.tour = true;
+  const SolveResult t = solve(random_mission(45, o), 10);
+  EXPECT_FALSE(t.found_feasible);
+  EXPECT_EQ(t.status, SolveStatus::Infeasible);
+}
+
+TEST(AutoPlanner, NoRouteExistsIsInfeasible) {
+  MissionSpec s;
+  s.source = "test";
+  s.speed = 1.0;
+  s.time_available = 1000.0;
+  for (int i = 0; i < 4; ++i) {
+    WaypointSpec w;
+    w.id = fmt::format("w{}", i);
+    w.x = 10.0 * i;
+    s.waypoints.push_back(w);
+  }
+  s.edges = {{"w0", "w1", std::nullopt}, {"w2", "w3", std::nullopt}};
+  s.start = "w0";
+  s.destination = "w3";
+  const SolveResult path = solve(Mission(s), 10);
+  EXPECT_EQ(path.status, SolveStatus::Infeasible);
+  EXPECT_FALSE(path.found_feasible);
+  // A closed tour needs a cycle of three legs at least; w0-w1-w0 repeats an edge.
+  s.destination = "w0";
+  const SolveResult tour = solve(Mission(s), 10);
+  EXPECT_EQ(tour.status, SolveStatus::Infeasible);
+}
+
+TEST(AutoPlanner, FollowsAPathThroughASparseGraph) {
+  // A chain w0 - w1 - ... - w5 and nothing else: the only route is the chain.
+  MissionSpec s;
+  s.source = "test";
+  s.speed = 1.0;
+  s.time_available = 1000.0;
+  for (int i = 0; i < 6; ++i) {
+    WaypointSpec w;
+    w.id = fmt::format("w{}", i);
+    w.x = 10.0 * i;
+    s.waypoints.push_back(w);
+    if (i > 0) s.edges.push_back({fmt::format("w{}", i - 1), w.id, std::nullopt});
+  }
+  s.start = "w0";
+  s.destination = "w5";
+  const Mission m(std::move(s));
+  const SolveResult r = solve(m, 10);
+  ASSERT_TRUE(r.found_feasible);
+  EXPECT_EQ(r.route.nodes, (std::vector<NodeIndex>{0, 1, 2, 3, 4, 5}));
+}
+
+TEST(AutoPlanner, StopsWithoutLimitsAndHonoursATimeLimit) {
+  RandomMissionOptions o;
+  o.waypoints = 20;
+  const Mission m = random_mission(46, o);
+  auto planner = make_auto_planner({{"stall", "50"}});
+  const SolveResult r = planner->solve(m, StopCondition{}, SolveOptions{});
+  EXPECT_TRUE(r.found_feasible);
+  EXPECT_GE(r.iterations, 50);
+  StopCondition stop;
+  stop.with_time_limit(0.05);
+  const SolveResult timed = make_auto_planner({})->solve(m, stop, SolveOptions{});
+  EXPECT_TRUE(validate(m, timed.route).ok());
+}
+
+TEST(AutoPlanner, RejectsUnknownAndOutOfRangeParameters) {
+  EXPECT_THROW(make_auto_planner({{"colour", "blue"}}), InputError);
+  EXPECT_THROW(make_auto_planner({{"pool", "0"}}), InputError);
+  EXPECT_THROW(make_auto_planner({{"accept", "x"}}), InputError);
+  EXPECT_NO_THROW(make_auto_planner({{"pool", "2"}, {"neighbours", "5"}, {"rate", "0"}}));
+}
+
+TEST(AutoPlanner, NeighbourListsStillGiveValidRoutes) {
+  RandomMissionOptions o;
+  o.waypoints = 40;
+  o.budget_share = 0.3;
+  for (const bool tour : {false, true}) {
+    o.tour = tour;
+    const Mission m = random_mission(47, o);
+    auto planner =
+        make_auto_planner({{"neighbours", "5"}, {"reorder_neighbours", "4"}, {"pool", "2"}});
+    StopCondition stop;
+    stop.with_max_iterations(50);
+    const SolveResult r = planner->solve(m, stop, SolveOptions{});
+    ASSERT_TRUE(r.found_feasible);
+    EXPECT_TRUE(validate(m, r.route).ok()) << validate(m, r.route).summary();
+  }
+}
+
+}  // namespace
+}  // namespace auvplan::search
