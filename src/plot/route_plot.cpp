@@ -130,6 +130,19 @@ void top_view(std::string& out, const Mission& mission, const Route& route, cons
   }
   out += "</g>\n";
 
+  // Dense graphs (thousands of edges) would bury everything else: fade them with count.
+  const double edge_opacity = std::clamp(
+      400.0 / static_cast<double>(std::max<std::size_t>(1, mission.edges().size())), 0.1, 1.0);
+  out += fmt::format("<g id=\"edges\" stroke-opacity=\"{:.2f}\">\n", edge_opacity);
+  for (const auto& e : mission.edges()) {
+    const auto& p = mission.waypoint(e.a);
+    const auto& q = mission.waypoint(e.b);
+    out += fmt::format(
+        "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#cccccc\" stroke-width=\"0.5\"/>\n",
+        num(a.sx(p.x)), num(a.sy(p.y)), num(a.sx(q.x)), num(a.sy(q.y)));
+  }
+  out += "</g>\n";
+
   out += "<g id=\"currents\">\n";
   if (env.current) {
     const int n = 12;
@@ -166,16 +179,6 @@ void top_view(std::string& out, const Mission& mission, const Route& route, cons
         "<text x=\"{}\" y=\"{}\" font-size=\"10\" fill=\"#1f77b4\" text-anchor=\"end\">current "
         "at {:.0f} m, longest arrow {:.2f} m/s</text>\n",
         num(panel.x + panel.w - 4), num(panel.y + 12), depth, cmax);
-  }
-  out += "</g>\n";
-
-  out += "<g id=\"edges\">\n";
-  for (const auto& e : mission.edges()) {
-    const auto& p = mission.waypoint(e.a);
-    const auto& q = mission.waypoint(e.b);
-    out += fmt::format(
-        "<line x1=\"{}\" y1=\"{}\" x2=\"{}\" y2=\"{}\" stroke=\"#cccccc\" stroke-width=\"0.5\"/>\n",
-        num(a.sx(p.x)), num(a.sy(p.y)), num(a.sx(q.x)), num(a.sy(q.y)));
   }
   out += "</g>\n";
 
