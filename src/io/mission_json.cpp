@@ -82,13 +82,60 @@ GeoPoint parse_origin(const JsonObject& o) {
 
 // What nlohmann's parser lets through but a strict reader must not: a repeated key in an
 // object (the last would silently win, hiding a typo or a merge accident) and nesting so
-// deep that recursive code (dump, copies) could overflow the stack. Tracks the JSON path as
-// it goes so that the error names where.
-class JsonStructureCheck {
+// deep that recursive code (dump, copies) could overflow the stack. A SAX handler that
+// checks both, tracks the JSON path for error messages, and builds the document with
+// nlohmann's own DOM builder. (nlohmann's parser-callback API would be simpler but scans
+// the parent array after every object, quadratic in the number of edges.)
+class StrictSax {
  public:
   static constexpr std::size_t kMaxDepth = 256;
+  using number_integer_t = json::number_integer_t;
+  using number_unsigned_t = json::number_unsigned_t;
+  using number_float_t = json::number_float_t;
+  using string_t = json::string_t;
+  using binary_t = json::binary_t;
 
-  explicit JsonStructureCheck(std::string source) : source_(std::move(source)) {}
+  StrictSax(json& result, std::string source) : dom_(result, true), source_(std::move(source)) {}
+
+  bool null() { return value(dom_.null()); }
+  bool boolean(bool v) { return value(dom_.boolean(v)); }
+  bool number_integer(number_integer_t v) { return value(dom_.number_integer(v)); }
+  bool number_unsigned(number_unsigned_t v) { return value(dom_.number_unsigned(v)); }
+  bool number_float(number_float_t v, const string_t& text) {
+    return value(dom_.number_float(v, text));
+  }
+  bool string(string_t& v) { return value(dom_.string(v)); }
+  bool binary(binary_t& v) { return value(dom_.binary(v)); }
+
+  bool start_object(std::size_t size) {
+    push(false);
+    return dom_.start_object(size);
+  }
+  bool key(string_t& k) {
+    Frame& f = frames_[depth_ - 1];
+    f.key = k;
+    if (!f.insert_key()) {
+      throw InputError(source_, path(),
+                       "duplicate key (the JSON object repeats it; one would be ignored)");
+    }
+    return dom_.key(k);
+  }
+  bool end_object() {
+    --depth_;
+    return value(dom_.end_object());
+  }
+  bool start_array(std::size_t size) {
+    push(true);
+    return dom_.start_array(size);
+  }
+  bool end_array() {
+    --depth_;
+    return value(dom_.end_array());
+  }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& last_token, const Exception& e) {
+    return dom_.parse_error(position, last_token, e);  // throws e
+  }
 
   /// Where the parser is: "$.edges[3].task" (the first levels only when nested deeply).
   std::string path() const {
@@ -106,38 +153,6 @@ class JsonStructureCheck {
     return out;
   }
 
-  void on_event(json::parse_event_t event, const json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start:
-      case json::parse_event_t::array_start:
-        if (depth_ == kMaxDepth) {
-          throw InputError(source_, path(),
-                           fmt::format("JSON nested deeper than {} levels", kMaxDepth));
-        }
-        if (depth_ == frames_.size()) frames_.emplace_back();
-        frames_[depth_].reset(event == json::parse_event_t::array_start);
-        ++depth_;
-        break;
-      case json::parse_event_t::key: {
-        Frame& f = frames_[depth_ - 1];
-        f.key = parsed.get<std::string>();
-        if (!f.insert_key()) {
-          throw InputError(source_, path(),
-                           "duplicate key (the JSON object repeats it; one would be ignored)");
-        }
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        --depth_;
-        finished_value();
-        break;
-      case json::parse_event_t::value:
-        finished_value();
-        break;
-    }
-  }
-
  private:
   struct Frame {
     bool array = false;
@@ -151,7 +166,7 @@ class JsonStructureCheck {
       index = 0;
       key.clear();
       keys.clear();
-      many.clear();
+      if (!many.empty()) many = {};
     }
     bool insert_key() {
       if (keys.size() < 16) {
@@ -164,10 +179,23 @@ class JsonStructureCheck {
     }
   };
 
-  void finished_value() {
-    if (depth_ > 0 && frames_[depth_ - 1].array) ++frames_[depth_ - 1].index;
+  void push(bool array) {
+    if (depth_ == kMaxDepth) {
+      throw InputError(source_, path(),
+                       fmt::format("JSON nested deeper than {} levels", kMaxDepth));
+    }
+    if (depth_ == frames_.size()) frames_.emplace_back();
+    frames_[depth_].reset(array);
+    ++depth_;
   }
 
+  // A value (or a closed container) completes an element of the enclosing array.
+  bool value(bool keep) {
+    if (depth_ > 0 && frames_[depth_ - 1].array) ++frames_[depth_ - 1].index;
+    return keep;
+  }
+
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
   std::string source_;
   std::vector<Frame> frames_;
   std::size_t depth_ = 0;
@@ -187,12 +215,11 @@ json parse_json_text(const std::string& text, const std::string& source) {
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw InputError(source, "", "empty file, expected a JSON document");
   }
-  JsonStructureCheck check(source);
+  json doc;
+  StrictSax check(doc, source);
   try {
-    return json::parse(text, [&check](int /*depth*/, json::parse_event_t event, json& parsed) {
-      check.on_event(event, parsed);
-      return true;
-    });
+    json::sax_parse(text, &check);
+    return doc;
   } catch (const json::parse_error& e) {
     // nlohmann's message names line and column; keep its explanation, drop its prefix.
     std::string what = e.what();
