@@ -136,7 +136,9 @@ int main(int argc, char** argv) {
         Sample s;
         s.ms = r.seconds * 1e3;
         s.feasible = r.feasible;
-        s.quality = ref_weight > 0.0 ? r.planned_weight / ref_weight : (r.feasible ? 1.0 : 0.0);
+        // Both infeasible (nothing fits the time left): as good as the reference.
+        s.quality =
+            ref.found_feasible ? (ref_weight > 0.0 ? r.planned_weight / ref_weight : 1.0) : 1.0;
         (use_planner ? planner_samples : repair_samples).push_back(s);
       }
       ++done;

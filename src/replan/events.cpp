@@ -22,6 +22,13 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     }
     s.elapsed = t;
   };
+  auto waypoint = [&](const json& v, const std::string& path) {
+    std::string id = json_id(v, source, path);
+    if (mission.find(id) < 0) {
+      o.fail(path, fmt::format("unknown waypoint \"{}\" in mission \"{}\"", id, mission.name()));
+    }
+    return id;
+  };
   if (s.visited.empty()) s.visited.push_back(mission.spec().start);
   if (type == "position") {
     o.allow_only({"type", "elapsed", "at", "edge"});
@@ -29,7 +36,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
       o.fail("$", "give exactly one of \"at\" (a waypoint) or \"edge\"");
     set_elapsed();
     if (o.has("at")) {
-      const std::string at = json_id(o.at("at"), source, "$.at");
+      const std::string at = waypoint(o.at("at"), "$.at");
       if (s.on_edge && s.on_edge->to != at && s.on_edge->from != at) {
         o.fail("$.at", fmt::format("the vehicle is on edge \"{}\"-\"{}\", it cannot be at \"{}\"",
                                    s.on_edge->from, s.on_edge->to, at));
@@ -42,8 +49,8 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
       e.allow_only({"from", "to", "fraction"});
       OnEdge oe;
       oe.path = "$.edge";
-      oe.from = json_id(e.at("from"), source, "$.edge.from");
-      oe.to = json_id(e.at("to"), source, "$.edge.to");
+      oe.from = waypoint(e.at("from"), "$.edge.from");
+      oe.to = waypoint(e.at("to"), "$.edge.to");
       oe.fraction = e.number_or("fraction", 0.0);
       if (oe.fraction < 0.0 || oe.fraction > 1.0)
         e.fail("$.edge.fraction", fmt::format("must be in [0, 1], got {}", oe.fraction));
@@ -114,7 +121,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
   } else if (type == "destination") {
     o.allow_only({"type", "elapsed", "destination"});
     set_elapsed();
-    s.destination = json_id(o.at("destination"), source, "$.destination");
+    s.destination = waypoint(o.at("destination"), "$.destination");
   } else {
     o.fail("$.type", "unknown event type \"" + type +
                          "\"; expected one of: position, task_done, task_cancelled, task_added, "

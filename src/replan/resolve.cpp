@@ -33,8 +33,19 @@ class SpecIndex {
 
   void add_edge(const MissionSpec& spec, std::size_t k) {
     const auto& e = spec.edges[k];
-    edge_[pair_key(mission_.find(e.from), mission_.find(e.to))] = k;
+    const auto [a, b] = ends(spec, k);
+    edge_[pair_key(a, b)] = k;
     if (e.task && !e.task->id.empty()) task_edge_[e.task->id] = k;
+  }
+
+  /// Waypoint indices of spec edge k: the mission's own edges are in spec order, so only
+  /// edges added by the state need a lookup by id.
+  std::pair<NodeIndex, NodeIndex> ends(const MissionSpec& spec, std::size_t k) const {
+    if (k < mission_.edges().size()) {
+      const Edge& e = mission_.edge(static_cast<EdgeIndex>(k));
+      return {e.a, e.b};
+    }
+    return {mission_.find(spec.edges[k].from), mission_.find(spec.edges[k].to)};
   }
 
   NodeIndex node(const std::string& id, const std::string& path) const {
@@ -174,9 +185,10 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
   if (!state.slower.empty() || (up.transit_time_matrix && !new_edges.empty())) {
     // Slow edges become a directed transit-time matrix (the model's hook for currents).
     std::vector<double> t(n * n, kInfinity);
-    for (const auto& es : up.edges) {
-      const auto i = static_cast<std::size_t>(mission.find(es.from));
-      const auto j = static_cast<std::size_t>(mission.find(es.to));
+    for (std::size_t k = 0; k < up.edges.size(); ++k) {
+      const auto [a, b] = index.ends(up, k);
+      const auto i = static_cast<std::size_t>(a);
+      const auto j = static_cast<std::size_t>(b);
       for (const auto& [u, v] : {std::pair{i, j}, std::pair{j, i}}) {
         const auto ui = static_cast<NodeIndex>(u);
         const auto vi = static_cast<NodeIndex>(v);
@@ -313,8 +325,9 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
   std::vector<EdgeSpec> kept;
   kept.reserve(r.edges.size());
   for (std::size_t k = 0; k < r.edges.size(); ++k) {
-    const auto i = static_cast<std::size_t>(mission.find(r.edges[k].from));
-    const auto j = static_cast<std::size_t>(mission.find(r.edges[k].to));
+    const auto [a, b] = index.ends(r, k);
+    const auto i = static_cast<std::size_t>(a);
+    const auto j = static_cast<std::size_t>(b);
     if (closed[k] || cut[i] || cut[j]) continue;
     kept.push_back(std::move(r.edges[k]));
   }

@@ -36,8 +36,13 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
   svr.set_error_handler([max_body](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;
     std::string message = fmt::format("HTTP {} for {} {}", res.status, req.method, req.path);
-    if (res.status == 413)
-      message = fmt::format("request body larger than the limit of {} bytes", max_body);
+    if (res.status == 413) {
+      // httplib also refuses form-encoded bodies above 8 KiB (curl -d's default type).
+      message = req.get_header_value("Content-Type") == "application/x-www-form-urlencoded"
+                    ? "request body too large for Content-Type application/x-www-form-urlencoded "
+                      "(8192 bytes); send it as application/json"
+                    : fmt::format("request body larger than the limit of {} bytes", max_body);
+    }
     res.set_content(nlohmann::json{{"error", message}}.dump(), "application/json");
   });
   svr.set_exception_handler(

@@ -302,6 +302,7 @@ Response Service::post_event(std::int64_t id, const std::string& body) {
     event.erase("replan");
   }
   MissionState next = entry->state;
+  next.source = "request body";
   apply_event(next, event, *entry->mission, "request body");
   // Resolving checks every id of the new state against the mission before anything is stored.
   std::optional<json> plan;

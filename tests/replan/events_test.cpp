@@ -89,6 +89,8 @@ TEST_F(Events, MalformedEventsNameTheProblem) {
   EXPECT_EQ(error_path(R"({"type": "edge_closed", "edge": ["A", "Q"]})"), "$.edge");
   EXPECT_EQ(error_path(R"({"type": "time", "time_available": 0})"), "$.time_available");
   EXPECT_EQ(error_path(R"({"type": "destination", "destination": "Q"})"), "$.destination");
+  EXPECT_EQ(error_path(R"({"type": "position", "at": "Q"})"), "$.at");
+  EXPECT_EQ(error_path(R"({"type": "position", "edge": {"from": "A", "to": "Q"}})"), "$.edge.to");
   EXPECT_EQ(error_path(R"({"type": "edge_closed", "edge": ["A", "B"], "why": "ice"})"), "$.why");
   EXPECT_TRUE(state.done.empty());  // a failed event leaves the state alone (applied to a copy)
 }

@@ -161,7 +161,8 @@ TEST_F(Loopback, MalformedRequestsGet4xxWithAReason) {
   expect_error("/missions", spec.dump(), 400, "reads no files");
   const std::string ev = fmt::format("/missions/{}/events", id);
   expect_error(ev, R"({"type": "teleport"})", 400, "unknown event type");
-  expect_error(ev, R"({"type": "position", "at": "Z"})", 400, "unknown waypoint \"Z\"");
+  expect_error(ev, R"({"type": "position", "at": "Z"})", 400,
+               "request body: $.at: unknown waypoint \"Z\"");
   expect_error(ev, R"({"type": "edge_closed", "edge": ["B", "D"]})", 400, "no edge");
   expect_error(ev, R"({"type": "task_done", "task": "zz"})", 400, "no task");
   expect_error(ev, R"({"type": "position", "at": "B", "colour": 1})", 400, "$.colour");
