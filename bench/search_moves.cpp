@@ -2,6 +2,7 @@
 // (100 waypoints, 98% of pairs joined, a task on every edge): every delta is O(1), so the
 // time per evaluation does not grow with the route length (compare the route sizes).
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include <string>
 #include <vector>
@@ -28,7 +29,7 @@ Mission paper_mission(int n, std::uint64_t seed) {
   s.time_available = 25200.0;
   for (int i = 0; i < n; ++i) {
     WaypointSpec w;
-    w.id = std::to_string(i + 1);
+    w.id = fmt::format("{}", i + 1);
     w.x = rng.uniform(0.0, 10000.0);
     w.y = rng.uniform(0.0, 10000.0);
     w.z = rng.uniform(0.0, 100.0);
@@ -39,15 +40,15 @@ Mission paper_mission(int n, std::uint64_t seed) {
     for (int b = a + 1; b < n; ++b) {
       if (!rng.chance(0.98)) continue;
       TaskSpec t;
-      t.id = "t" + std::to_string(++k);
+      t.id = fmt::format("t{}", ++k);
       t.priority = static_cast<double>(rng.between(1, 10));
       t.risk = static_cast<double>(rng.between(1, 5));
       t.duration = rng.uniform(60.0, 600.0);
-      s.edges.push_back({std::to_string(a + 1), std::to_string(b + 1), t});
+      s.edges.push_back({fmt::format("{}", a + 1), fmt::format("{}", b + 1), t});
     }
   }
-  s.start = "1";
-  s.destination = std::to_string(n);
+  s.start = std::string("1");
+  s.destination = fmt::format("{}", n);
   return Mission(std::move(s));
 }
 
