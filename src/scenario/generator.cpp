@@ -27,15 +27,17 @@ std::int64_t pair_count(std::int64_t n) { return n * (n - 1) / 2; }
 
 // Rounded so that the mission file reads well; the rounding is part of the generator's
 // definition (same seed, same bytes).
-double round_to(double v, double step) { return std::round(v / step) * step; }
+// Dividing by the integer scale (not multiplying by 0.1) gives the double nearest to the
+// decimal, so the file shows 1234.5, not 1234.5000000000002.
+double round_to(double v, double scale) { return std::round(v * scale) / scale; }
 
 double draw_coordinate(Rng& rng, Topology topology, double side, double sigma_fraction) {
-  if (topology == Topology::Uniform || side == 0.0) return round_to(rng.uniform(0.0, side), 0.1);
+  if (topology == Topology::Uniform || side == 0.0) return round_to(rng.uniform(0.0, side), 10.0);
   // Redrawn rather than clipped: clipping would pile waypoints on the walls and corners of
   // the box (several at the same point, with zero-length edges between them).
   for (;;) {
     const double v = rng.normal(0.5 * side, sigma_fraction * side);
-    if (v >= 0.0 && v <= side) return round_to(v, 0.1);
+    if (v >= 0.0 && v <= side) return round_to(v, 10.0);
   }
 }
 
@@ -43,7 +45,7 @@ TaskSpec draw_task(Rng& rng, const TaskDistribution& d, std::string id) {
   TaskSpec t;
   t.id = std::move(id);
   t.priority = static_cast<double>(rng.between(d.priority_min, d.priority_max));
-  const double risk = round_to(rng.uniform(d.risk_min, d.risk_max), 0.01);
+  const double risk = round_to(rng.uniform(d.risk_min, d.risk_max), 100.0);
   t.risk = std::clamp(risk, d.risk_min, d.risk_max);
   t.duration = static_cast<double>(rng.between(d.duration_min, d.duration_max));
   return t;

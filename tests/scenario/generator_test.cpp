@@ -140,7 +140,7 @@ TEST(Generator, DistributionsStayInTheirRanges) {
     EXPECT_LE(t.priority, 10.0);
     EXPECT_GE(t.risk, 1.0);
     EXPECT_LE(t.risk, 5.0);
-    EXPECT_NEAR(t.risk * 100.0, std::round(t.risk * 100.0), 1e-6);  // two decimals
+    EXPECT_EQ(t.risk, std::round(t.risk * 100.0) / 100.0);  // the double nearest 2 decimals
     EXPECT_EQ(t.duration, std::floor(t.duration));
     EXPECT_GE(t.duration, 60.0);
     EXPECT_LE(t.duration, 300.0);
@@ -165,6 +165,8 @@ TEST(Generator, DistributionsStayInTheirRanges) {
     EXPECT_LE(w.y, 10000.0);
     EXPECT_GE(w.z, 0.0);
     EXPECT_LE(w.z, 100.0);
+    EXPECT_EQ(w.x, std::round(w.x * 10.0) / 10.0);
+    EXPECT_EQ(w.z, std::round(w.z * 10.0) / 10.0);
     EXPECT_FALSE(w.task.has_value());
   }
 }
