@@ -17,7 +17,7 @@ struct AutoParams {
   LocalSearchParams search;     ///< "or_opt", "perturb", "rate" (see LocalSearchParams)
   double noise = 0.2;          ///< "noise" [0, 10]: randomised ratio insertion after a perturbation
   double accept = 0.01;        ///< "accept" [0, 1]: keep a worse route within this share
-  std::int64_t pool = 4;       ///< "pool" [1, 1000]: elite routes each thread keeps
+  std::int64_t pool = 8;       ///< "pool" [1, 1000]: elite routes each thread keeps
   double crossover = 0.3;      ///< "crossover" [0, 1]: share of iterations that recombine
   std::int64_t restart = 150;  ///< "restart": idle iterations before the best re-enters the pool
   std::int64_t stall = 4000;   ///< "stall": idle iterations per thread that end a default run
