@@ -399,14 +399,22 @@ bool LocalSearch::exchange(SearchRoute& r) {
   }
 
   // A waypoint replaced in place.
+  // Without a weight gain anywhere, a replacement of equal weight that saves time (unit
+  // scores: a nearer waypoint for a farther one) frees time for the next insertion.
   int rp_p = -1;
   NodeIndex rp_k = -1;
   Delta rp;
+  double best_saving = -kTimeEps;
   auto try_replace = [&](int p, NodeIndex k) {
     if (r.visited(k) || tabu(k)) return;
     const Delta d = replace_delta(t_, r, p, k, slack);
-    if (d.ok && d.dt <= slack && d.dw > best_gain) {
-      best_gain = d.dw;
+    if (!d.ok || d.dt > slack) return;
+    const bool gain = d.dw > best_gain;
+    const bool saving = best_gain <= kWeightEps && d.dw >= -kWeightEps && d.dw <= kWeightEps &&
+                        d.dt < best_saving && (rp_p < 0 || rp.dw <= kWeightEps);
+    if (gain || saving) {
+      if (gain) best_gain = d.dw;
+      if (!gain) best_saving = d.dt;
       rp_p = p;
       rp_k = k;
       rp = d;
@@ -421,7 +429,7 @@ bool LocalSearch::exchange(SearchRoute& r) {
       for (const NodeIndex k : nb_.of(r.node(p + 1))) try_replace(p, k);
     }
   }
-  if (rp_p >= 0) {
+  if (rp_p >= 0 && (rp.dw > kWeightEps || best_spend == nullptr)) {
     const NodeIndex a = r.node(rp_p - 1);
     r.remove(rp_p, t_.default_mode(a, r.node(rp_p + 1)));
     r.insert(rp_p - 1, rp_k, rp.modes[0], rp.modes[1]);
