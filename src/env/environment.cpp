@@ -189,7 +189,9 @@ void parse_energy(const MissionSpec& spec, Environment& env) {
   const JsonObject o(doc, spec.source, "$.energy");
   o.allow_only({"battery_wh", "hotel_w", "propulsion"});
   EnergyModel e;
-  e.battery_wh = positive(o, "battery_wh", 0.0);
+  e.battery_wh = o.number("battery_wh");
+  if (!(e.battery_wh > 0.0))
+    o.fail(o.path("battery_wh"), fmt::format("must be > 0, got {}", e.battery_wh));
   e.hotel_w = o.number_or("hotel_w", 0.0);
   if (e.hotel_w < 0.0) o.fail(o.path("hotel_w"), fmt::format("must be >= 0, got {}", e.hotel_w));
   const JsonObject p = o.object("propulsion");

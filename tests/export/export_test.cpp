@@ -257,3 +257,26 @@ TEST(ExportsLocal, GeographicFormatsNeedAnOrigin) {
 
 }  // namespace
 }  // namespace auvplan
+
+namespace auvplan {
+namespace {
+
+TEST(ExportsSafety, LegsTheEnvironmentRuledOutAreRefused) {
+  const Mission m = test::make_mission(test::geo_mission_json());
+  // 0 -> 2 is no edge of the mission.
+  try {
+    route_stops(m, Route{{0, 2, 3, 0}, {}});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("leg 0 -> 2"), std::string::npos);
+  }
+  // A current faster than the vehicle makes the westward leg 3 -> 0 unusable.
+  auto doc = test::geo_mission_json();
+  doc["currents"] = {{"type", "uniform"}, {"east", 2.0}, {"north", 0.0}};
+  const Mission strong = test::make_mission(doc);
+  EXPECT_THROW(export_kml(strong, test::square_route()), InputError);
+  EXPECT_NO_THROW(export_kml(strong, Route{{0, 3}, {}}));  // eastward is fine
+}
+
+}  // namespace
+}  // namespace auvplan

@@ -39,6 +39,8 @@ struct RouteStops {
 inline double altitude_of(double depth) noexcept { return depth == 0.0 ? 0.0 : -depth; }
 
 /// The stop table of `route`; lat/lon are filled in when the mission has an origin.
+/// InputError when a leg is not a usable edge of the mission (no edge, or +infinity
+/// transit time): exports are for vehicles, which must never get such a leg.
 RouteStops route_stops(const Mission& mission, const Route& route);
 
 /// InputError (naming the mission file and "$.origin") unless the stops have lat/lon;
