@@ -87,7 +87,9 @@ class Guard final : public CbcEventHandler {
       return noAction;
     }
     if (which == node || which == treeStatus) {
-      if (shared_->stop->should_stop(0)) return stop;
+      // Iterations are branch-and-bound nodes; a target weight stops at the first route
+      // that reaches it.
+      if (shared_->stop->should_stop(model_->getNodeCount(), 0, shared_->best_weight)) return stop;
     }
     return noAction;
   }
@@ -212,9 +214,13 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   solver.initialSolve();
   out.lp_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   std::vector<SparseRow> root_cuts;
+  bool root_complete = false;  // an interrupted loop may leave an integral non-route LP
   while (solver.isProvenOptimal() && !stop.should_stop(0)) {
     root_cuts.clear();
-    if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) break;
+    if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) {
+      root_complete = true;
+      break;
+    }
     for (const SparseRow& r : root_cuts) {
       solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
                     std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
@@ -306,7 +312,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   out.rejected = shared->rejected;
   const bool stopped = cbc.isSecondsLimitReached() || cbc.status() == 1 ||
                        cbc.isNodeLimitReached() || cbc.isSolutionLimitReached();
-  out.finished = !stopped && cbc.status() == 0;
+  out.finished = root_complete && !stopped && cbc.status() == 0;
   out.proven_infeasible = out.finished && cbc.bestSolution() == nullptr;
   if (cbc.bestSolution() != nullptr) {
     Route r = model.extract_route(cbc.bestSolution());

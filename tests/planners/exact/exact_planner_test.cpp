@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <vector>
 
@@ -145,6 +146,19 @@ TEST(ExactPlanner, TimeLimitedRunReturnsValidRouteAndBound) {
   EXPECT_TRUE(r.status == SolveStatus::Feasible || r.status == SolveStatus::Optimal);
   EXPECT_GE(r.bound, report.weight - 1e-9);
   EXPECT_TRUE(std::isfinite(r.bound));
+}
+
+TEST(ExactPlanner, CancelFlagStopsWithValidRouteAndBound) {
+  const Mission m(test_exact::paper_spec(40, 5));
+  const std::atomic<bool> cancel{true};
+  StopCondition stop;
+  stop.with_cancel_flag(&cancel);
+  const SolveResult r = solve_exact(m, stop, {{"warm_start", "false"}});
+  ASSERT_TRUE(r.found_feasible);  // at least the shortest path
+  const ValidationReport report = validate(m, r.route);
+  ASSERT_TRUE(report.ok()) << report.summary();
+  EXPECT_EQ(r.status, SolveStatus::Feasible);
+  EXPECT_GE(r.bound, report.weight - 1e-9);
 }
 
 TEST(ExactPlanner, WarmStartIsNeverLost) {
