@@ -61,7 +61,7 @@ int run_demo(const DemoArgs& a) {
   const Mission mission(std::move(spec));
 
   std::cout << fmt::format(
-      "auvplan demo: route and task planning for an AUV (Jabbari Asl et al., section VI)\n\n"
+      "auvplan demo: route and task planning for an AUV (MahmoudZadeh et al., section VI)\n\n"
       "mission {}: {} waypoints, {} edges with a task each, start {} -> destination {},\n"
       "{:.0f} s ({:.1f} h) available, vehicle speed {} m/s, generator seed {}\n\n",
       mission.name(), mission.size(), mission.edges().size(), mission.waypoint(mission.start()).id,

@@ -109,9 +109,13 @@ SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
         if (vmax > 0.0) vd = std::clamp(vd, -vmax, vmax);
         double xd = x[d] + vd;
         if (xd > bound || xd < -bound) {
-          // Absorbing wall: stop at the bound instead of pressing against it.
-          xd = std::clamp(xd, -bound, bound);
-          vd = 0.0;
+          // Reflecting wall. An absorbing wall parks many dimensions at exactly +-100; the
+          // decoder then breaks the ties by index and the swarm collapses onto ascending
+          // routes (seen on the demo mission). Reflection keeps the values distinct, as the
+          // paper's "no repeated" priority vectors are.
+          const double edge = xd > bound ? bound : -bound;
+          xd = std::clamp(2.0 * edge - xd, -bound, bound);
+          vd = -0.5 * vd;
         }
         v[d] = vd;
         x[d] = xd;
