@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,14 @@ namespace {
 
 using namespace auvplan;
 
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 struct Sample {
+  double cpu_ms = 0.0;  ///< this thread's CPU time: what the re-plan costs on an idle core
   double ms = 0.0;
   double quality = 1.0;
   bool feasible = true;
@@ -132,8 +140,10 @@ int main(int argc, char** argv) {
         ro.solve.seed = seed;
         StopCondition stop;
         stop.with_time_limit(limit);
+        const double cpu0 = thread_cpu_seconds();
         const ReplanResult r = replan(mission, state, plan, stop, ro);
         Sample s;
+        s.cpu_ms = (thread_cpu_seconds() - cpu0) * 1e3;
         s.ms = r.seconds * 1e3;
         s.feasible = r.feasible;
         // Both infeasible (nothing fits the time left): as good as the reference.
@@ -149,16 +159,19 @@ int main(int argc, char** argv) {
   fmt::print(
       "G2 missions: {}, mid-mission states: {}, re-plan limit {} ms, reference: cold {} {} s\n",
       missions, states, limit * 1e3, planner, reference);
-  fmt::print("{:<16} {:>8} {:>8} {:>8} {:>12} {:>12} {:>10} {:>9}\n", "re-plan", "p50 ms", "p99 ms",
-             "max ms", "quality avg", "quality min", ">=99% ref", "feasible");
+  fmt::print("{:<16} {:>8} {:>8} {:>8} {:>8} {:>8} {:>12} {:>12} {:>10} {:>9}\n", "re-plan",
+             "p50 ms", "p99 ms", "max ms", "cpu p50", "cpu p99", "quality avg", "quality min",
+             ">=99% ref", "feasible");
   for (const auto& [name, samples] : {std::pair{std::string("repair"), &repair_samples},
                                       std::pair{planner + " warm", &planner_samples}}) {
     std::vector<double> ms;
+    std::vector<double> cpu;
     std::vector<double> q;
     int good = 0;
     int feasible = 0;
     for (const auto& s : *samples) {
       ms.push_back(s.ms);
+      cpu.push_back(s.cpu_ms);
       q.push_back(s.quality);
       good += s.quality >= 0.99 - 1e-12 ? 1 : 0;
       feasible += s.feasible ? 1 : 0;
@@ -166,11 +179,13 @@ int main(int argc, char** argv) {
     double avg = 0.0;
     for (const double x : q) avg += x;
     avg /= static_cast<double>(std::max<std::size_t>(q.size(), 1));
-    fmt::print("{:<16} {:>8.3f} {:>8.3f} {:>8.3f} {:>12.4f} {:>12.4f} {:>9.0f}% {:>8.0f}%\n", name,
-               percentile(ms, 0.5), percentile(ms, 0.99), percentile(ms, 1.0), avg,
-               q.empty() ? 0.0 : *std::min_element(q.begin(), q.end()),
-               100.0 * good / static_cast<double>(std::max<std::size_t>(samples->size(), 1)),
-               100.0 * feasible / static_cast<double>(std::max<std::size_t>(samples->size(), 1)));
+    fmt::print(
+        "{:<16} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>8.3f} {:>12.4f} {:>12.4f} {:>9.0f}% "
+        "{:>8.0f}%\n",
+        name, percentile(ms, 0.5), percentile(ms, 0.99), percentile(ms, 1.0), percentile(cpu, 0.5),
+        percentile(cpu, 0.99), avg, q.empty() ? 0.0 : *std::min_element(q.begin(), q.end()),
+        100.0 * good / static_cast<double>(std::max<std::size_t>(samples->size(), 1)),
+        100.0 * feasible / static_cast<double>(std::max<std::size_t>(samples->size(), 1)));
   }
   return 0;
 }
