@@ -1,7 +1,8 @@
 #include "cli/common.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+
+#include <cmath>
 
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/registry.hpp"
@@ -72,7 +73,8 @@ std::string route_ids(const Mission& mission, const Route& route) {
   return out + "]";
 }
 
-std::string metrics_table(const Mission& mission, const SolveResult* result, const RouteMetrics& m) {
+std::string metrics_table(const Mission& mission, const SolveResult* result,
+                          const RouteMetrics& m) {
   std::string out;
   auto row = [&out](const std::string& k, const std::string& v) {
     out += fmt::format("  {:<16} {}\n", k, v);
@@ -81,12 +83,14 @@ std::string metrics_table(const Mission& mission, const SolveResult* result, con
     row("planner", result->planner);
     row("status", to_string(result->status));
     if (std::isfinite(result->bound)) {
-      row("bound", fmt::format("{:.4f} (gap {:.3f}%)", result->bound,
-                               result->bound > 0 ? 100.0 * (result->bound - m.weight) / result->bound : 0.0));
+      row("bound",
+          fmt::format(
+              "{:.4f} (gap {:.3f}%)", result->bound,
+              result->bound > 0 ? 100.0 * (result->bound - m.weight) / result->bound : 0.0));
     }
     row("cpu time", fmt::format("{:.3f} s ({} iterations)", result->seconds, result->iterations));
   }
-  row("route", result != nullptr ? route_ids(mission, result->route) : "");
+  if (result != nullptr) row("route", route_ids(mission, result->route));
   row("travel time", fmt::format("{:.1f} s of {:.1f} s", m.travel_time, mission.time_available()));
   row("distance", fmt::format("{:.1f}", m.distance));
   row("weight", fmt::format("{:.4f}", m.weight));

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
+#include <string_view>
 #include <unordered_set>
 
 #include "auvplan/model/errors.hpp"
@@ -17,33 +19,63 @@ constexpr std::size_t kMaxWaypoints = 5000;
 
 std::string fmt_number(double v) { return fmt::format("{}", v); }
 
+// Where a value sits in the input. Turned into a string only when a check fails: a mission
+// of 500k edges must not format 500k JSON paths just to be validated (re-planning builds a
+// Mission per request).
+class Where {
+ public:
+  Where(const char* fixed) : base_(fixed) {}         // NOLINT: implicit by design
+  Where(const std::string& fixed) : base_(fixed) {}  // NOLINT: implicit by design
+  Where(std::string_view base, std::size_t index) : base_(base), index_(index) {}
+
+  Where operator/(std::string_view part) const {
+    Where w = *this;
+    if (w.count_ < w.parts_.size()) w.parts_[w.count_++] = part;
+    return w;
+  }
+
+  std::string str() const {
+    std::string out(base_);
+    if (index_ != kNoIndex) out += fmt::format("[{}]", index_);
+    for (std::size_t k = 0; k < count_; ++k) out += parts_[k];
+    return out;
+  }
+
+ private:
+  static constexpr std::size_t kNoIndex = static_cast<std::size_t>(-1);
+  std::string_view base_;
+  std::size_t index_ = kNoIndex;
+  std::array<std::string_view, 3> parts_{};
+  std::size_t count_ = 0;
+};
+
 class Checker {
  public:
   explicit Checker(const MissionSpec& spec) : spec_(spec) {}
 
-  [[noreturn]] void fail(const std::string& path, const std::string& problem) const {
-    throw InputError(spec_.source, path, problem);
+  [[noreturn]] void fail(const Where& path, const std::string& problem) const {
+    throw InputError(spec_.source, path.str(), problem);
   }
 
-  void finite(double v, const std::string& path) const {
+  void finite(double v, const Where& path) const {
     if (!std::isfinite(v)) fail(path, "must be a finite number, got " + fmt_number(v));
   }
 
-  void positive(double v, const std::string& path) const {
+  void positive(double v, const Where& path) const {
     finite(v, path);
     if (!(v > 0.0)) fail(path, "must be > 0, got " + fmt_number(v));
   }
 
-  void task(const TaskSpec& t, const std::string& path) const {
-    finite(t.priority, path + ".priority");
-    if (t.priority < 0.0) fail(path + ".priority", "must be >= 0, got " + fmt_number(t.priority));
-    finite(t.risk, path + ".risk");
+  void task(const TaskSpec& t, const Where& path) const {
+    finite(t.priority, path / ".priority");
+    if (t.priority < 0.0) fail(path / ".priority", "must be >= 0, got " + fmt_number(t.priority));
+    finite(t.risk, path / ".risk");
     if (!(t.risk > 0.0 && t.risk <= 100.0)) {
-      fail(path + ".risk", "must be a percentage in (0, 100], got " + fmt_number(t.risk));
+      fail(path / ".risk", "must be a percentage in (0, 100], got " + fmt_number(t.risk));
     }
-    finite(t.duration, path + ".duration");
+    finite(t.duration, path / ".duration");
     if (t.duration < 0.0)
-      fail(path + ".duration", "must be >= 0 seconds, got " + fmt_number(t.duration));
+      fail(path / ".duration", "must be >= 0 seconds, got " + fmt_number(t.duration));
   }
 
  private:
@@ -69,9 +101,9 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
   }
 
   std::unordered_set<std::string> task_ids;
-  auto note_task_id = [&](const TaskSpec& t, const std::string& path) {
+  auto note_task_id = [&](const TaskSpec& t, const Where& path) {
     if (!t.id.empty() && !task_ids.insert(t.id).second) {
-      check.fail(path + ".id", "duplicate task id \"" + t.id + "\"");
+      check.fail(path / ".id", "duplicate task id \"" + t.id + "\"");
     }
   };
 
@@ -80,26 +112,26 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
   node_time_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& w = spec_.waypoints[i];
-    const std::string path = fmt::format("{}[{}]", spec_.waypoints_path, i);
-    if (w.id.empty()) check.fail(path + ".id", "must be a non-empty string or an integer");
+    const Where path(spec_.waypoints_path, i);
+    if (w.id.empty()) check.fail(path / ".id", "must be a non-empty string or an integer");
     if (const auto [it, fresh] = index_of_.emplace(w.id, static_cast<NodeIndex>(i)); !fresh) {
       // 1 and "1" are the same id: integers are kept as their decimal text.
-      check.fail(path + ".id", fmt::format("duplicate waypoint id \"{}\" (also {}[{}])", w.id,
+      check.fail(path / ".id", fmt::format("duplicate waypoint id \"{}\" (also {}[{}])", w.id,
                                            spec_.waypoints_path, it->second));
     }
-    check.finite(w.x, path + ".x");
-    check.finite(w.y, path + ".y");
-    check.finite(w.z, path + ".z");
+    check.finite(w.x, path / ".x");
+    check.finite(w.y, path / ".y");
+    check.finite(w.z, path / ".z");
     if (w.task) {
-      check.task(*w.task, path + ".task");
-      note_task_id(*w.task, path + ".task");
+      check.task(*w.task, path / ".task");
+      note_task_id(*w.task, path / ".task");
       node_weight_[i] = w.task->priority / w.task->risk;
       node_time_[i] = w.task->duration;
       has_node_profits_ = true;
     }
   }
 
-  auto lookup = [&](const std::string& id, const std::string& path) {
+  auto lookup = [&](const std::string& id, const Where& path) {
     const NodeIndex k = find(id);
     if (k < 0) check.fail(path, "unknown waypoint id \"" + id + "\"");
     return k;
@@ -125,9 +157,9 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
 
   for (std::size_t k = 0; k < spec_.edges.size(); ++k) {
     const auto& es = spec_.edges[k];
-    const std::string path = fmt::format("{}[{}]", spec_.edges_path, k);
-    const NodeIndex i = lookup(es.from, path + ".from");
-    const NodeIndex j = lookup(es.to, path + ".to");
+    const Where path(spec_.edges_path, k);
+    const NodeIndex i = lookup(es.from, path / ".from");
+    const NodeIndex j = lookup(es.to, path / ".to");
     if (i == j) check.fail(path, "self-loop on waypoint \"" + es.from + "\"");
     if (edge_id_(idx(i), idx(j)) != kNoEdge) {
       // Edges are undirected: a-b and b-a are the same edge.
@@ -154,8 +186,8 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
       }
     }
     if (es.task) {
-      check.task(*es.task, path + ".task");
-      note_task_id(*es.task, path + ".task");
+      check.task(*es.task, path / ".task");
+      note_task_id(*es.task, path / ".task");
       e.has_task = true;
       e.task = *es.task;
       e.weight = es.task->priority / es.task->risk;
