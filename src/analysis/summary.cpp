@@ -49,6 +49,9 @@ InstanceSummary summarise_instance(const std::vector<RunRecord>& runs) {
     } else if (r.status == SolveStatus::Optimal && r.feasible && above(s.reference, r.value)) {
       s.conflict = fmt::format("seed {} proved {} optimal, below the reference {}", r.seed, r.value,
                                s.reference);
+    } else if (std::isfinite(r.bound) && above(s.reference, r.bound)) {
+      s.conflict = fmt::format("seed {} bounds the weight by {:.4f}, below the reference {}",
+                               r.seed, r.bound, s.reference);
     }
   }
   s.best_value = *std::max_element(values.begin(), values.end());

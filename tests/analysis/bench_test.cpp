@@ -52,7 +52,7 @@ Route brute_force(const Mission& m) {
   return best;
 }
 
-enum class Mode { Best, Direct, BestOnOddSeeds, LieOverTime, NoRoute, ProveOptimal };
+enum class Mode { Best, Direct, BestOnOddSeeds, LieOverTime, NoRoute, ProveOptimal, LowBound };
 
 struct Seen {
   std::vector<std::uint64_t> seeds;
@@ -103,6 +103,10 @@ class FakePlanner : public Planner {
         r.route.nodes.push_back(m.destination());
         break;
       }
+      case Mode::LowBound:
+        r.route = brute_force(m);
+        r.bound = validate(m, r.route).weight + 0.5;
+        break;
       case Mode::NoRoute:
         r.found_feasible = false;
         r.status = SolveStatus::NoFeasible;
@@ -323,6 +327,20 @@ TEST_F(BenchRunner, ContradictionsOfTheReferenceAreReported) {
             std::string::npos);
   EXPECT_EQ(r.overall.conflicts, 2);
   EXPECT_NE(format_table(r).find("CONFLICTS"), std::string::npos);
+}
+
+TEST_F(BenchRunner, ABoundBelowTheReferenceIsAContradiction) {
+  // t14's optimum is 10; a bound of 10.5 contradicts a reference of 11 but not one of 10.
+  write(root_ / "reference.csv",
+        "instance,n,reference,status\npaths/t12.txt,5,6,optimal\npaths/t14.txt,5,11,best-known\n");
+  BenchOptions o = options(Mode::LowBound);
+  o.filter = "paths/";
+  const BenchReport r = run_benchmark(o);
+  EXPECT_EQ(instance(r, "paths/t12.txt").conflict, "");
+  EXPECT_NE(instance(r, "paths/t14.txt").conflict.find("bounds the weight by 10.5000, below"),
+            std::string::npos)
+      << instance(r, "paths/t14.txt").conflict;
+  EXPECT_EQ(r.overall.conflicts, 1);
 }
 
 TEST_F(BenchRunner, StopAtReferenceGivesPlannersTheTarget) {

@@ -64,8 +64,8 @@ struct InstanceSummary {
   double median_seconds = 0.0;
   std::string statuses;  ///< the distinct run statuses, "feasible" or "optimal/feasible"
   /// Non-empty when the runs contradict the reference: a feasible route above an "optimal"
-  /// reference, or a proof of optimality below any reference. Then the reference, a reader
-  /// or a planner is wrong, and the report says which instance.
+  /// reference, a proof of optimality or an upper bound below any reference. Then the
+  /// reference, a reader or a planner is wrong, and the report says which instance.
   std::string conflict;
 };
 
