@@ -39,6 +39,19 @@ struct Worker {
 
 int automatic_neighbours(std::size_t n) { return n <= 150 ? 0 : 24; }
 
+// With profits on edges the order of the waypoints decides the weight, and moving segments
+// of three waypoints costs a third of the search time for little gain: on the paper's G1
+// missions Or-opt up to 2 finds the optimum about twice as often in the same time. Node
+// profit instances (Tsiligirides, OPLib) keep segments of 3.
+int automatic_or_opt(const Mission& mission) {
+  for (NodeIndex i = 0; i < static_cast<NodeIndex>(mission.size()); ++i) {
+    for (NodeIndex j = 0; j < static_cast<NodeIndex>(mission.size()); ++j) {
+      if (mission.edge_weight(i, j) > 0.0) return 2;
+    }
+  }
+  return 3;
+}
+
 }  // namespace
 
 AutoParams AutoParams::parse(const PlannerParams& params) {
@@ -47,7 +60,7 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
   p.neighbours = static_cast<int>(in.get_int("neighbours", p.neighbours, 0, 100000));
   p.reorder_neighbours =
       static_cast<int>(in.get_int("reorder_neighbours", p.reorder_neighbours, 0, 100000));
-  p.search.or_opt_max = static_cast<int>(in.get_int("or_opt", p.search.or_opt_max, 0, 8));
+  p.or_opt = static_cast<int>(in.get_int("or_opt", p.or_opt, -1, 8));
   p.search.perturb_fraction = in.get_double("perturb", p.search.perturb_fraction, 1e-6, 1.0);
   p.search.perturb_max =
       static_cast<int>(in.get_int("perturb_max", p.search.perturb_max, 1, 100000));
@@ -71,7 +84,9 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   const NeighbourLists neighbours(
       mission, params_.neighbours > 0 ? params_.neighbours : automatic_neighbours(mission.size()));
   const NeighbourLists reorder(mission, params_.reorder_neighbours);
-  LocalSearch ls(table, neighbours, reorder, params_.search);
+  LocalSearchParams search_params = params_.search;
+  search_params.or_opt_max = params_.or_opt >= 0 ? params_.or_opt : automatic_or_opt(mission);
+  LocalSearch ls(table, neighbours, reorder, search_params);
 
   // Starting point: the previous plan when it can be salvaged, else the quickest route.
   SearchRoute start;
@@ -113,7 +128,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   auto run = [&](int index) {
     Worker& w = workers[static_cast<std::size_t>(index)];
     try {
-      LocalSearch search(table, neighbours, reorder, params_.search);
+      LocalSearch search(table, neighbours, reorder, search_params);
       Rng rng = Rng::stream(options.seed, static_cast<std::uint64_t>(index));
       const auto pool_size = static_cast<std::size_t>(params_.pool);
       std::vector<SearchRoute> pool;

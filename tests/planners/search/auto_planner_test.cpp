@@ -268,6 +268,10 @@ TEST(AutoPlanner, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(make_auto_planner({{"pool", "0"}}), InputError);
   EXPECT_THROW(make_auto_planner({{"accept", "x"}}), InputError);
   EXPECT_NO_THROW(make_auto_planner({{"pool", "2"}, {"neighbours", "5"}, {"rate", "0"}}));
+  EXPECT_THROW(make_auto_planner({{"or_opt", "9"}}), InputError);
+  EXPECT_THROW(make_auto_planner({{"or_opt", "-2"}}), InputError);
+  EXPECT_EQ(search::AutoParams::parse({}).or_opt, -1);  // automatic
+  EXPECT_EQ(search::AutoParams::parse({{"or_opt", "0"}}).or_opt, 0);
 }
 
 TEST(AutoPlanner, NeighbourListsStillGiveValidRoutes) {

@@ -14,7 +14,8 @@ namespace auvplan::search {
 struct AutoParams {
   int neighbours = 0;           ///< "neighbours" [0, 100000]: candidate list length, 0 = automatic
   int reorder_neighbours = 16;  ///< "reorder_neighbours": list length of 2-opt/Or-opt/swap, 0 = all
-  LocalSearchParams search;     ///< "or_opt", "perturb", "rate" (see LocalSearchParams)
+  LocalSearchParams search;     ///< "perturb", "rate" (see LocalSearchParams)
+  int or_opt = -1;  ///< "or_opt" [-1, 8]: longest Or-opt segment, -1 = 2 with edge profits, else 3
   double noise = 0.2;          ///< "noise" [0, 10]: randomised ratio insertion after a perturbation
   double accept = 0.01;        ///< "accept" [0, 1]: keep a worse route within this share
   std::int64_t pool = 8;       ///< "pool" [1, 1000]: elite routes each thread keeps
