@@ -2,6 +2,8 @@
 // Shared helpers for the environment tests: a temp folder and small missions as JSON.
 
 #include <filesystem>
+
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -15,7 +17,8 @@ namespace auvplan::test {
 class TempDir {
  public:
   explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / ("auvplan_env_" + name)) {
+      : path_(std::filesystem::temp_directory_path() /
+              ("auvplan_env_" + std::to_string(::getpid()) + "_" + name)) {
     std::filesystem::remove_all(path_);
     std::filesystem::create_directories(path_);
   }

@@ -4,6 +4,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <string>
+
+#include <unistd.h>
 
 #include "auvplan/io/files.hpp"
 #include "export/export_fixtures.hpp"
@@ -15,7 +18,10 @@ namespace {
 class CliExport : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() / "auvplan_cli_export";
+    // One folder per test process: ctest runs this fixture's tests in parallel.
+    dir_ = std::filesystem::temp_directory_path() /
+           ("auvplan_cli_export_" + std::to_string(::getpid()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     write_file_atomic(file("mission.json"), test::geo_mission_json().dump());
