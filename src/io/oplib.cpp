@@ -16,9 +16,15 @@
 #include <vector>
 
 #include "auvplan/model/errors.hpp"
+#include "io/text_fields.hpp"
 
 namespace auvplan {
 namespace {
+
+using text::parse_integer;
+using text::parse_number;
+using text::split_ws;
+using text::trim;
 
 // Mission's own limit; checked here too, before an n*n matrix is allocated.
 constexpr std::int64_t kMaxDimension = 20000;
@@ -31,41 +37,6 @@ double geo_radians(double x) {
   const double deg = std::trunc(x);
   const double min = x - deg;
   return kPi * (deg + 5.0 * min / 3.0) / 180.0;
-}
-
-std::optional<double> parse_number(std::string_view s) {
-  double v = 0.0;
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, v);
-  if (ec != std::errc() || p != end || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::optional<std::int64_t> parse_integer(std::string_view s) {
-  std::int64_t v = 0;
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, v);
-  if (ec != std::errc() || p != end) return std::nullopt;
-  return v;
-}
-
-std::string_view trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t\r\f\v");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t\r\f\v");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string_view> split_ws(std::string_view s) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])) != 0) ++i;
-    const std::size_t b = i;
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])) == 0) ++i;
-    if (i > b) out.push_back(s.substr(b, i - b));
-  }
-  return out;
 }
 
 std::string upper(std::string_view s) {

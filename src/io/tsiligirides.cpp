@@ -13,31 +13,15 @@
 
 #include "auvplan/io/oplib.hpp"
 #include "auvplan/model/errors.hpp"
+#include "io/text_fields.hpp"
 
 namespace auvplan {
 namespace {
 
+using text::parse_number;
+using text::split_ws;
+
 constexpr std::size_t kMaxNodes = 20000;  // Mission's limit
-
-std::optional<double> parse_number(std::string_view s) {
-  double v = 0.0;
-  const char* end = s.data() + s.size();
-  const auto [p, ec] = std::from_chars(s.data(), end, v);
-  if (ec != std::errc() || p != end || !std::isfinite(v)) return std::nullopt;
-  return v;
-}
-
-std::vector<std::string_view> split_ws(std::string_view s) {
-  std::vector<std::string_view> out;
-  std::size_t i = 0;
-  while (i < s.size()) {
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])) != 0) ++i;
-    const std::size_t b = i;
-    while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i])) == 0) ++i;
-    if (i > b) out.push_back(s.substr(b, i - b));
-  }
-  return out;
-}
 
 }  // namespace
 
