@@ -47,6 +47,8 @@ class LazyCuts final : public CglCutGenerator {
   CglCutGenerator* clone() const override { return new LazyCuts(*this); }
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs,
                     const CglTreeInfo /*info*/ = CglTreeInfo()) override {
+    // A heuristic's sub-model has other columns: our cuts are written for the main one.
+    if (si.getNumCols() != static_cast<int>(shared_->model->columns().size())) return;
     auto& buf = shared_->buffer;
     buf.clear();
     shared_->separator.separate(si.getColSolution(), buf);
@@ -71,6 +73,13 @@ class Guard final : public CbcEventHandler {
   CbcEventHandler* clone() const override { return new Guard(*this); }
   CbcAction event(CbcEvent which) override {
     if (which == beforeSolution2) {
+      // CBC's RINS / small-B&B heuristics run sub-models (fewer or presolved columns) that
+      // clone this handler; their solutions reach the main model, and are judged, only
+      // through its own beforeSolution2. Reading them against our columns would overrun.
+      if (model_->parentModel() != nullptr ||
+          model_->getNumCols() != static_cast<int>(shared_->model->columns().size())) {
+        return noAction;
+      }
       const double* x = model_->bestSolution();
       if (x == nullptr) return noAction;
       Route route = shared_->model->extract_route(x);
