@@ -3,10 +3,13 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <exception>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <unordered_set>
 #include <vector>
 
+#include "auvplan/io/file_chunks.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/json_reader.hpp"
 #include "auvplan/model/errors.hpp"
@@ -80,12 +83,69 @@ GeoPoint parse_origin(const JsonObject& o) {
   return g;
 }
 
+// The two arrays that grow with the mission (waypoints, edges: 499 500 of them at 1000
+// waypoints) are converted element by element while the file is parsed, so no DOM of the
+// whole document is ever built. A conversion error is kept, not thrown, until the whole
+// file has been parsed and the checks before it have run: the first error reported is the
+// one reading the complete document would have reported (a syntax error anywhere, then
+// the checks in mission_spec_from_json's order).
+class ArrayStreamer {
+ public:
+  enum Array { kWaypoints = 0, kEdges = 1, kNone = 2 };
+
+  explicit ArrayStreamer(std::string source) : source_(std::move(source)) {}
+
+  static Array which(const std::string& key) {
+    if (key == "waypoints") return kWaypoints;
+    if (key == "edges") return kEdges;
+    return kNone;
+  }
+
+  void started(Array a) { streamed_[a] = true; }
+
+  void element(Array a, std::size_t index, const json& value) {
+    if (error_[a]) return;
+    try {
+      if (a == kWaypoints) {
+        waypoints_.push_back(
+            parse_waypoint({value, source_, fmt::format("$.waypoints[{}]", index)}));
+        geo_count_ += waypoints_.back().geo ? 1 : 0;
+      } else {
+        edges_.push_back(parse_edge({value, source_, fmt::format("$.edges[{}]", index)}));
+      }
+    } catch (const InputError&) {
+      error_[a] = std::current_exception();
+    }
+  }
+
+  /// Whether the array was streamed (the document then holds an empty placeholder).
+  bool streamed(Array a) const { return streamed_[a]; }
+  /// Rethrows the array's first conversion error, if any.
+  void check(Array a) const {
+    if (error_[a]) std::rethrow_exception(error_[a]);
+  }
+
+  std::vector<WaypointSpec>& waypoints() { return waypoints_; }
+  std::vector<EdgeSpec>& edges() { return edges_; }
+  int geo_count() const { return geo_count_; }
+
+ private:
+  std::string source_;
+  bool streamed_[2] = {false, false};
+  std::exception_ptr error_[2];
+  std::vector<WaypointSpec> waypoints_;
+  std::vector<EdgeSpec> edges_;
+  int geo_count_ = 0;
+};
+
 // What nlohmann's parser lets through but a strict reader must not: a repeated key in an
 // object (the last would silently win, hiding a typo or a merge accident) and nesting so
 // deep that recursive code (dump, copies) could overflow the stack. A SAX handler that
 // checks both, tracks the JSON path for error messages, and builds the document with
 // nlohmann's own DOM builder. (nlohmann's parser-callback API would be simpler but scans
-// the parent array after every object, quadratic in the number of edges.)
+// the parent array after every object, quadratic in the number of edges.) Given an
+// ArrayStreamer, the root's "waypoints" and "edges" arrays are not kept: each element is
+// built as a DOM of its own, handed over and dropped.
 class StrictSax {
  public:
   static constexpr std::size_t kMaxDepth = 256;
@@ -95,21 +155,42 @@ class StrictSax {
   using string_t = json::string_t;
   using binary_t = json::binary_t;
 
-  StrictSax(json& result, std::string source) : dom_(result, true), source_(std::move(source)) {}
+  StrictSax(json& result, std::string source, ArrayStreamer* streamer = nullptr)
+      : dom_(result, true), source_(std::move(source)), streamer_(streamer) {}
 
-  bool null() { return value(dom_.null()); }
-  bool boolean(bool v) { return value(dom_.boolean(v)); }
-  bool number_integer(number_integer_t v) { return value(dom_.number_integer(v)); }
-  bool number_unsigned(number_unsigned_t v) { return value(dom_.number_unsigned(v)); }
-  bool number_float(number_float_t v, const string_t& text) {
-    return value(dom_.number_float(v, text));
+  bool null() {
+    begin_element();
+    return value(target().null());
   }
-  bool string(string_t& v) { return value(dom_.string(v)); }
-  bool binary(binary_t& v) { return value(dom_.binary(v)); }
+  bool boolean(bool v) {
+    begin_element();
+    return value(target().boolean(v));
+  }
+  bool number_integer(number_integer_t v) {
+    begin_element();
+    return value(target().number_integer(v));
+  }
+  bool number_unsigned(number_unsigned_t v) {
+    begin_element();
+    return value(target().number_unsigned(v));
+  }
+  bool number_float(number_float_t v, const string_t& text) {
+    begin_element();
+    return value(target().number_float(v, text));
+  }
+  bool string(string_t& v) {
+    begin_element();
+    return value(target().string(v));
+  }
+  bool binary(binary_t& v) {
+    begin_element();
+    return value(target().binary(v));
+  }
 
   bool start_object(std::size_t size) {
+    begin_element();
     push(false);
-    return dom_.start_object(size);
+    return target().start_object(size);
   }
   bool key(string_t& k) {
     Frame& f = frames_[depth_ - 1];
@@ -118,19 +199,34 @@ class StrictSax {
       throw InputError(source_, path(),
                        "duplicate key (the JSON object repeats it; one would be ignored)");
     }
-    return dom_.key(k);
+    return target().key(k);
   }
   bool end_object() {
     --depth_;
-    return value(dom_.end_object());
+    return value(target().end_object());
   }
   bool start_array(std::size_t size) {
+    begin_element();
+    // An array value of a root key the streamer takes: keep an empty placeholder instead.
+    ArrayStreamer::Array a = ArrayStreamer::kNone;
+    if (streamer_ != nullptr && depth_ == 1 && !frames_[0].array) {
+      a = ArrayStreamer::which(frames_[0].key);
+    }
     push(true);
-    return dom_.start_array(size);
+    if (a != ArrayStreamer::kNone) {
+      streaming_ = a;
+      streamer_->started(a);
+      return dom_.start_array(size);
+    }
+    return target().start_array(size);
   }
   bool end_array() {
     --depth_;
-    return value(dom_.end_array());
+    if (streaming_ != ArrayStreamer::kNone && depth_ == 1) {
+      streaming_ = ArrayStreamer::kNone;
+      return value(dom_.end_array());
+    }
+    return value(target().end_array());
   }
   template <class Exception>
   bool parse_error(std::size_t position, const std::string& last_token, const Exception& e) {
@@ -191,14 +287,37 @@ class StrictSax {
 
   // A value (or a closed container) completes an element of the enclosing array.
   bool value(bool keep) {
-    if (depth_ > 0 && frames_[depth_ - 1].array) ++frames_[depth_ - 1].index;
+    if (depth_ > 0 && frames_[depth_ - 1].array) {
+      if (element_dom_ && depth_ == 2) {
+        // An element of the streamed array is complete: convert it and drop its DOM.
+        element_dom_.reset();
+        streamer_->element(streaming_, frames_[1].index, element_);
+        element_ = json();
+      }
+      ++frames_[depth_ - 1].index;
+    }
     return keep;
+  }
+
+  // Directly inside a streamed array, a value starts an element with a DOM of its own.
+  void begin_element() {
+    if (streaming_ != ArrayStreamer::kNone && depth_ == 2 && !element_dom_) {
+      element_dom_.emplace(element_, true);
+    }
+  }
+
+  nlohmann::detail::json_sax_dom_parser<json>& target() {
+    return element_dom_ ? *element_dom_ : dom_;
   }
 
   nlohmann::detail::json_sax_dom_parser<json> dom_;
   std::string source_;
   std::vector<Frame> frames_;
   std::size_t depth_ = 0;
+  ArrayStreamer* streamer_ = nullptr;
+  ArrayStreamer::Array streaming_ = ArrayStreamer::kNone;
+  json element_;
+  std::optional<nlohmann::detail::json_sax_dom_parser<json>> element_dom_;
 };
 
 json task_to_json(const TaskSpec& t) {
@@ -209,16 +328,14 @@ json task_to_json(const TaskSpec& t) {
 
 json id_to_json(const std::string& id, bool numeric) { return id_json(id, numeric); }
 
-}  // namespace
-
-json parse_json_text(const std::string& text, const std::string& source) {
-  if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
-    throw InputError(source, "", "empty file, expected a JSON document");
-  }
+// Runs `parse(sax)` (one json::sax_parse call) with the strict checks; syntax errors become
+// InputErrors naming line, column and the JSON path reached.
+template <class Parse>
+json parse_strict(const std::string& source, ArrayStreamer* streamer, Parse&& parse) {
   json doc;
-  StrictSax check(doc, source);
+  StrictSax check(doc, source, streamer);
   try {
-    json::sax_parse(text, &check);
+    parse(check);
     return doc;
   } catch (const json::parse_error& e) {
     // nlohmann's message names line and column; keep its explanation, drop its prefix.
@@ -235,7 +352,36 @@ json parse_json_text(const std::string& text, const std::string& source) {
   }
 }
 
+[[noreturn]] void empty_file(const std::string& source) {
+  throw InputError(source, "", "empty file, expected a JSON document");
+}
+
+bool blank_text(const std::string& text) {
+  return text.find_first_not_of(" \t\r\n") == std::string::npos;
+}
+
+json parse_text(const std::string& text, const std::string& source, ArrayStreamer* streamer) {
+  if (blank_text(text)) empty_file(source);
+  return parse_strict(source, streamer, [&](StrictSax& sax) { json::sax_parse(text, &sax); });
+}
+
+MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStreamer* streamed);
+
+}  // namespace
+
+json parse_json_text(const std::string& text, const std::string& source) {
+  return parse_text(text, source, nullptr);
+}
+
 MissionSpec mission_spec_from_json(const json& doc, const std::string& source) {
+  return spec_from_json(doc, source, nullptr);
+}
+
+namespace {
+
+// `streamed`: the arrays already converted while parsing (the document holds empty
+// placeholders for them).
+MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStreamer* streamed) {
   const JsonObject root(doc, source, "$");
   // The format first: a route file or another document given by mistake is named as such,
   // not reported as a list of unknown keys.
@@ -263,12 +409,18 @@ MissionSpec mission_spec_from_json(const json& doc, const std::string& source) {
   }
 
   const json& waypoints = root.array("waypoints");
-  spec.waypoints.reserve(waypoints.size());
   int geo_count = 0;
-  for (std::size_t i = 0; i < waypoints.size(); ++i) {
-    spec.waypoints.push_back(
-        parse_waypoint({waypoints[i], source, fmt::format("$.waypoints[{}]", i)}));
-    geo_count += spec.waypoints.back().geo ? 1 : 0;
+  if (streamed != nullptr && streamed->streamed(ArrayStreamer::kWaypoints)) {
+    streamed->check(ArrayStreamer::kWaypoints);
+    spec.waypoints = std::move(streamed->waypoints());
+    geo_count = streamed->geo_count();
+  } else {
+    spec.waypoints.reserve(waypoints.size());
+    for (std::size_t i = 0; i < waypoints.size(); ++i) {
+      spec.waypoints.push_back(
+          parse_waypoint({waypoints[i], source, fmt::format("$.waypoints[{}]", i)}));
+      geo_count += spec.waypoints.back().geo ? 1 : 0;
+    }
   }
   if (geo_count != 0 && geo_count != static_cast<int>(spec.waypoints.size())) {
     root.fail("$.waypoints",
@@ -279,20 +431,38 @@ MissionSpec mission_spec_from_json(const json& doc, const std::string& source) {
     root.fail("$.origin", "waypoints in lat/lon need a mission origin {\"lat\": .., \"lon\": ..}");
   }
   const json& edges = root.array("edges");
-  spec.edges.reserve(edges.size());
-  for (std::size_t k = 0; k < edges.size(); ++k) {
-    spec.edges.push_back(parse_edge({edges[k], source, fmt::format("$.edges[{}]", k)}));
+  if (streamed != nullptr && streamed->streamed(ArrayStreamer::kEdges)) {
+    streamed->check(ArrayStreamer::kEdges);
+    spec.edges = std::move(streamed->edges());
+  } else {
+    spec.edges.reserve(edges.size());
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      spec.edges.push_back(parse_edge({edges[k], source, fmt::format("$.edges[{}]", k)}));
+    }
   }
   return spec;
 }
 
+}  // namespace
+
 MissionSpec mission_spec_from_text(const std::string& text, const std::string& source) {
-  return mission_spec_from_json(parse_json_text(text, source), source);
+  ArrayStreamer streamer(source);
+  const json doc = parse_text(text, source, &streamer);
+  return spec_from_json(doc, source, &streamer);
 }
 
-Mission read_mission_json(const std::string& path) {
-  return Mission(mission_spec_from_json(parse_json_text(read_text_file(path), path), path));
+MissionSpec read_mission_spec_file(const std::string& path) {
+  // Pipes and devices cannot be rewound: read them whole, with read_text_file's checks.
+  if (!FileChunks::is_regular(path)) return mission_spec_from_text(read_text_file(path), path);
+  FileChunks file(path);
+  if (file.blank()) empty_file(path);
+  ArrayStreamer streamer(path);
+  const json doc = parse_strict(
+      path, &streamer, [&](StrictSax& sax) { json::sax_parse(file.begin(), file.end(), &sax); });
+  return spec_from_json(doc, path, &streamer);
 }
+
+Mission read_mission_json(const std::string& path) { return Mission(read_mission_spec_file(path)); }
 
 json mission_spec_to_json(const MissionSpec& spec) {
   json doc;

@@ -9,6 +9,25 @@
 #include "auvplan/model/errors.hpp"
 
 namespace auvplan {
+namespace {
+
+// A file not named *.json, read whole and parsed by its content. The text is released
+// before the Mission is built (its matrices are the other large allocation).
+MissionSpec spec_by_content(const std::string& path, bool& mission_json) {
+  const std::string text = read_text_file(path);
+  switch (detect_format(text)) {
+    case ProblemFormat::MissionJson:
+      mission_json = true;
+      return mission_spec_from_text(text, path);
+    case ProblemFormat::Oplib:
+      return oplib_spec_from_text(text, path);
+    case ProblemFormat::Tsiligirides:
+      return tsiligirides_spec_from_text(text, path);
+  }
+  throw InternalError("load_problem: unhandled format");
+}
+
+}  // namespace
 
 ProblemFormat detect_format(const std::string& text) {
   std::size_t i = 0;
@@ -31,20 +50,12 @@ Mission load_problem(const std::string& path) {
 
 Mission load_problem(const std::string& path, EnvironmentReport& report) {
   report = {};
-  const std::string text = read_text_file(path);
   const bool json_name = path.size() >= 5 && path.compare(path.size() - 5, 5, ".json") == 0;
-  switch (json_name ? ProblemFormat::MissionJson : detect_format(text)) {
-    case ProblemFormat::MissionJson: {
-      MissionSpec spec = mission_spec_from_text(text, path);
-      report = prepare_environment(spec);
-      return Mission(std::move(spec));
-    }
-    case ProblemFormat::Oplib:
-      return Mission(oplib_spec_from_text(text, path));
-    case ProblemFormat::Tsiligirides:
-      return Mission(tsiligirides_spec_from_text(text, path));
-  }
-  throw InternalError("load_problem: unhandled format");
+  bool mission_json = json_name;
+  // A *.json file is streamed: no copy of its text, no DOM of its edges (docs/formats.md).
+  MissionSpec spec = json_name ? read_mission_spec_file(path) : spec_by_content(path, mission_json);
+  if (mission_json) report = prepare_environment(spec);
+  return Mission(std::move(spec));
 }
 
 }  // namespace auvplan

@@ -1,9 +1,8 @@
 #pragma once
 // The auvplan-mission/1 JSON format (docs/formats.md).
 
-#include <string>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 #include "auvplan/model/mission.hpp"
 #include "auvplan/model/mission_spec.hpp"
@@ -19,8 +18,13 @@ MissionSpec mission_spec_from_json(const nlohmann::json& doc, const std::string&
 /// Parses JSON text (syntax errors become InputErrors with line/column).
 nlohmann::json parse_json_text(const std::string& text, const std::string& source);
 
-/// Parses JSON text into a spec (no validation beyond types and keys).
+/// Parses JSON text into a spec (no validation beyond types and keys). Streams: the
+/// waypoints and edges are converted one by one, never held as a DOM of the document.
 MissionSpec mission_spec_from_text(const std::string& text, const std::string& source);
+
+/// Reads and parses a mission file into a spec, streaming from the file (a regular file is
+/// read in 1 MiB chunks, never whole); the same errors as mission_spec_from_text.
+MissionSpec read_mission_spec_file(const std::string& path);
 
 /// Reads, parses and validates a mission file (no environment step: see load_problem).
 Mission read_mission_json(const std::string& path);
