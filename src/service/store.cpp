@@ -145,42 +145,41 @@ std::int64_t Store::create_mission(const std::string& name, const std::string& m
   return id;
 }
 
+namespace {
+// The columns both mission queries start with; mission() appends the two JSON documents.
+constexpr const char* kMissionColumns =
+    "SELECT id, name, created, (SELECT COUNT(*) FROM events e WHERE e.mission_id = m.id), "
+    "(SELECT COUNT(*) FROM plans p WHERE p.mission_id = m.id)";
+
+MissionRecord mission_row(const Statement& st) {
+  MissionRecord r;
+  r.id = st.integer(0);
+  r.name = st.text(1);
+  r.created = st.text(2);
+  r.events = st.integer(3);
+  r.plans = st.integer(4);
+  return r;
+}
+}  // namespace
+
 std::vector<MissionRecord> Store::list_missions() {
   const std::lock_guard lock(mutex_);
-  Statement st(
-      db_,
-      "SELECT id, name, created, (SELECT COUNT(*) FROM events e WHERE e.mission_id = m.id), "
-      "(SELECT COUNT(*) FROM plans p WHERE p.mission_id = m.id) FROM missions m ORDER BY id");
+  Statement st(db_, fmt::format("{} FROM missions m ORDER BY id", kMissionColumns).c_str());
   std::vector<MissionRecord> out;
-  while (st.step()) {
-    MissionRecord r;
-    r.id = st.integer(0);
-    r.name = st.text(1);
-    r.created = st.text(2);
-    r.events = st.integer(3);
-    r.plans = st.integer(4);
-    out.push_back(std::move(r));
-  }
+  while (st.step()) out.push_back(mission_row(st));
   return out;
 }
 
 std::optional<MissionRecord> Store::mission(std::int64_t id) {
   const std::lock_guard lock(mutex_);
-  Statement st(
-      db_,
-      "SELECT id, name, created, mission_json, state_json, "
-      "(SELECT COUNT(*) FROM events e WHERE e.mission_id = m.id), "
-      "(SELECT COUNT(*) FROM plans p WHERE p.mission_id = m.id) FROM missions m WHERE id = ?1");
+  Statement st(db_, fmt::format("{}, mission_json, state_json FROM missions m WHERE id = ?1",
+                                kMissionColumns)
+                        .c_str());
   st.bind(1, id);
   if (!st.step()) return std::nullopt;
-  MissionRecord r;
-  r.id = st.integer(0);
-  r.name = st.text(1);
-  r.created = st.text(2);
-  r.mission_json = st.text(3);
-  r.state_json = st.text(4);
-  r.events = st.integer(5);
-  r.plans = st.integer(6);
+  MissionRecord r = mission_row(st);
+  r.mission_json = st.text(5);
+  r.state_json = st.text(6);
   return r;
 }
 

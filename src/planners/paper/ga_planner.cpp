@@ -36,8 +36,7 @@ GaParams parse_ga_params(const PlannerParams& params) {
 
 SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
                              const SolveOptions& options) {
-  const paper::RunTimer timer;
-  const auto budget = paper::IterationBudget::make(stop, params_.iterations, params_.stall, "ga");
+  paper::RunLoop loop(stop, params_.iterations, params_.stall, options.verbose, "ga");
   const std::size_t n = mission.size();
   const auto pop = static_cast<std::size_t>(params_.population);
   const auto elite = static_cast<std::size_t>(params_.elite);
@@ -46,7 +45,6 @@ SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
   PriorityDecoder decoder(mission);
   RouteEvaluator evaluator(mission, options.cost);
   paper::Incumbents incumbents;
-  paper::Progress progress(options.verbose, "ga");
   SolveResult result;
   result.planner = "ga";
 
@@ -96,9 +94,7 @@ SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
   const paper::MutationRates rates{params_.inversion_rate, params_.insertion_rate,
                                    params_.swap_rate};
 
-  std::int64_t generation = 0;
-  std::int64_t since_improvement = 0;
-  while (!budget.done(stop, generation, since_improvement)) {
+  while (!loop.done()) {
     double total = 0.0;
     for (std::size_t i = 0; i < pop; ++i) {
       total += 1.0 / std::max(cost[i], 1e-12);
@@ -160,15 +156,9 @@ SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
     std::swap(current, next);
     std::swap(cost, next_cost);
 
-    ++generation;
-    since_improvement = incumbents.best_cost() < best_before ? 0 : since_improvement + 1;
-    result.convergence.push_back(incumbents.best_cost());
-    progress.report(generation, incumbents, timer);
+    loop.end_iteration(incumbents.best_cost() < best_before, incumbents, result);
   }
-
-  result.iterations = generation;
-  incumbents.fill(mission, result);
-  result.seconds = timer.seconds();
+  loop.finish(mission, incumbents, result);
   return result;
 }
 

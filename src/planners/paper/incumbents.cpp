@@ -39,28 +39,50 @@ void Incumbents::fill(const Mission& mission, SolveResult& result) const {
   }
 }
 
-IterationBudget IterationBudget::make(const StopCondition& stop, std::int64_t own_iterations,
-                                      std::int64_t own_stall, const std::string& planner) {
-  IterationBudget b;
-  b.max_iterations = stop.max_iterations() >= 0 ? stop.max_iterations()
-                     : own_iterations > 0       ? own_iterations
-                                                : -1;
-  b.stall = own_stall;
-  if (b.max_iterations < 0 && b.stall <= 0 && stop.stall_limit() < 0 && !stop.has_time_limit()) {
+RunLoop::RunLoop(const StopCondition& stop, std::int64_t own_iterations, std::int64_t own_stall,
+                 bool verbose, const char* planner)
+    : started_(std::chrono::steady_clock::now()),
+      stop_(stop),
+      max_iterations_(stop.max_iterations() >= 0 ? stop.max_iterations()
+                      : own_iterations > 0       ? own_iterations
+                                                 : -1),
+      stall_(own_stall),
+      verbose_(verbose),
+      planner_(planner) {
+  if (max_iterations_ < 0 && stall_ <= 0 && stop.stall_limit() < 0 && !stop.has_time_limit()) {
     throw InputError("", fmt::format("--param iterations (planner {})", planner),
                      "iterations=0 runs until another limit stops it: give --time-limit, "
                      "--iterations or stall=N");
   }
-  return b;
 }
 
-void Progress::report(std::int64_t iteration, const Incumbents& incumbents, const RunTimer& timer) {
-  if (!enabled_) return;
-  const double now = timer.seconds();
-  if (now < next_) return;
-  next_ = now + 1.0;
+bool RunLoop::done() const {
+  if (max_iterations_ >= 0 && iteration_ >= max_iterations_) return true;
+  if (stall_ > 0 && since_improvement_ >= stall_) return true;
+  return stop_.should_stop(iteration_, since_improvement_);
+}
+
+void RunLoop::end_iteration(bool improved, const Incumbents& incumbents, SolveResult& result) {
+  ++iteration_;
+  since_improvement_ = improved ? 0 : since_improvement_ + 1;
+  result.convergence.push_back(incumbents.best_cost());
+  if (!verbose_) return;
+  const double now = seconds();
+  if (now < next_report_) return;
+  next_report_ = now + 1.0;
   fmt::print(stderr, "{}: {:.1f} s, iteration {}, best cost {:.6f}, best feasible {:.6f}\n",
-             planner_, now, iteration, incumbents.best_cost(), incumbents.best_feasible_cost());
+             planner_, now, iteration_, incumbents.best_cost(), incumbents.best_feasible_cost());
+}
+
+void RunLoop::finish(const Mission& mission, const Incumbents& incumbents,
+                     SolveResult& result) const {
+  result.iterations = iteration_;
+  incumbents.fill(mission, result);
+  result.seconds = seconds();
+}
+
+double RunLoop::seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
 }
 
 }  // namespace auvplan::paper

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdint>
 #include <span>
-#include <string>
 #include <vector>
 
 #include "auvplan/planners/paper/route_evaluator.hpp"
@@ -34,46 +33,34 @@ class Incumbents {
   std::vector<NodeIndex> best_feasible_;
 };
 
-/// The iteration budget both planners share: the StopCondition's limit when it sets one,
-/// else the planner's own default (0: none); a stall limit of 0 is off.
-struct IterationBudget {
-  std::int64_t max_iterations = -1;  ///< -1: unbounded (time or stall must stop the run)
-  std::int64_t stall = 0;
-
+/// The iteration loop both planners share: its budget (the StopCondition's iteration limit
+/// when it sets one, else the planner's own default; a stall limit of 0 is off), the run
+/// timer (set-up included), the convergence curve and the progress lines on stderr.
+class RunLoop {
+ public:
   /// Throws InputError when nothing would ever stop the run.
-  static IterationBudget make(const StopCondition& stop, std::int64_t own_iterations,
-                              std::int64_t own_stall, const std::string& planner);
+  RunLoop(const StopCondition& stop, std::int64_t own_iterations, std::int64_t own_stall,
+          bool verbose, const char* planner);
 
-  bool done(const StopCondition& stop, std::int64_t iteration,
-            std::int64_t since_improvement) const {
-    if (max_iterations >= 0 && iteration >= max_iterations) return true;
-    if (stall > 0 && since_improvement >= stall) return true;
-    return stop.should_stop(iteration, since_improvement);
-  }
-};
-
-/// Wall-clock seconds since construction (the planner's run time, set-up included).
-class RunTimer {
- public:
-  RunTimer() : started_(std::chrono::steady_clock::now()) {}
-  double seconds() const {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
-  }
+  bool done() const;
+  /// Closes an iteration: counts it, tracks the stall, appends the best cost to the
+  /// convergence curve and prints progress (at most one line a second).
+  void end_iteration(bool improved, const Incumbents& incumbents, SolveResult& result);
+  /// Fills the result from the incumbents (see Incumbents::fill) with iterations and time.
+  void finish(const Mission& mission, const Incumbents& incumbents, SolveResult& result) const;
 
  private:
+  double seconds() const;
+
   std::chrono::steady_clock::time_point started_;
-};
-
-/// Progress lines on stderr (SolveOptions::verbose), at most one a second.
-class Progress {
- public:
-  Progress(bool enabled, const char* planner) : enabled_(enabled), planner_(planner) {}
-  void report(std::int64_t iteration, const Incumbents& incumbents, const RunTimer& timer);
-
- private:
-  bool enabled_;
+  const StopCondition& stop_;
+  std::int64_t max_iterations_ = -1;  ///< -1: unbounded (time or stall must stop the run)
+  std::int64_t stall_ = 0;
+  bool verbose_;
   const char* planner_;
-  double next_ = 1.0;
+  std::int64_t iteration_ = 0;
+  std::int64_t since_improvement_ = 0;
+  double next_report_ = 1.0;
 };
 
 }  // namespace auvplan::paper

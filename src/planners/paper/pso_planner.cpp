@@ -31,8 +31,7 @@ PsoParams parse_pso_params(const PlannerParams& params) {
 
 SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
                               const SolveOptions& options) {
-  const paper::RunTimer timer;
-  const auto budget = paper::IterationBudget::make(stop, params_.iterations, params_.stall, "pso");
+  paper::RunLoop loop(stop, params_.iterations, params_.stall, options.verbose, "pso");
   const std::size_t n = mission.size();
   const auto count = static_cast<std::size_t>(params_.particles);
   const double bound = params_.position_bound;
@@ -42,7 +41,6 @@ SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
   PriorityDecoder decoder(mission);
   RouteEvaluator evaluator(mission, options.cost);
   paper::Incumbents incumbents;
-  paper::Progress progress(options.verbose, "pso");
   SolveResult result;
   result.planner = "pso";
 
@@ -92,9 +90,7 @@ SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
   result.convergence.push_back(incumbents.best_cost());
 
   double w = params_.w;
-  std::int64_t iteration = 0;
-  std::int64_t since_improvement = 0;
-  while (!budget.done(stop, iteration, since_improvement)) {
+  while (!loop.done()) {
     bool improved = false;
     for (std::size_t k = 0; k < count; ++k) {
       double* x = position.data() + k * n;
@@ -123,15 +119,9 @@ SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
       improved = assess(k) || improved;
     }
     w *= params_.w_damp;
-    ++iteration;
-    since_improvement = improved ? 0 : since_improvement + 1;
-    result.convergence.push_back(incumbents.best_cost());
-    progress.report(iteration, incumbents, timer);
+    loop.end_iteration(improved, incumbents, result);
   }
-
-  result.iterations = iteration;
-  incumbents.fill(mission, result);
-  result.seconds = timer.seconds();
+  loop.finish(mission, incumbents, result);
   return result;
 }
 
