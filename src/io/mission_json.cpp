@@ -434,6 +434,9 @@ MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStre
   if (streamed != nullptr && streamed->streamed(ArrayStreamer::kEdges)) {
     streamed->check(ArrayStreamer::kEdges);
     spec.edges = std::move(streamed->edges());
+    // Grown by doubling, up to half of it unused; trimmed now, while the Mission's
+    // matrices do not exist yet, so the copy adds nothing to the peak.
+    spec.edges.shrink_to_fit();
   } else {
     spec.edges.reserve(edges.size());
     for (std::size_t k = 0; k < edges.size(); ++k) {
