@@ -1,7 +1,8 @@
 // Re-planning latency and quality on G2-style missions (docs/replanning.md).
 //
 //   bench_replan_bench [--states 100] [--missions 5] [--planner auto] [--limit 0.005]
-//                      [--reference 1.0] [--seed 1]
+//                      [--reference 1.0] [--seed 1] [--plan-iterations N] [--ref-cache FILE]
+//                      [--csv FILE] [--malloc default|tuned]
 //
 // For each of `missions` G2 missions (100 waypoints, 4886 edges) a 1 s plan is flown for a
 // random number of legs with log-normal leg-time noise (cv 0.2), then random changes are
@@ -9,15 +10,27 @@
 // estimate). Each state is re-planned (a) with the repair alone and (b) with the planner,
 // warm-started, under `--limit` seconds; the reference is a cold `--reference`-second solve
 // of the same residual mission by the planner. Latency is the wall time of the whole
-// re-plan (state resolution, residual mission, repair, planner, stitching).
+// re-plan (state resolution, residual mission, repair, planner, stitching); the wall time of
+// each phase (ReplanPhases) is reported too.
+//
+// --plan-iterations N: the first plans by N iterations instead of 1 s (the same states on
+// every run and machine). --ref-cache FILE: the reference weights are read from FILE when
+// it has them (keyed by mission, state and residual mission), else computed and written to
+// it, so that repeated runs compare against the same references. --csv FILE: one row per
+// re-plan (times in ms, phases, weights). --malloc default: glibc's default trimming of the
+// heap (see below; the default here is "tuned": M_TRIM_THRESHOLD 512 MB, M_MMAP_THRESHOLD 64 MB).
 
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <fstream>
+#include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "auvplan/eval/validator.hpp"
@@ -41,6 +54,7 @@ struct Sample {
   double ms = 0.0;
   double quality = 1.0;
   bool feasible = true;
+  ReplanPhases phases;
 };
 
 double percentile(std::vector<double> v, double p) {
@@ -90,6 +104,10 @@ int main(int argc, char** argv) {
   double limit = 0.005;
   double reference = 1.0;
   std::uint64_t seed = 1;
+  std::int64_t plan_iterations = 0;
+  std::string ref_cache;
+  std::string csv;
+  bool malloc_default = false;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const char* v = argv[i + 1];
@@ -105,10 +123,46 @@ int main(int argc, char** argv) {
       reference = std::atof(v);
     else if (k == "--seed")
       seed = std::strtoull(v, nullptr, 10);
+    else if (k == "--plan-iterations")
+      plan_iterations = std::atoll(v);
+    else if (k == "--ref-cache")
+      ref_cache = v;
+    else if (k == "--csv")
+      csv = v;
+    else if (k == "--malloc")
+      malloc_default = std::string(v) == "default";
     else {
       fmt::print(stderr, "unknown option {}\n", k);
       return 2;
     }
+  }
+  if (!malloc_default) {
+    // As a long-running planner process should: freed memory stays in the heap. By default
+    // glibc gives the top of the heap back to the kernel once more than ~128 KB-32 MB is
+    // free and maps large blocks afresh, so that every re-plan (two G2 Missions of ~1.4 MB)
+    // pays a page fault per 4 KB page again: 5-8 ms per Mission on this VM.
+    mallopt(M_TRIM_THRESHOLD, 512 << 20);
+    mallopt(M_MMAP_THRESHOLD, 64 << 20);
+  }
+  // Reference cache: "mission state edges time_left weight found" per line.
+  using Key = std::tuple<int, int, std::size_t, long long>;
+  std::map<Key, std::pair<double, bool>> cached;
+  if (!ref_cache.empty()) {
+    std::ifstream in(ref_cache);
+    int mi = 0;
+    int si = 0;
+    std::size_t edges = 0;
+    long long left = 0;
+    double w = 0.0;
+    int found = 0;
+    while (in >> mi >> si >> edges >> left >> w >> found)
+      cached[{mi, si, edges, left}] = {w, found};
+  }
+  std::ofstream rows;
+  if (!csv.empty()) {
+    rows.open(csv);
+    rows << "mission,state,planner,ms,cpu_ms,update,prefix,residual,repair,planner_ms,finish,"
+            "weight,reference,feasible,iterations\n";
   }
   std::vector<Sample> repair_samples;
   std::vector<Sample> planner_samples;
@@ -118,7 +172,10 @@ int main(int argc, char** argv) {
     spec.seed = seed + static_cast<std::uint64_t>(mi);
     const Mission mission(generate_scenario(spec));
     StopCondition first_stop;
-    first_stop.with_time_limit(1.0);
+    if (plan_iterations > 0)
+      first_stop.with_max_iterations(plan_iterations);
+    else
+      first_stop.with_time_limit(1.0);
     SolveOptions so;
     so.seed = seed;
     const Route plan = make_planner(planner)->solve(mission, first_stop, so).route;
@@ -128,12 +185,26 @@ int main(int argc, char** argv) {
       const MissionState state = random_state(mission, plan, rng);
       // Cold reference: the planner alone on the same residual mission, no warm start.
       const ResolvedState rs = resolve_state(mission, state, plan);
-      StopCondition ref_stop;
-      ref_stop.with_time_limit(reference);
-      SolveOptions ref_options;
-      ref_options.seed = seed + 1000 + static_cast<std::uint64_t>(done);
-      const SolveResult ref = make_planner(planner)->solve(*rs.residual, ref_stop, ref_options);
-      const double ref_weight = ref.found_feasible ? validate(*rs.residual, ref.route).weight : 0.0;
+      const Key key{mi, si, rs.residual->edges().size(),
+                    static_cast<long long>(std::llround(rs.time_left * 1e3))};
+      double ref_weight = 0.0;
+      bool ref_found = false;
+      if (const auto it = cached.find(key); it != cached.end()) {
+        std::tie(ref_weight, ref_found) = it->second;
+      } else {
+        StopCondition ref_stop;
+        ref_stop.with_time_limit(reference);
+        SolveOptions ref_options;
+        ref_options.seed = seed + 1000 + static_cast<std::uint64_t>(done);
+        const SolveResult ref = make_planner(planner)->solve(*rs.residual, ref_stop, ref_options);
+        ref_found = ref.found_feasible;
+        ref_weight = ref_found ? validate(*rs.residual, ref.route).weight : 0.0;
+        if (!ref_cache.empty()) {
+          std::ofstream(ref_cache, std::ios::app)
+              << fmt::format("{} {} {} {} {:.17g} {}\n", mi, si, std::get<2>(key), std::get<3>(key),
+                             ref_weight, ref_found ? 1 : 0);
+        }
+      }
       for (const bool use_planner : {false, true}) {
         ReplanOptions ro;
         ro.planner = use_planner ? planner : "repair";
@@ -146,10 +217,19 @@ int main(int argc, char** argv) {
         s.cpu_ms = (thread_cpu_seconds() - cpu0) * 1e3;
         s.ms = r.seconds * 1e3;
         s.feasible = r.feasible;
+        s.phases = r.phases;
         // Both infeasible (nothing fits the time left): as good as the reference.
-        s.quality =
-            ref.found_feasible ? (ref_weight > 0.0 ? r.planned_weight / ref_weight : 1.0) : 1.0;
+        s.quality = ref_found ? (ref_weight > 0.0 ? r.planned_weight / ref_weight : 1.0) : 1.0;
         (use_planner ? planner_samples : repair_samples).push_back(s);
+        if (rows.is_open()) {
+          const auto& p = r.phases;
+          rows << fmt::format(
+              "{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{},{}"
+              "\n",
+              mi, si, ro.planner, s.ms, s.cpu_ms, p.update * 1e3, p.prefix * 1e3, p.residual * 1e3,
+              p.repair * 1e3, p.planner * 1e3, p.finish * 1e3, r.planned_weight, ref_weight,
+              r.feasible ? 1 : 0, r.solve.iterations);
+        }
       }
       ++done;
       fmt::print(stderr, "\rreplan bench: {}/{} states", done, states);
@@ -157,8 +237,10 @@ int main(int argc, char** argv) {
   }
   fmt::print(stderr, "\n");
   fmt::print(
-      "G2 missions: {}, mid-mission states: {}, re-plan limit {} ms, reference: cold {} {} s\n",
-      missions, states, limit * 1e3, planner, reference);
+      "G2 missions: {}, mid-mission states: {}, re-plan limit {} ms, reference: cold {} {} s, "
+      "malloc: {}\n",
+      missions, states, limit * 1e3, planner, reference,
+      malloc_default ? "glibc defaults" : "no trimming");
   fmt::print("{:<16} {:>8} {:>8} {:>8} {:>8} {:>8} {:>12} {:>12} {:>10} {:>9}\n", "re-plan",
              "p50 ms", "p99 ms", "max ms", "cpu p50", "cpu p99", "quality avg", "quality min",
              ">=99% ref", "feasible");
@@ -186,6 +268,24 @@ int main(int argc, char** argv) {
         percentile(cpu, 0.99), avg, q.empty() ? 0.0 : *std::min_element(q.begin(), q.end()),
         100.0 * good / static_cast<double>(std::max<std::size_t>(samples->size(), 1)),
         100.0 * feasible / static_cast<double>(std::max<std::size_t>(samples->size(), 1)));
+  }
+  fmt::print("\nphases, wall ms p50 / p99\n{:<16}", "re-plan");
+  const char* names[] = {"update", "prefix", "residual", "repair", "planner", "finish"};
+  for (const char* name : names) fmt::print(" {:>15}", name);
+  fmt::print("\n");
+  for (const auto& [name, samples] : {std::pair{std::string("repair"), &repair_samples},
+                                      std::pair{planner + " warm", &planner_samples}}) {
+    fmt::print("{:<16}", name);
+    for (std::size_t p = 0; p < std::size(names); ++p) {
+      std::vector<double> v;
+      for (const auto& s : *samples) {
+        const double x[] = {s.phases.update, s.phases.prefix,  s.phases.residual,
+                            s.phases.repair, s.phases.planner, s.phases.finish};
+        v.push_back(x[p] * 1e3);
+      }
+      fmt::print(" {:>7.3f}/{:>7.3f}", percentile(v, 0.5), percentile(v, 0.99));
+    }
+    fmt::print("\n");
   }
   return 0;
 }

@@ -2,10 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <string_view>
-#include <unordered_set>
 
 #include "auvplan/model/errors.hpp"
 
@@ -46,6 +47,49 @@ class Where {
   std::string_view base_;
   std::size_t index_ = kNoIndex;
   std::array<std::string_view, 3> parts_{};
+  std::size_t count_ = 0;
+};
+
+// A set of task ids seen so far, by view into the spec (which outlives it): open addressing,
+// no allocation per id (a G2 mission has thousands of tasks and is built per re-plan).
+class IdSet {
+ public:
+  /// False when `id` was already in the set.
+  bool insert(std::string_view id) {
+    if (2 * (count_ + 1) > slots_.size()) grow();
+    if (place(id)) {
+      ++count_;
+      return true;
+    }
+    return false;
+  }
+
+ private:
+  bool place(std::string_view id) {
+    const std::size_t mask = slots_.size() - 1;
+    for (std::size_t k = std::hash<std::string_view>{}(id)&mask;; k = (k + 1) & mask) {
+      if (!used_[k]) {
+        used_[k] = 1;
+        slots_[k] = id;
+        return true;
+      }
+      if (slots_[k] == id) return false;
+    }
+  }
+  void grow() {
+    std::vector<std::string_view> old;
+    old.reserve(count_);
+    for (std::size_t k = 0; k < slots_.size(); ++k) {
+      if (used_[k]) old.push_back(slots_[k]);
+    }
+    const std::size_t size = std::max<std::size_t>(64, 2 * slots_.size());
+    slots_.assign(size, {});
+    used_.assign(size, 0);
+    for (const auto id : old) place(id);
+  }
+
+  std::vector<std::string_view> slots_;
+  std::vector<char> used_;
   std::size_t count_ = 0;
 };
 
@@ -100,9 +144,9 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
     check.fail(spec_.edges_path, "a mission needs at least one edge (no route is possible)");
   }
 
-  std::unordered_set<std::string> task_ids;
+  IdSet task_ids;
   auto note_task_id = [&](const TaskSpec& t, const Where& path) {
-    if (!t.id.empty() && !task_ids.insert(t.id).second) {
+    if (!t.id.empty() && !task_ids.insert(t.id)) {
       check.fail(path / ".id", "duplicate task id \"" + t.id + "\"");
     }
   };
@@ -155,10 +199,17 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
   edges_.reserve(spec_.edges.size());
   std::vector<std::int32_t> degree(n, 0);
 
+  // Edge lists usually come grouped by their first end: look it up once per group.
+  std::string_view last_from;
+  NodeIndex last_i = -1;
   for (std::size_t k = 0; k < spec_.edges.size(); ++k) {
     const auto& es = spec_.edges[k];
     const Where path(spec_.edges_path, k);
-    const NodeIndex i = lookup(es.from, path / ".from");
+    if (last_i < 0 || es.from != last_from) {
+      last_i = lookup(es.from, path / ".from");
+      last_from = es.from;
+    }
+    const NodeIndex i = last_i;
     const NodeIndex j = lookup(es.to, path / ".to");
     if (i == j) check.fail(path, "self-loop on waypoint \"" + es.from + "\"");
     if (edge_id_(idx(i), idx(j)) != kNoEdge) {
@@ -216,6 +267,178 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
     edges_.push_back(e);
   }
 
+  build_adjacency(degree);
+}
+
+Mission::Mission(const Mission& parent, const MissionEdit& edit) {
+  const MissionSpec& ps = parent.spec_;
+  const std::size_t n = ps.waypoints.size();
+  const std::size_t parent_edges = parent.edges_.size();
+  if (!edit.removed_edges.empty() && edit.removed_edges.size() != parent_edges) {
+    throw InternalError(fmt::format("MissionEdit: {} removal flags for {} edges",
+                                    edit.removed_edges.size(), parent_edges));
+  }
+  auto in_range = [](std::int64_t i, std::size_t size) {
+    return i >= 0 && static_cast<std::size_t>(i) < size;
+  };
+  // Which edit (if any) replaces each parent edge's and waypoint's task: the last one given.
+  std::vector<std::int32_t> edge_edit(parent_edges, -1);
+  for (std::size_t q = 0; q < edit.edge_tasks.size(); ++q) {
+    const EdgeIndex e = edit.edge_tasks[q].first;
+    if (!in_range(e, parent_edges)) {
+      throw InternalError(fmt::format("MissionEdit: no edge {} in the parent mission", e));
+    }
+    edge_edit[static_cast<std::size_t>(e)] = static_cast<std::int32_t>(q);
+  }
+  std::vector<std::int32_t> node_edit(n, -1);
+  for (std::size_t q = 0; q < edit.waypoint_tasks.size(); ++q) {
+    const NodeIndex i = edit.waypoint_tasks[q].first;
+    if (!in_range(i, n)) {
+      throw InternalError(fmt::format("MissionEdit: no waypoint {} in the parent mission", i));
+    }
+    node_edit[idx(i)] = static_cast<std::int32_t>(q);
+  }
+  auto removed = [&](std::size_t k) {
+    return !edit.removed_edges.empty() && edit.removed_edges[k] != 0;
+  };
+
+  // The edited spec: the parent's copied, with the edit applied.
+  spec_.source = ps.source;
+  spec_.name = edit.name ? *edit.name : ps.name;
+  spec_.speed = ps.speed;
+  spec_.time_available = edit.time_available ? *edit.time_available : ps.time_available;
+  spec_.allow_transit = ps.allow_transit;
+  spec_.description = ps.description;
+  spec_.origin = ps.origin;
+  spec_.environment = ps.environment;
+  spec_.distance_matrix = ps.distance_matrix;
+  spec_.transit_time_matrix =
+      edit.transit_time_matrix ? edit.transit_time_matrix : ps.transit_time_matrix;
+  spec_.waypoints_path = ps.waypoints_path;
+  spec_.edges_path = ps.edges_path;
+  spec_.waypoints = ps.waypoints;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (node_edit[i] >= 0) {
+      spec_.waypoints[i].task = edit.waypoint_tasks[static_cast<std::size_t>(node_edit[i])].second;
+    }
+  }
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < parent_edges; ++k) kept += removed(k) ? 0 : 1;
+  spec_.edges.reserve(kept);
+  for (std::size_t k = 0; k < parent_edges; ++k) {
+    if (removed(k)) continue;
+    spec_.edges.push_back(ps.edges[k]);
+    if (edge_edit[k] >= 0) {
+      spec_.edges.back().task = edit.edge_tasks[static_cast<std::size_t>(edge_edit[k])].second;
+    }
+  }
+
+  // Checks of what the edit changed, in the order the full validation makes them.
+  const Checker check(spec_);
+  if (edit.time_available) check.positive(spec_.time_available, "$.time_available");
+  // A changed task with a new id may repeat another one: then all ids are checked again.
+  bool new_ids = false;
+  index_of_ = parent.index_of_;
+  node_weight_ = parent.node_weight_;
+  node_time_ = parent.node_time_;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (node_edit[i] < 0) continue;
+    const auto& t = spec_.waypoints[i].task;
+    const auto& before = ps.waypoints[i].task;
+    node_weight_[i] = 0.0;
+    node_time_[i] = 0.0;
+    if (!t) continue;
+    check.task(*t, Where(spec_.waypoints_path, i) / ".task");
+    if (!t->id.empty() && !(before && before->id == t->id)) new_ids = true;
+    node_weight_[i] = t->priority / t->risk;
+    node_time_[i] = t->duration;
+  }
+  has_node_profits_ = false;
+  for (const auto& w : spec_.waypoints) has_node_profits_ = has_node_profits_ || w.task.has_value();
+  start_ = edit.start ? *edit.start : parent.start_;
+  destination_ = edit.destination ? *edit.destination : parent.destination_;
+  if (!in_range(start_, n)) check.fail("$.start", fmt::format("unknown waypoint index {}", start_));
+  if (!in_range(destination_, n)) {
+    check.fail("$.destination", fmt::format("unknown waypoint index {}", destination_));
+  }
+  spec_.start = ps.waypoints[idx(start_)].id;
+  spec_.destination = ps.waypoints[idx(destination_)].id;
+  if (edit.transit_time_matrix && edit.transit_time_matrix->size() != n * n) {
+    check.fail("transit_time_matrix", fmt::format("has {} entries, expected {} x {}",
+                                                  edit.transit_time_matrix->size(), n, n));
+  }
+  if (spec_.edges.empty()) {
+    check.fail(spec_.edges_path, "a mission needs at least one edge (no route is possible)");
+  }
+
+  edge_id_ = Matrix<EdgeIndex>(n, n, kNoEdge);
+  leg_time_ = Matrix<double>(n, n, kInfinity);
+  transit_time_ = Matrix<double>(n, n, kInfinity);
+  weight_ = Matrix<double>(n, n, 0.0);
+  edges_.reserve(kept);
+  std::vector<std::int32_t> degree(n, 0);
+  const std::vector<double>* times =
+      edit.transit_time_matrix ? &*edit.transit_time_matrix : nullptr;
+  for (std::size_t k = 0; k < parent_edges; ++k) {
+    if (removed(k)) continue;
+    const auto id = static_cast<EdgeIndex>(edges_.size());
+    const Where path(spec_.edges_path, idx(id));
+    Edge e = parent.edges_[k];
+    if (edge_edit[k] >= 0) {
+      const auto& t = spec_.edges[idx(id)].task;
+      const auto& before = ps.edges[k].task;
+      e.has_task = t.has_value();
+      e.task = t ? *t : TaskSpec{};
+      e.weight = 0.0;
+      if (t) {
+        check.task(*t, path / ".task");
+        if (!t->id.empty() && !(before && before->id == t->id)) new_ids = true;
+        e.weight = t->priority / t->risk;
+      }
+    }
+    const NodeIndex i = e.a;
+    const NodeIndex j = e.b;
+    edge_id_(idx(i), idx(j)) = id;
+    edge_id_(idx(j), idx(i)) = id;
+    for (const auto& [u, v] : {std::pair{i, j}, std::pair{j, i}}) {
+      double transit = parent.transit_time_(idx(u), idx(v));
+      if (times != nullptr) {
+        transit = (*times)[idx(u) * n + idx(v)];
+        if (std::isnan(transit) || transit < 0.0) {
+          check.fail(path, "transit time must be >= 0 or +inf, got " + fmt_number(transit));
+        }
+      }
+      transit_time_(idx(u), idx(v)) = transit;
+      leg_time_(idx(u), idx(v)) = transit + (e.has_task ? e.task.duration : 0.0);
+      weight_(idx(u), idx(v)) = e.weight;
+    }
+    ++degree[idx(i)];
+    ++degree[idx(j)];
+    has_edge_tasks_ = has_edge_tasks_ || e.has_task;
+    edges_.push_back(std::move(e));
+  }
+  if (new_ids) {
+    IdSet task_ids;
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& t = spec_.waypoints[i].task;
+      if (t && !t->id.empty() && !task_ids.insert(t->id)) {
+        check.fail(Where(spec_.waypoints_path, i) / ".task" / ".id",
+                   "duplicate task id \"" + t->id + "\"");
+      }
+    }
+    for (std::size_t k = 0; k < spec_.edges.size(); ++k) {
+      const auto& t = spec_.edges[k].task;
+      if (t && !t->id.empty() && !task_ids.insert(t->id)) {
+        check.fail(Where(spec_.edges_path, k) / ".task" / ".id",
+                   "duplicate task id \"" + t->id + "\"");
+      }
+    }
+  }
+  build_adjacency(degree);
+}
+
+void Mission::build_adjacency(const std::vector<std::int32_t>& degree) {
+  const std::size_t n = spec_.waypoints.size();
   // Adjacency in CSR form, neighbours ascending (the decoder's tie-break depends on it).
   adjacency_offset_.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) adjacency_offset_[i + 1] = adjacency_offset_[i] + degree[i];
@@ -244,7 +467,7 @@ Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
 }
 
 NodeIndex Mission::find(std::string_view id) const {
-  const auto it = index_of_.find(std::string(id));
+  const auto it = index_of_.find(id);
   return it == index_of_.end() ? NodeIndex{-1} : it->second;
 }
 

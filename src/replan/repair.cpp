@@ -262,27 +262,39 @@ class Repair {
     return true;
   }
 
-  // First 2-opt move that shortens the route without losing weight (frees time to insert).
-  bool two_opt(double& t) {
+  // Prefix sums of the leg times forwards and backwards (a reversed segment's time).
+  void sums() {
     const std::size_t L = r_.size();
-    if (L < 5) return false;
     fwd_.assign(L, 0.0);
     bwd_.assign(L, 0.0);
     for (std::size_t k = 1; k < L; ++k) {
       fwd_[k] = fwd_[k - 1] + leg(r_[k - 1], r_[k]);
       bwd_[k] = bwd_[k - 1] + leg(r_[k], r_[k - 1]);
     }
+  }
+
+  // A reordering or removal is taken when it gains weight and fits, or frees time without
+  // losing weight (the time is then filled by insertions).
+  bool worth(double t, double dt, double dw) const {
+    return (dw > kEps && t + dt <= budget_) || (dt < -1e-7 && dw >= -kEps);
+  }
+
+  // First 2-opt move worth taking (directed times: the reversed part from bwd_).
+  bool two_opt(double& t) {
+    const std::size_t L = r_.size();
+    if (L < 5) return false;
+    sums();
     for (std::size_t i = 1; i + 2 < L; ++i) {
+      const NodeIndex a = r_[i - 1];
+      const NodeIndex b = r_[i];
       for (std::size_t j = i + 1; j + 1 < L; ++j) {
-        const NodeIndex a = r_[i - 1];
-        const NodeIndex b = r_[i];
         const NodeIndex c = r_[j];
         const NodeIndex d = r_[j + 1];
         if (!has(a, c) || !has(b, d)) continue;
         const double t_old = leg(a, b) + (fwd_[j] - fwd_[i]) + leg(c, d);
         const double t_new = leg(a, c) + (bwd_[j] - bwd_[i]) + leg(b, d);
         const double dw = w(a, c) + w(b, d) - w(a, b) - w(c, d);
-        if (t_new < t_old - 1e-7 && dw >= -kEps) {
+        if (worth(t, t_new - t_old, dw)) {
           std::reverse(r_.begin() + static_cast<std::ptrdiff_t>(i),
                        r_.begin() + static_cast<std::ptrdiff_t>(j + 1));
           t += t_new - t_old;
@@ -293,10 +305,144 @@ class Repair {
     return false;
   }
 
+  // First Or-opt move worth taking: a segment of 1..3 waypoints moved between two others,
+  // either way round.
+  bool or_opt(double& t) {
+    const std::size_t L = r_.size();
+    if (L < 4) return false;
+    sums();
+    for (std::size_t len = 1; len <= 3; ++len) {
+      for (std::size_t i = 1; i + len < L; ++i) {
+        const std::size_t e = i + len - 1;  // segment r_[i..e], e + 1 < L
+        const NodeIndex a = r_[i - 1];
+        const NodeIndex f = r_[i];
+        const NodeIndex l = r_[e];
+        const NodeIndex b = r_[e + 1];
+        if (!has(a, b)) continue;
+        const double inner = fwd_[e] - fwd_[i];
+        const double inner_rev = bwd_[e] - bwd_[i];
+        const double out_t = leg(a, f) + leg(l, b) - leg(a, b);
+        const double out_w = w(a, f) + w(l, b) - w(a, b);
+        for (std::size_t p = 0; p + 1 < L; ++p) {
+          if (p + 1 >= i && p <= e) continue;  // a leg touching the segment
+          const NodeIndex x = r_[p];
+          const NodeIndex y = r_[p + 1];
+          for (const bool rev : {false, true}) {
+            if (rev && len == 1) break;
+            const NodeIndex first = rev ? l : f;
+            const NodeIndex last = rev ? f : l;
+            if (!has(x, first) || !has(last, y)) continue;
+            const double dt =
+                leg(x, first) + leg(last, y) - leg(x, y) - out_t + (rev ? inner_rev - inner : 0.0);
+            const double dw = w(x, first) + w(last, y) - w(x, y) - out_w;
+            if (!worth(t, dt, dw)) continue;
+            std::vector<NodeIndex> seg(r_.begin() + static_cast<std::ptrdiff_t>(i),
+                                       r_.begin() + static_cast<std::ptrdiff_t>(e + 1));
+            if (rev) std::reverse(seg.begin(), seg.end());
+            std::vector<NodeIndex> out;
+            out.reserve(L);
+            for (std::size_t q = 0; q < L; ++q) {
+              if (q >= i && q <= e) continue;
+              out.push_back(r_[q]);
+              if (q == p) out.insert(out.end(), seg.begin(), seg.end());
+            }
+            r_ = std::move(out);
+            t += dt;
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+  // A waypoint whose removal loses no weight but saves time (edge profits: w(a, b) can be
+  // worth as much as w(a, v) + w(v, b)).
+  bool free_removal(double& t) {
+    const bool closed = r_.front() == r_.back();
+    if (r_.size() <= (closed ? 4U : 2U)) return false;
+    for (std::size_t k = 1; k + 1 < r_.size(); ++k) {
+      const NodeIndex a = r_[k - 1];
+      const NodeIndex v = r_[k];
+      const NodeIndex b = r_[k + 1];
+      if (!has(a, b)) continue;
+      const double dt = leg(a, b) - leg(a, v) - nt(v) - leg(v, b);
+      const double dw = w(a, b) - w(a, v) - w(v, b) - nw(v);
+      if (!worth(t, dt, dw)) continue;
+      in_[idx(v)] = 0;
+      r_.erase(r_.begin() + static_cast<std::ptrdiff_t>(k));
+      t += dt;
+      return true;
+    }
+    return false;
+  }
+
+  // The best pair of a removal and an insertion elsewhere that gains weight and fits:
+  // insertions sorted by weight gained, so that for each removal the first one that fits
+  // (and does not touch it) is its best partner.
+  bool exchange(double& t) {
+    const std::size_t L = r_.size();
+    const bool closed = r_.front() == r_.back();
+    if (L <= (closed ? 4U : 2U)) return false;
+    ins_.clear();
+    for (NodeIndex v = 0; v < n_; ++v) {
+      if (!usable(v)) continue;
+      for (std::size_t p = 0; p + 1 < L; ++p) {
+        const NodeIndex a = r_[p];
+        const NodeIndex b = r_[p + 1];
+        if (!has(a, v) || !has(v, b)) continue;
+        const double dw = w(a, v) + w(v, b) + nw(v) - w(a, b);
+        if (dw <= kEps) continue;
+        ins_.push_back({dw, leg(a, v) + nt(v) + leg(v, b) - leg(a, b), p, v});
+      }
+    }
+    if (ins_.empty()) return false;
+    std::sort(ins_.begin(), ins_.end(), [](const Ins& x, const Ins& y) {
+      if (x.dw != y.dw) return x.dw > y.dw;
+      if (x.v != y.v) return x.v < y.v;
+      return x.p < y.p;
+    });
+    double best = kEps;
+    std::size_t best_k = 0;
+    std::size_t best_p = 0;
+    NodeIndex best_v = -1;
+    double best_dt = 0.0;
+    for (std::size_t k = 1; k + 1 < L; ++k) {
+      const NodeIndex a = r_[k - 1];
+      const NodeIndex u = r_[k];
+      const NodeIndex b = r_[k + 1];
+      if (!has(a, b)) continue;
+      const double rt = leg(a, b) - leg(a, u) - nt(u) - leg(u, b);
+      const double rw = w(a, b) - w(a, u) - w(u, b) - nw(u);
+      for (const Ins& x : ins_) {
+        if (x.dw + rw <= best) break;
+        if (x.p == k - 1 || x.p == k) continue;  // its leg is gone with u
+        if (t + rt + x.dt > budget_) continue;
+        best = x.dw + rw;
+        best_k = k;
+        best_p = x.p;
+        best_v = x.v;
+        best_dt = rt + x.dt;
+        break;
+      }
+    }
+    if (best_v < 0) return false;
+    in_[idx(r_[best_k])] = 0;
+    in_[idx(best_v)] = 1;
+    r_.insert(r_.begin() + static_cast<std::ptrdiff_t>(best_p + 1), best_v);
+    r_.erase(r_.begin() + static_cast<std::ptrdiff_t>(best_p + 1 < best_k ? best_k + 1 : best_k));
+    t += best_dt;
+    return true;
+  }
+
+  // Fill by ratio; then reorder, drop, replace, exchange (each followed by filling again)
+  // until none of them improves or the time is up.
   void improve(const StopCondition& stop) {
     double t = time();
     for (std::int64_t it = 0; !stop.time_is_up() && it < 100000; ++it) {
-      if (best_insertion(t) || two_opt(t) || best_swap(t)) continue;
+      if (best_insertion(t) || free_removal(t) || two_opt(t) || or_opt(t) || best_swap(t) ||
+          exchange(t))
+        continue;
       break;
     }
   }
@@ -310,6 +456,13 @@ class Repair {
   std::vector<NodeIndex> r_;
   std::vector<double> fwd_;
   std::vector<double> bwd_;
+  struct Ins {
+    double dw;
+    double dt;
+    std::size_t p;  // between r_[p] and r_[p + 1]
+    NodeIndex v;
+  };
+  std::vector<Ins> ins_;
 };
 
 }  // namespace

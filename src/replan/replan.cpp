@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "auvplan/eval/metrics.hpp"
@@ -46,8 +47,16 @@ ReplanResult replan(const Mission& mission, const MissionState& state,
                     const std::optional<Route>& previous, const StopCondition& stop,
                     const ReplanOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
+  auto lap = [t = t0]() mutable {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+  };
   ReplanResult out;
   out.state = resolve_state(mission, state, previous);
+  out.phases = out.state.phases;
+  lap();
   const ResolvedState& rs = out.state;
   const Mission& residual = *rs.residual;
   out.collected_weight = prefix_weight(mission, *rs.updated, rs.prefix);
@@ -62,6 +71,7 @@ ReplanResult replan(const Mission& mission, const MissionState& state,
     out.solve.route = out.residual_route;
     out.planned_finish = rs.elapsed_at_current;
     out.route_report = validate(*rs.updated, out.route);
+    out.phases.finish = lap();
     out.seconds = seconds_since(t0);
     return out;
   }
@@ -69,6 +79,7 @@ ReplanResult replan(const Mission& mission, const MissionState& state,
   const std::optional<Route> suffix = previous ? route_suffix(*previous, rs.current) : std::nullopt;
   const Route repaired = repair_route(residual, suffix, stop);
   const ValidationReport repaired_report = validate(residual, repaired);
+  out.phases.repair = lap();
   Route best = repaired;
   if (options.planner == "repair") {
     out.solve.planner = "repair";
@@ -80,7 +91,22 @@ ReplanResult replan(const Mission& mission, const MissionState& state,
     auto planner = make_planner(options.planner, options.params);
     SolveOptions so = options.solve;
     so.warm_start = repaired;
-    out.solve = planner->solve(residual, stop, so);
+    // The call's own limit covers everything: the planner gets what the resolution and the
+    // repair left, less a reserve for the validation and stitching after it.
+    StopCondition planner_stop = stop;
+    if (stop.has_time_limit()) {
+      const double reserve = std::min(0.05 * stop.time_limit(), 0.25e-3);
+      planner_stop.with_time_limit(std::max(0.0, stop.time_limit() - reserve));
+    }
+    if (planner_stop.time_is_up()) {
+      // No time left for a planner: the repair is the answer.
+      out.solve.planner = options.planner;
+      out.solve.route = repaired;
+      out.solve.found_feasible = false;
+      out.solve.status = SolveStatus::Timeout;
+    } else {
+      out.solve = planner->solve(residual, planner_stop, so);
+    }
     if (out.solve.found_feasible) {
       const ValidationReport r = validate(residual, out.solve.route);
       if (!r.ok()) {
@@ -92,6 +118,7 @@ ReplanResult replan(const Mission& mission, const MissionState& state,
         best = out.solve.route;
     }
   }
+  out.phases.planner = lap();
   out.residual_route = best;
   out.residual_report = validate(residual, best);
   out.feasible = out.residual_report.ok();
@@ -106,6 +133,7 @@ ReplanResult replan(const Mission& mission, const MissionState& state,
       }
     }
   }
+  out.phases.finish = lap();
   out.seconds = seconds_since(t0);
   return out;
 }

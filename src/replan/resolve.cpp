@@ -1,9 +1,16 @@
 // Turns a mission state into the updated mission, the executed prefix and the residual
 // mission (the semantics are documented in docs/replanning.md).
+//
+// Both missions are derived from an already validated one with a MissionEdit (no copy of
+// the spec to edit, no lookup by id, only the changed values checked); only a state that
+// adds a new edge builds the updated mission from an edited spec.
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <string_view>
 #include <unordered_map>
 
 #include "auvplan/model/errors.hpp"
@@ -12,41 +19,24 @@
 namespace auvplan {
 namespace {
 
-std::uint64_t pair_key(NodeIndex a, NodeIndex b) {
-  const auto lo = static_cast<std::uint64_t>(std::min(a, b));
-  const auto hi = static_cast<std::uint64_t>(std::max(a, b));
-  return (lo << 32U) | hi;
-}
+/// A task slot of the updated mission: an edge (its index there: the mission's edges first,
+/// then the edges the state adds) or a waypoint.
+struct Slot {
+  bool edge = true;
+  std::size_t index = 0;
+};
 
-// Index of a spec's edges and tasks by waypoint pair / task id (the spec is edited in place,
-// so this holds positions, not pointers).
-class SpecIndex {
+/// A task on a new edge between two existing waypoints.
+struct NewEdge {
+  NodeIndex a = 0;
+  NodeIndex b = 0;
+  TaskSpec task;
+};
+
+// The state's references resolved against the mission, and the task changes made so far.
+class Refs {
  public:
-  SpecIndex(const MissionSpec& spec, const Mission& mission, const std::string& source)
-      : mission_(mission), source_(source) {
-    for (std::size_t k = 0; k < spec.edges.size(); ++k) add_edge(spec, k);
-    for (std::size_t i = 0; i < spec.waypoints.size(); ++i) {
-      const auto& t = spec.waypoints[i].task;
-      if (t && !t->id.empty()) task_waypoint_[t->id] = static_cast<NodeIndex>(i);
-    }
-  }
-
-  void add_edge(const MissionSpec& spec, std::size_t k) {
-    const auto& e = spec.edges[k];
-    const auto [a, b] = ends(spec, k);
-    edge_[pair_key(a, b)] = k;
-    if (e.task && !e.task->id.empty()) task_edge_[e.task->id] = k;
-  }
-
-  /// Waypoint indices of spec edge k: the mission's own edges are in spec order, so only
-  /// edges added by the state need a lookup by id.
-  std::pair<NodeIndex, NodeIndex> ends(const MissionSpec& spec, std::size_t k) const {
-    if (k < mission_.edges().size()) {
-      const Edge& e = mission_.edge(static_cast<EdgeIndex>(k));
-      return {e.a, e.b};
-    }
-    return {mission_.find(spec.edges[k].from), mission_.find(spec.edges[k].to)};
-  }
+  Refs(const Mission& mission, const std::string& source) : mission_(mission), source_(source) {}
 
   NodeIndex node(const std::string& id, const std::string& path) const {
     const NodeIndex i = mission_.find(id);
@@ -58,10 +48,17 @@ class SpecIndex {
     return i;
   }
 
-  /// Position of edge {a, b} in the spec's edge list, or -1.
+  /// Index of edge {a, b} in the updated mission (new edges after the mission's), or -1.
   std::ptrdiff_t edge(NodeIndex a, NodeIndex b) const {
-    const auto it = edge_.find(pair_key(a, b));
-    return it == edge_.end() ? -1 : static_cast<std::ptrdiff_t>(it->second);
+    const EdgeIndex e = mission_.edge_index(a, b);
+    if (e != kNoEdge) return e;
+    for (std::size_t q = 0; q < new_edges.size(); ++q) {
+      const auto& x = new_edges[q];
+      if ((x.a == a && x.b == b) || (x.a == b && x.b == a)) {
+        return static_cast<std::ptrdiff_t>(mission_.edges().size() + q);
+      }
+    }
+    return -1;
   }
 
   std::size_t existing_edge(const EdgeRef& r) const {
@@ -73,45 +70,107 @@ class SpecIndex {
     return static_cast<std::size_t>(k);
   }
 
-  bool task_id_taken(const std::string& id) const {
-    return task_edge_.count(id) != 0 || task_waypoint_.count(id) != 0;
+  bool task_id_taken(const std::string& id) { return find_task_id(id).has_value(); }
+
+  /// The task a slot holds now (after the changes so far).
+  std::optional<TaskSpec> task(const Slot& s) const {
+    if (const auto* o = override_of(s)) return *o;
+    if (s.edge) {
+      if (s.index >= mission_.edges().size())
+        return new_edges[s.index - mission_.edges().size()].task;
+      return mission_.spec().edges[s.index].task;
+    }
+    return mission_.spec().waypoints[s.index].task;
+  }
+
+  void set_task(const Slot& s, const TaskSpec& t) {
+    if (s.edge && s.index >= mission_.edges().size()) {
+      new_edges[s.index - mission_.edges().size()].task = t;
+    } else if (auto* o = override_of(s)) {
+      *o = t;
+    } else if (s.edge) {
+      edge_tasks.emplace_back(static_cast<EdgeIndex>(s.index), t);
+    } else {
+      waypoint_tasks.emplace_back(static_cast<NodeIndex>(s.index), t);
+    }
+    if (!t.id.empty()) added_ids_.emplace_back(t.id, s);  // looked up before the mission's
   }
 
   /// The task slot a reference names; InputError when it names no task.
-  std::optional<TaskSpec>& slot(MissionSpec& spec, const TaskRef& r,
-                                bool must_have_task = true) const {
-    std::optional<TaskSpec>* s = nullptr;
+  Slot slot(const TaskRef& r, bool must_have_task = true) {
+    Slot s;
     std::string what;
+    bool found = true;
     switch (r.kind) {
       case TaskRef::Kind::TaskId: {
-        if (const auto it = task_edge_.find(r.id); it != task_edge_.end()) {
-          s = &spec.edges[it->second].task;
-        } else if (const auto jt = task_waypoint_.find(r.id); jt != task_waypoint_.end()) {
-          s = &spec.waypoints[static_cast<std::size_t>(jt->second)].task;
-        }
+        const auto f = find_task_id(r.id);
+        found = f.has_value();
+        if (found) s = *f;
         what = fmt::format("no task with id \"{}\" in the mission", r.id);
         break;
       }
       case TaskRef::Kind::Edge:
-        s = &spec.edges[existing_edge(EdgeRef{r.from, r.to, r.path})].task;
+        s = Slot{true, existing_edge(EdgeRef{r.from, r.to, r.path})};
         what = fmt::format("edge \"{}\"-\"{}\" has no task", r.from, r.to);
         break;
       case TaskRef::Kind::Waypoint:
-        s = &spec.waypoints[static_cast<std::size_t>(node(r.id, r.path))].task;
+        s = Slot{false, static_cast<std::size_t>(node(r.id, r.path))};
         what = fmt::format("waypoint \"{}\" has no task", r.id);
         break;
     }
-    if (s == nullptr || (must_have_task && !s->has_value()))
-      throw InputError(source_, r.path, what);
-    return *s;
+    if (!found || (must_have_task && !task(s))) throw InputError(source_, r.path, what);
+    return s;
   }
 
+  std::vector<NewEdge> new_edges;
+  std::vector<std::pair<EdgeIndex, std::optional<TaskSpec>>> edge_tasks;
+  std::vector<std::pair<NodeIndex, std::optional<TaskSpec>>> waypoint_tasks;
+
  private:
+  std::optional<TaskSpec>* override_of(const Slot& s) {
+    if (s.edge) {
+      for (auto& [k, t] : edge_tasks) {
+        if (static_cast<std::size_t>(k) == s.index) return &t;
+      }
+    } else {
+      for (auto& [i, t] : waypoint_tasks) {
+        if (static_cast<std::size_t>(i) == s.index) return &t;
+      }
+    }
+    return nullptr;
+  }
+  const std::optional<TaskSpec>* override_of(const Slot& s) const {
+    return const_cast<Refs*>(this)->override_of(s);  // NOLINT: same lookup, read only
+  }
+
+  // Task ids are looked up only by states that name tasks by id (or add tasks with ids):
+  // the index over the mission's thousands of tasks is built on first use.
+  std::optional<Slot> find_task_id(const std::string& id) {
+    for (const auto& [added, s] : added_ids_) {
+      if (added == id) return s;
+    }
+    if (!ids_built_) {
+      const MissionSpec& spec = mission_.spec();
+      for (std::size_t k = 0; k < spec.edges.size(); ++k) {
+        const auto& t = spec.edges[k].task;
+        if (t && !t->id.empty()) ids_.emplace(t->id, Slot{true, k});
+      }
+      for (std::size_t i = 0; i < spec.waypoints.size(); ++i) {
+        const auto& t = spec.waypoints[i].task;
+        if (t && !t->id.empty()) ids_.emplace(t->id, Slot{false, i});
+      }
+      ids_built_ = true;
+    }
+    const auto it = ids_.find(id);
+    if (it == ids_.end()) return std::nullopt;
+    return it->second;
+  }
+
   const Mission& mission_;
   const std::string& source_;
-  std::unordered_map<std::uint64_t, std::size_t> edge_;
-  std::unordered_map<std::string, std::size_t> task_edge_;
-  std::unordered_map<std::string, NodeIndex> task_waypoint_;
+  bool ids_built_ = false;
+  std::unordered_map<std::string_view, Slot> ids_;  ///< views into the mission's spec
+  std::vector<std::pair<std::string, Slot>> added_ids_;
 };
 
 void check_task_values(const TaskSpec& t, const std::string& source, const std::string& path) {
@@ -137,103 +196,129 @@ double spec_distance(const MissionSpec& spec, std::size_t u, std::size_t v) {
 
 ResolvedState resolve_state(const Mission& mission, const MissionState& state,
                             const std::optional<Route>& previous) {
+  using Clock = std::chrono::steady_clock;
+  auto lap = [t = Clock::now()]() mutable {
+    const auto now = Clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+  };
   const std::string& src = state.source;
   auto fail = [&](const std::string& path, const std::string& problem) -> void {
     throw InputError(src, path, problem);
   };
   const std::size_t n = mission.size();
-  MissionSpec up = mission.spec();
-  SpecIndex index(up, mission, src);
+  const MissionSpec& base = mission.spec();
+  Refs refs(mission, src);
 
   // 1. The mission as it is now (additions, changes, slower edges, new goal and budget).
-  std::vector<std::size_t> new_edges;
   for (std::size_t k = 0; k < state.added.size(); ++k) {
     const AddedTask& a = state.added[k];
-    const NodeIndex i = index.node(a.edge.from, a.edge.path);
-    const NodeIndex j = index.node(a.edge.to, a.edge.path);
+    const NodeIndex i = refs.node(a.edge.from, a.edge.path);
+    const NodeIndex j = refs.node(a.edge.to, a.edge.path);
     const std::string tpath = fmt::format("$.added[{}].task", k);
     check_task_values(a.task, src, tpath);
-    if (!a.task.id.empty() && index.task_id_taken(a.task.id)) {
+    if (!a.task.id.empty() && refs.task_id_taken(a.task.id)) {
       fail(tpath + ".id", fmt::format("task id \"{}\" is already used", a.task.id));
     }
-    const auto e = index.edge(i, j);
+    const auto e = refs.edge(i, j);
     if (e >= 0) {
-      auto& slot = up.edges[static_cast<std::size_t>(e)].task;
-      if (slot)
+      const Slot s{true, static_cast<std::size_t>(e)};
+      if (refs.task(s))
         fail(a.edge.path, fmt::format("edge \"{}\"-\"{}\" already has a task; use \"changed\"",
                                       a.edge.from, a.edge.to));
-      slot = a.task;
-      index.add_edge(up, static_cast<std::size_t>(e));
+      refs.set_task(s, a.task);
     } else {
-      up.edges.push_back(EdgeSpec{mission.waypoint(i).id, mission.waypoint(j).id, a.task});
-      new_edges.push_back(up.edges.size() - 1);
-      index.add_edge(up, up.edges.size() - 1);
+      refs.new_edges.push_back(NewEdge{i, j, a.task});
+      refs.set_task(Slot{true, mission.edges().size() + refs.new_edges.size() - 1}, a.task);
     }
   }
   for (const TaskChange& c : state.changed) {
-    auto& slot = index.slot(up, c.task);
-    if (c.priority) slot->priority = *c.priority;
-    if (c.risk) slot->risk = *c.risk;
-    if (c.duration) slot->duration = *c.duration;
-    check_task_values(*slot, src, c.task.path);
+    const Slot s = refs.slot(c.task);
+    TaskSpec t = *refs.task(s);
+    if (c.priority) t.priority = *c.priority;
+    if (c.risk) t.risk = *c.risk;
+    if (c.duration) t.duration = *c.duration;
+    check_task_values(t, src, c.task.path);
+    refs.set_task(s, t);
   }
-  if (state.destination)
-    up.destination = mission.waypoint(index.node(*state.destination, "$.destination")).id;
-  if (state.time_available) up.time_available = *state.time_available;
-  if (state.time_remaining)
-    up.time_available = std::max(state.elapsed + *state.time_remaining, 1e-9);
-  if (!state.slower.empty() || (up.transit_time_matrix && !new_edges.empty())) {
-    // Slow edges become a directed transit-time matrix (the model's hook for currents).
-    std::vector<double> t(n * n, kInfinity);
-    for (std::size_t k = 0; k < up.edges.size(); ++k) {
-      const auto [a, b] = index.ends(up, k);
-      const auto i = static_cast<std::size_t>(a);
-      const auto j = static_cast<std::size_t>(b);
-      for (const auto& [u, v] : {std::pair{i, j}, std::pair{j, i}}) {
-        const auto ui = static_cast<NodeIndex>(u);
-        const auto vi = static_cast<NodeIndex>(v);
-        t[u * n + v] = mission.has_edge(ui, vi) ? mission.transit_time(ui, vi)
-                                                : spec_distance(up, u, v) / up.speed;
-      }
+  std::optional<NodeIndex> destination;
+  if (state.destination) destination = refs.node(*state.destination, "$.destination");
+  std::optional<double> time_available;
+  if (state.time_available) time_available = *state.time_available;
+  if (state.time_remaining) time_available = std::max(state.elapsed + *state.time_remaining, 1e-9);
+  std::optional<std::vector<double>> times;
+  if (!state.slower.empty() || (base.transit_time_matrix && !refs.new_edges.empty())) {
+    // Slow edges become a directed transit-time matrix (the model's hook for currents): the
+    // mission's times (+infinity off its edges), then the new edges at distance / speed.
+    std::vector<double> t = mission.transit_time_matrix().data();
+    for (const NewEdge& x : refs.new_edges) {
+      const auto i = static_cast<std::size_t>(x.a);
+      const auto j = static_cast<std::size_t>(x.b);
+      t[i * n + j] = spec_distance(base, i, j) / base.speed;
+      t[j * n + i] = spec_distance(base, j, i) / base.speed;
     }
     for (const SlowEdge& s : state.slower) {
-      index.existing_edge(s.edge);
-      const auto i = static_cast<std::size_t>(index.node(s.edge.from, s.edge.path));
-      const auto j = static_cast<std::size_t>(index.node(s.edge.to, s.edge.path));
+      refs.existing_edge(s.edge);
+      const auto i = static_cast<std::size_t>(refs.node(s.edge.from, s.edge.path));
+      const auto j = static_cast<std::size_t>(refs.node(s.edge.to, s.edge.path));
       t[i * n + j] *= s.factor;
       t[j * n + i] *= s.factor;
     }
-    up.transit_time_matrix = std::move(t);
+    times = std::move(t);
   }
-  for (const EdgeRef& e : state.closed) index.existing_edge(e);
-  for (const TaskRef& r : state.done) index.slot(up, r);
-  for (const TaskRef& r : state.cancelled) index.slot(up, r);
+  for (const EdgeRef& e : state.closed) refs.existing_edge(e);
+  for (const TaskRef& r : state.done) refs.slot(r);
+  for (const TaskRef& r : state.cancelled) refs.slot(r);
 
   ResolvedState out;
   const bool unchanged = state.added.empty() && state.changed.empty() && state.slower.empty() &&
                          !state.destination && !state.time_available && !state.time_remaining;
-  // Nothing changed the mission itself: refer to it rather than validating a copy (the
-  // common case underway; saves a Mission construction per re-plan).
-  out.updated = unchanged ? std::shared_ptr<const Mission>(&mission, [](const Mission*) {})
-                          : std::make_shared<const Mission>(up);
+  if (unchanged) {
+    // Nothing changed the mission itself: refer to it (the common case underway).
+    out.updated = std::shared_ptr<const Mission>(&mission, [](const Mission*) {});
+  } else if (refs.new_edges.empty()) {
+    MissionEdit edit;
+    edit.destination = destination;
+    edit.time_available = time_available;
+    edit.transit_time_matrix = std::move(times);
+    edit.edge_tasks = refs.edge_tasks;
+    edit.waypoint_tasks = refs.waypoint_tasks;
+    out.updated = std::make_shared<const Mission>(mission, edit);
+  } else {
+    // New edges: the one case that needs the spec edited and validated in full.
+    MissionSpec up = base;
+    for (const auto& [k, t] : refs.edge_tasks) up.edges[static_cast<std::size_t>(k)].task = t;
+    for (const auto& [i, t] : refs.waypoint_tasks)
+      up.waypoints[static_cast<std::size_t>(i)].task = t;
+    for (const NewEdge& x : refs.new_edges)
+      up.edges.push_back(EdgeSpec{mission.waypoint(x.a).id, mission.waypoint(x.b).id, x.task});
+    if (destination) up.destination = mission.waypoint(*destination).id;
+    if (time_available) up.time_available = *time_available;
+    if (times) up.transit_time_matrix = std::move(times);
+    out.updated = std::make_shared<const Mission>(std::move(up));
+  }
   const Mission& m = *out.updated;
+  out.phases.update = lap();
 
   // 2. The executed part.
   NodeIndex here = mission.start();
   std::string here_path = "$.position";
   if (state.at) {
-    here = index.node(*state.at, "$.position.at");
+    here = refs.node(*state.at, "$.position.at");
     here_path = "$.position.at";
   } else if (state.on_edge) {
-    here = index.node(state.on_edge->from, state.on_edge->path + ".from");
+    here = refs.node(state.on_edge->from, state.on_edge->path + ".from");
     here_path = state.on_edge->path + ".from";
   } else if (!state.visited.empty()) {
-    here = index.node(state.visited.back(), fmt::format("$.visited[{}]", state.visited.size() - 1));
+    here = refs.node(state.visited.back(), fmt::format("$.visited[{}]", state.visited.size() - 1));
   }
   Route& prefix = out.prefix;
   if (!state.visited.empty()) {
     for (std::size_t k = 0; k < state.visited.size(); ++k) {
-      prefix.nodes.push_back(index.node(state.visited[k], fmt::format("$.visited[{}]", k)));
+      NodeIndex v = mission.find(state.visited[k]);
+      if (v < 0) v = refs.node(state.visited[k], fmt::format("$.visited[{}]", k));  // throws
+      prefix.nodes.push_back(v);
     }
     if (prefix.nodes.back() != here) {
       fail(here_path, fmt::format("\"{}\" is not the last visited waypoint \"{}\"",
@@ -263,26 +348,27 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
          "required when the vehicle is not at the start and no previous route is given");
   }
   if (prefix.nodes.front() != mission.start()) {
-    fail("$.visited[0]", fmt::format("must be the mission start \"{}\", got \"{}\"",
-                                     mission.spec().start, m.waypoint(prefix.nodes.front()).id));
+    fail("$.visited[0]", fmt::format("must be the mission start \"{}\", got \"{}\"", base.start,
+                                     m.waypoint(prefix.nodes.front()).id));
   }
   std::vector<char> seen(n, 0);
-  auto visit = [&](std::size_t k, const std::string& path) {
+  auto visit = [&](std::size_t k, auto&& path) {
     const NodeIndex v = prefix.nodes[k];
     const bool closing = k > 0 && v == prefix.nodes.front() && mission.closed_tour();
     if (k > 0 && !m.has_edge(prefix.nodes[k - 1], v)) {
-      fail(path, fmt::format("no edge \"{}\"-\"{}\" in the mission",
-                             m.waypoint(prefix.nodes[k - 1]).id, m.waypoint(v).id));
+      fail(path(), fmt::format("no edge \"{}\"-\"{}\" in the mission",
+                               m.waypoint(prefix.nodes[k - 1]).id, m.waypoint(v).id));
     }
     if (seen[static_cast<std::size_t>(v)] && !closing) {
-      fail(path, fmt::format("waypoint \"{}\" visited twice", m.waypoint(v).id));
+      fail(path(), fmt::format("waypoint \"{}\" visited twice", m.waypoint(v).id));
     }
     seen[static_cast<std::size_t>(v)] = 1;
   };
-  for (std::size_t k = 0; k < prefix.nodes.size(); ++k) visit(k, fmt::format("$.visited[{}]", k));
+  for (std::size_t k = 0; k < prefix.nodes.size(); ++k)
+    visit(k, [k] { return fmt::format("$.visited[{}]", k); });
   out.elapsed_at_current = state.elapsed;
   if (state.on_edge) {
-    const NodeIndex to = index.node(state.on_edge->to, state.on_edge->path + ".to");
+    const NodeIndex to = refs.node(state.on_edge->to, state.on_edge->path + ".to");
     if (!m.has_edge(here, to)) {
       fail(state.on_edge->path, fmt::format("no edge \"{}\"-\"{}\" in the mission",
                                             m.waypoint(here).id, m.waypoint(to).id));
@@ -290,7 +376,7 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     out.elapsed_at_current += (1.0 - state.on_edge->fraction) * m.leg_time(here, to);
     prefix.nodes.push_back(to);
     if (!prefix.transit.empty()) prefix.transit.push_back(0);
-    visit(prefix.nodes.size() - 1, state.on_edge->path + ".to");
+    visit(prefix.nodes.size() - 1, [&] { return state.on_edge->path + ".to"; });
     here = to;
   }
   out.current = here;
@@ -301,39 +387,55 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     fail("$.destination",
          fmt::format("\"{}\" has already been visited", m.waypoint(m.destination()).id));
   }
+  out.phases.prefix = lap();
 
-  // 3. What is left to plan.
-  MissionSpec r = up;
-  r.name = up.name + " (residual)";
-  r.start = m.waypoint(here).id;
+  // 3. What is left to plan: the updated mission edited again (its edge indices are those
+  // of the slots: the mission's edges, then the new ones).
+  MissionEdit r;
+  r.name = m.name() + " (residual)";
+  r.start = out.finished ? m.destination() : here;
   r.time_available = std::max(out.time_left, 1e-9);
   // Done and cancelled tasks earn nothing more; their edges stay, as transit.
-  for (const TaskRef& t : state.done) index.slot(r, t, false).reset();
-  for (const TaskRef& t : state.cancelled) index.slot(r, t, false).reset();
-  r.waypoints[static_cast<std::size_t>(here)].task.reset();  // done on arrival
-  std::vector<char> closed(r.edges.size(), 0);
-  for (const EdgeRef& e : state.closed) closed[index.existing_edge(e)] = 1;
+  auto drop_task = [&](const TaskRef& t) {
+    const Slot s = refs.slot(t, false);
+    if (s.edge)
+      r.edge_tasks.emplace_back(static_cast<EdgeIndex>(s.index), std::nullopt);
+    else
+      r.waypoint_tasks.emplace_back(static_cast<NodeIndex>(s.index), std::nullopt);
+  };
+  for (const TaskRef& t : state.done) drop_task(t);
+  for (const TaskRef& t : state.cancelled) drop_task(t);
+  if (m.waypoint(here).task) r.waypoint_tasks.emplace_back(here, std::nullopt);  // on arrival
+  std::vector<char>& removed = r.removed_edges;
+  removed.assign(m.edges().size(), 0);
+  for (const EdgeRef& e : state.closed) removed[refs.existing_edge(e)] = 1;
   // Edges flown already go too (the destination keeps its others: a closed tour's return).
   for (std::size_t k = 1; k < prefix.nodes.size(); ++k) {
-    const auto e = index.edge(prefix.nodes[k - 1], prefix.nodes[k]);
-    if (e >= 0) closed[static_cast<std::size_t>(e)] = 1;
+    const EdgeIndex e = m.edge_index(prefix.nodes[k - 1], prefix.nodes[k]);
+    if (e != kNoEdge) removed[static_cast<std::size_t>(e)] = 1;
   }
   std::vector<char> cut(n, 0);
   for (const NodeIndex v : prefix.nodes) cut[static_cast<std::size_t>(v)] = 1;
   cut[static_cast<std::size_t>(here)] = 0;
   cut[static_cast<std::size_t>(m.destination())] = 0;
-  std::vector<EdgeSpec> kept;
-  kept.reserve(r.edges.size());
-  for (std::size_t k = 0; k < r.edges.size(); ++k) {
-    const auto [a, b] = index.ends(r, k);
-    const auto i = static_cast<std::size_t>(a);
-    const auto j = static_cast<std::size_t>(b);
-    if (closed[k] || cut[i] || cut[j]) continue;
-    kept.push_back(std::move(r.edges[k]));
+  const auto& edges = m.edges();
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    if (cut[static_cast<std::size_t>(edges[k].a)] || cut[static_cast<std::size_t>(edges[k].b)])
+      removed[k] = 1;
   }
-  r.edges = std::move(kept);
-  if (out.finished) r.start = r.destination;
-  out.residual = std::make_shared<const Mission>(std::move(r));
+  if (std::all_of(removed.begin(), removed.end(), [](char x) { return x != 0; })) {
+    // Nothing is left to travel, but a Mission needs an edge: keep one the vehicle cannot
+    // make (+infinity both ways), so that the residual has no route and reports why.
+    removed[0] = 0;
+    std::vector<double> t = m.transit_time_matrix().data();
+    const auto a = static_cast<std::size_t>(edges[0].a);
+    const auto b = static_cast<std::size_t>(edges[0].b);
+    t[a * n + b] = kInfinity;
+    t[b * n + a] = kInfinity;
+    r.transit_time_matrix = std::move(t);
+  }
+  out.residual = std::make_shared<const Mission>(m, r);
+  out.phases.residual = lap();
   return out;
 }
 

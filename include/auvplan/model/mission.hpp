@@ -4,11 +4,14 @@
 // inner loop is a few array reads.
 
 #include <cstdint>
+#include <functional>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "auvplan/model/matrix.hpp"
@@ -27,8 +30,27 @@ struct Edge {
   NodeIndex b = 0;
   double distance = 0.0;  ///< d_ij, metres
   bool has_task = false;
-  TaskSpec task;          ///< valid when has_task
-  double weight = 0.0;    ///< w_ij = rho_ij / xi_ij, 0 without a task
+  TaskSpec task;        ///< valid when has_task
+  double weight = 0.0;  ///< w_ij = rho_ij / xi_ij, 0 without a task
+};
+
+/// Changes to a validated mission that keep its waypoints and the ends and distances of the
+/// edges it keeps (re-planning: a new budget, start or destination, other transit times,
+/// tasks changed, added or removed on existing edges and waypoints, edges removed).
+struct MissionEdit {
+  std::optional<std::string> name;
+  std::optional<NodeIndex> start;
+  std::optional<NodeIndex> destination;
+  std::optional<double> time_available;
+  /// Replaces the directed transit times (as MissionSpec::transit_time_matrix, n*n).
+  std::optional<std::vector<double>> transit_time_matrix;
+  /// New task (std::nullopt: none) of a parent edge, by the parent's edge index.
+  std::vector<std::pair<EdgeIndex, std::optional<TaskSpec>>> edge_tasks;
+  /// New task (std::nullopt: none) of a waypoint.
+  std::vector<std::pair<NodeIndex, std::optional<TaskSpec>>> waypoint_tasks;
+  /// Per parent edge, non-zero: the edge is removed (the others keep their order). Empty:
+  /// none removed.
+  std::vector<char> removed_edges;
 };
 
 class Mission {
@@ -36,6 +58,13 @@ class Mission {
   /// Validates `spec` completely; throws InputError naming spec.source, the JSON path and
   /// the problem on the first violation found.
   explicit Mission(MissionSpec spec);
+
+  /// The mission of `parent.spec()` with `edit` applied: the same as Mission(edited spec)
+  /// (an edit that makes it invalid is the same InputError, when it has one problem), but
+  /// only the edited values are checked and nothing is looked up by id: O(n^2 + edges)
+  /// without hashing (re-planning builds one or two per request). InternalError for an
+  /// edge or waypoint index that is not the parent's.
+  Mission(const Mission& parent, const MissionEdit& edit);
 
   const MissionSpec& spec() const noexcept { return spec_; }
   const std::string& name() const noexcept { return spec_.name; }
@@ -90,11 +119,20 @@ class Mission {
 
  private:
   static std::size_t idx(NodeIndex i) noexcept { return static_cast<std::size_t>(i); }
+  void build_adjacency(const std::vector<std::int32_t>& degree);
+
+  /// Lookup by std::string_view without making a std::string.
+  struct IdHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const noexcept {
+      return std::hash<std::string_view>{}(s);
+    }
+  };
 
   MissionSpec spec_;
   NodeIndex start_ = 0;
   NodeIndex destination_ = 0;
-  std::unordered_map<std::string, NodeIndex> index_of_;
+  std::unordered_map<std::string, NodeIndex, IdHash, std::equal_to<>> index_of_;
   std::vector<Edge> edges_;
   Matrix<EdgeIndex> edge_id_;
   Matrix<double> leg_time_;

@@ -15,6 +15,16 @@
 
 namespace auvplan {
 
+/// Wall seconds of the phases of one re-plan (benchmarks; they add up to about the total).
+struct ReplanPhases {
+  double update = 0.0;    ///< the state applied: index, updated spec and Mission
+  double prefix = 0.0;    ///< the executed part resolved and checked
+  double residual = 0.0;  ///< the residual spec and Mission
+  double repair = 0.0;    ///< repair of the previous route
+  double planner = 0.0;   ///< the planner (warm-started)
+  double finish = 0.0;    ///< validation, stitching
+};
+
 /// What a state means for a mission, resolved and checked against it.
 struct ResolvedState {
   /// The mission as it is now: the state's added, changed and slowed tasks/edges, its new
@@ -33,6 +43,7 @@ struct ResolvedState {
   double elapsed_at_current = 0.0;  ///< state elapsed + the time to finish the current edge
   double time_left = 0.0;           ///< residual budget (may be <= 0: nothing feasible)
   bool finished = false;            ///< the destination has been reached: nothing to plan
+  ReplanPhases phases;              ///< update, prefix and residual filled in
 };
 
 /// Resolves `state` against `mission`. `previous` (optional) supplies the executed part
@@ -68,6 +79,7 @@ struct ReplanResult {
   ValidationReport residual_report;
   ValidationReport route_report;  ///< the whole route against the updated mission
   double seconds = 0.0;           ///< wall time of resolve + repair + planner
+  ReplanPhases phases;            ///< where `seconds` went
 };
 
 /// Resolves the state, repairs the previous route, runs the planner, stitches.
