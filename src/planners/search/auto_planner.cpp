@@ -69,6 +69,7 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
   p.pool = in.get_int("pool", p.pool, 1, 1000);
   p.crossover = in.get_double("crossover", p.crossover, 0.0, 1.0);
   p.noise = in.get_double("noise", p.noise, 0.0, 10.0);
+  p.fresh_noise = in.get_double("fresh_noise", p.fresh_noise, 0.0, 10.0);
   p.restart = in.get_int("restart", p.restart, 1, std::int64_t{1} << 40);
   p.stall = in.get_int("stall", p.stall, 1, std::int64_t{1} << 40);
   p.default_time = in.get_double("default_time", p.default_time, 1e-3, 1e6);
@@ -81,12 +82,24 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   SolveResult result;
   result.planner = "auto";
   const LegTable table(mission);
-  const NeighbourLists neighbours(
-      mission, params_.neighbours > 0 ? params_.neighbours : automatic_neighbours(mission.size()));
-  const NeighbourLists reorder(mission, params_.reorder_neighbours);
+  // One ranking of the legs for both candidate lists (the longer one, cut for the other).
+  const int insert_k =
+      params_.neighbours > 0 ? params_.neighbours : automatic_neighbours(mission.size());
+  const int reorder_k = params_.reorder_neighbours;
+  const bool insert_wider = insert_k <= 0 || (reorder_k > 0 && insert_k >= reorder_k);
+  const NeighbourLists wider(mission, insert_wider ? insert_k : reorder_k);
+  const NeighbourLists narrower(mission, wider, insert_wider ? reorder_k : insert_k);
+  const NeighbourLists& neighbours = insert_wider ? wider : narrower;
+  const NeighbourLists& reorder = insert_wider ? narrower : wider;
   LocalSearchParams search_params = params_.search;
   search_params.or_opt_max = params_.or_opt >= 0 ? params_.or_opt : automatic_or_opt(mission);
   LocalSearch ls(table, neighbours, reorder, search_params);
+  // Without any limit a run stops when every thread has stalled, or at the time cap.
+  StopCondition limits = stop;
+  if (!stop.has_time_limit() && stop.max_iterations() < 0 && stop.stall_limit() < 0) {
+    limits.with_stall_limit(params_.stall).with_time_limit(params_.default_time);
+  }
+  ls.set_clock(&limits);
 
   // Starting point: the previous plan when it can be salvaged, else the quickest route.
   SearchRoute start;
@@ -112,14 +125,9 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
       return result;
     }
   }
+  const SearchRoute base = start;  // before the local search: the seed of fresh routes
   ls.mark_all(start);
   ls.optimise(start);
-
-  // Without any limit a run stops when every thread has stalled, or at the time cap.
-  StopCondition limits = stop;
-  if (!stop.has_time_limit() && stop.max_iterations() < 0 && stop.stall_limit() < 0) {
-    limits.with_stall_limit(params_.stall).with_time_limit(params_.default_time);
-  }
 
   const int threads = std::max(1, options.threads);
   std::vector<Worker> workers(static_cast<std::size_t>(threads));
@@ -129,6 +137,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
     Worker& w = workers[static_cast<std::size_t>(index)];
     try {
       LocalSearch search(table, neighbours, reorder, search_params);
+      search.set_clock(&limits);
       Rng rng = Rng::stream(options.seed, static_cast<std::uint64_t>(index));
       const auto pool_size = static_cast<std::size_t>(params_.pool);
       std::vector<SearchRoute> pool;
@@ -145,6 +154,13 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
         search.set_noise(nullptr, 0.0);
         search.optimise(r);
         return true;
+      };
+      auto fresh = [&](SearchRoute& r) {
+        search.mark_all(r);
+        search.set_noise(&rng, params_.fresh_noise);
+        search.optimise(r);
+        search.set_noise(nullptr, 0.0);
+        search.optimise(r);
       };
       auto duplicate = [&](const SearchRoute& r) {
         for (const SearchRoute& q : pool) {
@@ -168,10 +184,22 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
         }
         ++w.iterations;
         if (pool.size() < pool_size) {
-          // Fill the elite pool with perturbed copies of the start.
-          candidate = start;
-          search.perturb(candidate, rng);
-          if (!improve(candidate)) candidate = start;
+          // Fill the elite pool: every other member a perturbed copy of the start, the others
+          // fresh routes built from the bare start by noisy ratio insertion (diversity for
+          // the recombination).
+          if (pool.size() % 2 == 1 && params_.fresh_noise > 0.0) {
+            candidate = base;
+            fresh(candidate);
+          } else {
+            candidate = start;
+            search.perturb(candidate, rng);
+            if (!improve(candidate)) candidate = start;
+          }
+          if (duplicate(candidate)) {
+            candidate = start;
+            search.perturb(candidate, rng);
+            if (!improve(candidate)) candidate = start;
+          }
           pool.push_back(candidate);
         } else if (pool.size() >= 2 && rng.chance(params_.crossover)) {
           const std::size_t i = rng.below(pool.size());
@@ -213,6 +241,14 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
             if (better(pool[worst], pool[q])) worst = q;
           }
           if (!duplicate(w.best)) pool[worst] = w.best;
+          if (params_.fresh_noise > 0.0 && pool.size() >= 3) {
+            // And a fresh route in place of a random member other than the best.
+            std::size_t q = rng.below(pool.size());
+            if (!better(w.best, pool[q]) && !better(pool[q], w.best)) q = (q + 1) % pool.size();
+            candidate = base;
+            fresh(candidate);
+            if (!duplicate(candidate)) pool[q] = candidate;
+          }
         }
         if (w.history.size() < kMaxHistory) w.history.push_back(w.best.weight());
       }

@@ -58,9 +58,11 @@ void LocalSearch::optimise(SearchRoute& r) {
   rate_ = r.time() > 0.0 ? params_.exchange_rate * r.weight() / r.time() : 0.0;
   // With an exchange rate, reordering moves may trade weight for time, so the rounds are
   // capped.
-  for (int round = 0; round < 64; ++round) {
+  for (int round = 0; round < 64 && !time_up(); ++round) {
     shorten(r);
+    if (time_up()) break;
     if (add(r)) continue;
+    if (time_up()) break;
     if (exchange(r)) continue;
     break;
   }
@@ -86,6 +88,7 @@ bool LocalSearch::shorten(SearchRoute& r) {
       if (dirty_[static_cast<std::size_t>(u)] == 0) continue;
       if (moves_from(r, p)) {
         improved = true;
+        if ((++moves_ & 31U) == 0 && time_up()) return true;
       } else {
         dirty_[static_cast<std::size_t>(u)] = 0;
       }
@@ -270,6 +273,7 @@ bool LocalSearch::add(SearchRoute& r) {
     r.insert(best_p, best_k, best.modes[0], best.modes[1]);
     mark_at(r, best_p + 1);
     any = true;
+    if (time_up()) break;
   }
   return any;
 }
@@ -557,6 +561,37 @@ bool LocalSearch::restart_small(SearchRoute& r, Rng& rng) {
   return false;
 }
 
+bool LocalSearch::segment_kick(SearchRoute& r, Rng& rng) {
+  // A block of 2..8 waypoints moved next to a near neighbour of one of its ends, in either
+  // orientation (a long Or-opt move taken whatever it costs): reorders whole blocks, which
+  // the improving moves (segments of at most or_opt) cannot do step by step.
+  const int m = r.legs();
+  if (m < 5) return false;
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const int len = 2 + static_cast<int>(rng.below(7));
+    if (len > m - 2) continue;
+    const int i = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(m - len)));
+    const int e = i + len - 1;
+    const bool reversed = rng.chance(0.5);
+    const NodeIndex end = rng.chance(0.5) ? r.node(i) : r.node(e);
+    const auto list = rb_.of(end);
+    if (list.empty()) continue;
+    const NodeIndex c = list[rng.below(list.size())];
+    int qs[2];
+    const int count = positions(r, c, qs);
+    if (count == 0) continue;
+    const int q = qs[rng.below(static_cast<std::uint64_t>(count))];
+    const int to = rng.chance(0.5) ? q : q - 1;
+    if (to < 0 || to > m - 1 || (to >= i - 1 && to <= e)) continue;
+    const Delta d = or_opt_delta(t_, r, i, e, to, reversed, kInfinity);
+    if (!d.ok) continue;
+    for (const int x : {i - 1, e + 1, to, to + 1, i, e}) mark(r.node(x));
+    r.move_segment(i, e, to, reversed, d.modes.data());
+    return true;
+  }
+  return false;
+}
+
 void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
   if (t_.closed_tour() && r.legs() <= 3 && restart_small(r, rng)) return;
   const int interior = r.legs() - 1;
@@ -564,7 +599,8 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
       std::clamp(std::floor(params_.perturb_fraction * static_cast<double>(interior)), 1.0,
                  static_cast<double>(std::max(1, params_.perturb_max))));
   // Nothing to remove from a bare start -> destination: only an insertion can perturb it.
-  const std::uint64_t kind = interior <= 0 ? 4 : rng.below(5);
+  const std::uint64_t kind = interior <= 0 ? 4 : rng.below(6);
+  if (kind == 5 && segment_kick(r, rng)) return;
   if (kind == 4) {
     // Force a random unvisited waypoint in at its quickest position, even over time; the
     // repair then makes room around it (it is pinned until release_tabu()).

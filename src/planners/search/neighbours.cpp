@@ -28,9 +28,28 @@ NeighbourLists::NeighbourLists(const Mission& mission, int k) {
       ranked.emplace_back(key, v);
     }
     const std::size_t take = std::min(keep, ranked.size());
-    std::partial_sort(ranked.begin(), ranked.begin() + static_cast<std::ptrdiff_t>(take),
-                      ranked.end());
+    const auto mid = ranked.begin() + static_cast<std::ptrdiff_t>(take);
+    if (take < ranked.size()) std::nth_element(ranked.begin(), mid, ranked.end());
+    std::sort(ranked.begin(), mid);
     for (std::size_t q = 0; q < take; ++q) list_.push_back(ranked[q].second);
+    offset_[i + 1] = static_cast<std::int64_t>(list_.size());
+  }
+}
+
+NeighbourLists::NeighbourLists(const Mission& mission, const NeighbourLists& wider, int k) {
+  const std::size_t n = mission.size();
+  std::size_t max_degree = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    max_degree = std::max(max_degree, mission.neighbours(static_cast<NodeIndex>(i)).size());
+  }
+  full_ = k <= 0 || static_cast<std::size_t>(k) >= max_degree;
+  const std::size_t keep = full_ ? max_degree : static_cast<std::size_t>(k);
+  offset_.assign(n + 1, 0);
+  list_.reserve(n * keep);
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto all = wider.of(static_cast<NodeIndex>(i));
+    const std::size_t take = std::min(keep, all.size());
+    list_.insert(list_.end(), all.begin(), all.begin() + static_cast<std::ptrdiff_t>(take));
     offset_[i + 1] = static_cast<std::int64_t>(list_.size());
   }
 }

@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/factories.hpp"
@@ -162,6 +164,30 @@ TEST(AutoPlanner, WarmStartIsRepairedAndNeverWorsened) {
     Route junk;
     junk.nodes = {-4, 999, 12345};
     EXPECT_TRUE(validate(m, solve(m, 5, 4, 1, junk).route).ok());
+  }
+}
+
+TEST(AutoPlanner, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
+  // The set-up and the first local search check the clock: a run whose cancel flag is
+  // already set does no iteration and returns the repaired warm start (or the start route).
+  RandomMissionOptions o;
+  o.waypoints = 30;
+  o.budget_share = 0.3;
+  const Mission m = random_mission(4242, o);
+  Route all;
+  for (NodeIndex v = 0; v < static_cast<NodeIndex>(m.size()); ++v) all.nodes.push_back(v);
+  all.nodes.push_back(m.destination());
+  std::atomic<bool> cancel{true};
+  for (const bool warm : {true, false}) {
+    auto planner = make_auto_planner({});
+    StopCondition stop;
+    stop.with_cancel_flag(&cancel);
+    SolveOptions opts;
+    if (warm) opts.warm_start = all;
+    const SolveResult r = planner->solve(m, stop, opts);
+    ASSERT_TRUE(r.found_feasible);
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_TRUE(validate(m, r.route).ok()) << validate(m, r.route).summary();
   }
 }
 

@@ -14,6 +14,7 @@
 #include "auvplan/planners/search/moves.hpp"
 #include "auvplan/planners/search/neighbours.hpp"
 #include "auvplan/planners/search/search_route.hpp"
+#include "auvplan/planners/stop_condition.hpp"
 
 namespace auvplan::search {
 
@@ -60,6 +61,11 @@ class LocalSearch {
     noise_rng_ = rng;
     noise_ = noise;
   }
+  /// The searches check this clock (time limit, cancel flag) and end early, with a
+  /// feasible route, when it says stop; nullptr: no clock.
+  void set_clock(const StopCondition* stop) noexcept { clock_ = stop; }
+  /// The clock said stop (checked at most every few moves).
+  bool out_of_time() const noexcept { return timed_out_; }
 
  private:
   struct Op {
@@ -79,6 +85,7 @@ class LocalSearch {
   /// Inserts unvisited k together with one unvisited neighbour j at the quickest leg.
   bool insert_through(SearchRoute& r, NodeIndex k);
   bool restart_small(SearchRoute& r, Rng& rng);
+  bool segment_kick(SearchRoute& r, Rng& rng);
   bool moves_from(SearchRoute& r, int p);
   bool removal_at(SearchRoute& r, int p);
   bool two_opt_at(SearchRoute& r, int p);
@@ -102,7 +109,15 @@ class LocalSearch {
   bool pinned(NodeIndex k) const noexcept { return pinned_[static_cast<std::size_t>(k)] == stamp_; }
   bool tabu(NodeIndex k) const noexcept { return tabu_[static_cast<std::size_t>(k)] == stamp_; }
 
+  /// Checks the clock (every call: callers ration it); remembers a stop.
+  bool time_up() noexcept {
+    if (clock_ != nullptr && !timed_out_ && clock_->should_stop(0)) timed_out_ = true;
+    return timed_out_;
+  }
   SearchRoute scratch_route_;
+  const StopCondition* clock_ = nullptr;
+  bool timed_out_ = false;
+  std::uint32_t moves_ = 0;
   SearchRoute input_;  ///< optimise()'s input, returned if the search ended below it
   std::vector<Op> free_ops_;
   std::vector<Op> spend_ops_;

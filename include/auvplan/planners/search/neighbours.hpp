@@ -14,6 +14,9 @@ class NeighbourLists {
  public:
   /// k <= 0 or k >= the largest degree: every neighbour (full()).
   NeighbourLists(const Mission& mission, int k);
+  /// The first k entries of every list of `wider` (which must list at least as many):
+  /// one ranking of the legs serves both the insertion and the reordering lists.
+  NeighbourLists(const Mission& mission, const NeighbourLists& wider, int k);
 
   std::span<const NodeIndex> of(NodeIndex i) const noexcept {
     const auto b = static_cast<std::size_t>(offset_[static_cast<std::size_t>(i)]);
