@@ -3,6 +3,7 @@
 // CbcModel.hpp first: the other CBC headers use its declarations without including it.
 #include <CbcModel.hpp>
 // clang-format off
+#include <CbcCompareObjective.hpp>
 #include <CbcCutGenerator.hpp>
 #include <CbcEventHandler.hpp>
 #include <CbcHeuristic.hpp>
@@ -12,6 +13,7 @@
 #include <CbcHeuristicRINS.hpp>
 #include <CbcSimpleInteger.hpp>
 #include <CglCutGenerator.hpp>
+#include <CglKnapsackCover.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <CoinPackedVector.hpp>
 #include <OsiClpSolverInterface.hpp>
@@ -38,6 +40,10 @@ struct Shared {
   double best_weight = -kInfinity;
   std::int64_t cuts = 0;
   std::int64_t rejected = 0;
+  // LP heuristic throttle: after many calls without a better route it runs at fewer nodes
+  // (on the OPLib gen4 set it took 40 % of the time once the warm start was optimal).
+  std::int64_t heuristic_ticks = 0;
+  std::int64_t heuristic_fails = 0;
   explicit Shared(const OpModel& m) : model(&m), separator(m) {}
 };
 
@@ -121,6 +127,15 @@ class LpRouteHeuristic final : public CbcHeuristic {
   bool shouldHeurRun(int /*whereFrom*/) override { return true; }
 
   int solution(double& objective, double* new_solution) override {
+    const std::int64_t interval = 1 + std::min<std::int64_t>(49, shared_->heuristic_fails / 10);
+    if (++shared_->heuristic_ticks % interval != 0) return 0;
+    const int found = round_lp(objective, new_solution);
+    shared_->heuristic_fails = found != 0 ? 0 : shared_->heuristic_fails + 1;
+    return found;
+  }
+
+ private:
+  int round_lp(double& objective, double* new_solution) {
     const OpModel& om = *shared_->model;
     const Mission& m = om.mission();
     const double* x = model_->solver()->getColSolution();
@@ -183,7 +198,6 @@ class LpRouteHeuristic final : public CbcHeuristic {
     return 1;
   }
 
- private:
   std::shared_ptr<Shared> shared_;
   std::vector<std::uint8_t> visited_;
   std::vector<double> bias_;
@@ -220,6 +234,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   // and a killed root solution ends CBC's search), and a tight root LP helps its heuristics.
   auto shared = std::make_shared<Shared>(model);
   shared->stop = &stop;
+  shared->separator.set_blossoms(params.blossom);
   solver.initialSolve();
   out.lp_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   std::vector<SparseRow> root_cuts;
@@ -241,7 +256,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   out.root_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   // Root reduced-cost fixing: a column whose reduced cost alone takes the root bound below
   // the incumbent can never be in a better route. This empties most of a dense graph.
-  if (!warm.empty() && solver.isProvenOptimal()) {
+  if (params.rc_fixing && !warm.empty() && solver.isProvenOptimal()) {
     const double* rc = solver.getReducedCost();
     const double* x = solver.getColSolution();
     const double slack = out.root_bound - warm_weight;
@@ -280,6 +295,10 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   CbcCutGenerator* g = cbc.cutGenerator(cbc.numberCutGenerators() - 1);
   g->setMustCallAgain(true);
   g->setGlobalCuts(true);
+  CglKnapsackCover cover;
+  if (params.cover) cbc.addCutGenerator(&cover, 1, "cover");
+  CbcCompareObjective best_first;
+  if (params.best_first) cbc.setNodeComparison(best_first);
   Guard guard(shared);
   cbc.passInEventHandler(&guard);
 
@@ -318,6 +337,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
 
   out.nodes = cbc.getNodeCount();
   out.cuts = shared->cuts;
+  out.blossoms = shared->separator.stats().blossom;
   out.rejected = shared->rejected;
   const bool stopped = cbc.isSecondsLimitReached() || cbc.status() == 1 ||
                        cbc.isNodeLimitReached() || cbc.isSolutionLimitReached();

@@ -20,6 +20,7 @@ struct CbcOutcome {
   double weight = -kInfinity;  ///< its weight
   std::int64_t nodes = 0;
   std::int64_t cuts = 0;          ///< lazy cuts generated
+  std::int64_t blossoms = 0;      ///< of which blossom inequalities
   std::int64_t rejected = 0;      ///< candidate incumbents killed by the guard
   std::int64_t fixed = 0;         ///< columns fixed to 0 by root reduced costs
   double lp_bound = kInfinity;    ///< LP relaxation before any cut

@@ -71,6 +71,10 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.strong = r.get_int("strong", p.strong, 0, 100);
   p.gap = r.get_double("gap", p.gap, 0.0, 1.0);
   p.log = r.get_int("log", p.log, 0, 3);
+  p.best_first = r.get_bool("best_first", p.best_first);
+  p.rc_fixing = r.get_bool("rc_fixing", p.rc_fixing);
+  p.cover = r.get_bool("cover", p.cover);
+  p.blossom = r.get_bool("blossom", p.blossom);
   r.finish();
   return p;
 }
@@ -125,10 +129,11 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   }
   if (options.verbose) {
     std::cerr << fmt::format(
-        "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts, {} candidates "
+        "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), {} "
+        "candidates "
         "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at the root\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
-        out.rejected, out.lp_bound, out.root_bound, out.fixed);
+        out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed);
   }
   return result;
 }

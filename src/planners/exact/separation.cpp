@@ -174,7 +174,91 @@ int Separator::separate(const double* x, std::vector<SparseRow>& out) {
     ++mincuts;
   }
   stats_.mincut += mincuts;
+  if (mincuts == 0 && blossoms_) stats_.blossom += separate_blossoms(out);
   return static_cast<int>(out.size() - before);
+}
+
+// Handles H: the components of the edges with 0 < x_e < 1; teeth T: the edges of delta(H)
+// at 1. Adding the degree rows of H (2 x(E(H)) + x(delta(H)) = 2 y(H) - c, c the path ends
+// in H) to x_e <= 1 on T and dividing by 2 gives, for integral vectors,
+//   x(E(H)) + x(T) <= y(H) + floor((|T| - c) / 2),
+// a Chvatal-Gomory cut, globally valid, not implied by the LP when |T| - c is odd.
+int Separator::separate_blossoms(std::vector<SparseRow>& out) {
+  const auto n = static_cast<NodeIndex>(model_.nodes());
+  constexpr double kOne = 1.0 - 1e-6;
+  for (NodeIndex i = 0; i < n; ++i) parent_[static_cast<std::size_t>(i)] = i;
+  std::vector<std::uint8_t> touched(static_cast<std::size_t>(n), 0);
+  for (const Pair& p : model_.pairs()) {
+    const double v = travel_value(p);
+    if (v > kSupport && v < kOne) {
+      const int ra = find(p.a);
+      const int rb = find(p.b);
+      if (ra != rb) parent_[static_cast<std::size_t>(ra)] = rb;
+      touched[static_cast<std::size_t>(p.a)] = touched[static_cast<std::size_t>(p.b)] = 1;
+    }
+  }
+  // Per root: number of teeth, lhs value, and how many path ends it holds.
+  std::vector<int> teeth(static_cast<std::size_t>(n), 0);
+  std::vector<double> lhs(static_cast<std::size_t>(n), 0.0);
+  std::vector<int> ends(static_cast<std::size_t>(n), 0);
+  std::vector<int> root(static_cast<std::size_t>(n), -1);
+  for (NodeIndex i = 0; i < n; ++i) {
+    if (touched[static_cast<std::size_t>(i)] == 0) continue;
+    const int r = find(i);
+    root[static_cast<std::size_t>(i)] = r;
+    lhs[static_cast<std::size_t>(r)] -= y_[static_cast<std::size_t>(i)];
+    if (!model_.closed() && (i == model_.start() || i == model_.destination())) {
+      ++ends[static_cast<std::size_t>(r)];
+    }
+  }
+  for (const Pair& p : model_.pairs()) {
+    const int ra = root[static_cast<std::size_t>(p.a)];
+    const int rb = root[static_cast<std::size_t>(p.b)];
+    if (ra < 0 && rb < 0) continue;
+    const double v = travel_value(p);
+    if (ra == rb) {
+      lhs[static_cast<std::size_t>(ra)] += v;
+    } else if (v >= kOne) {
+      for (const int r : {ra, rb}) {
+        if (r < 0) continue;
+        ++teeth[static_cast<std::size_t>(r)];
+        lhs[static_cast<std::size_t>(r)] += v;
+      }
+    }
+  }
+  int found = 0;
+  for (NodeIndex r = 0; r < n; ++r) {
+    const auto ru = static_cast<std::size_t>(r);
+    if (root[ru] != r) continue;
+    const int odd = teeth[ru] - ends[ru];
+    if (odd < 1 || odd % 2 == 0) continue;
+    const double rhs = std::floor(0.5 * odd);
+    if (lhs[ru] <= rhs + kViolation) continue;
+    SparseRow row;
+    for (const Pair& p : model_.pairs()) {
+      const int ra = root[static_cast<std::size_t>(p.a)];
+      const int rb = root[static_cast<std::size_t>(p.b)];
+      const bool inner = ra == r && rb == r;
+      const bool tooth = (ra == r) != (rb == r) && travel_value(p) >= kOne;
+      if (!inner && !tooth) continue;
+      for (const int c : p.travel) {
+        if (c >= 0) {
+          row.idx.push_back(c);
+          row.val.push_back(1.0);
+        }
+      }
+    }
+    for (NodeIndex i = 0; i < n; ++i) {
+      if (root[static_cast<std::size_t>(i)] != r) continue;
+      row.idx.push_back(model_.node_col(i));
+      row.val.push_back(-1.0);
+    }
+    row.lo = -kInfinity;
+    row.hi = rhs;
+    out.push_back(std::move(row));
+    ++found;
+  }
+  return found;
 }
 
 // Dinic's algorithm; on return level_[i] >= 0 exactly for the nodes reachable from the

@@ -2,7 +2,8 @@
 // Separation of the exact planner's lazy constraints: logical cuts (an edge implies its
 // nodes), edge-once cuts (directed model), task-implies-travel cuts, and generalized
 // subtour elimination constraints (GSECs), by connected components first and then by
-// minimum s-k cuts (max-flow) on the support graph of the LP solution.
+// minimum s-k cuts (max-flow) on the support graph of the LP solution, then 2-matching
+// (blossom) inequalities found by the odd-component heuristic.
 
 #include <cstdint>
 #include <vector>
@@ -16,6 +17,7 @@ struct SeparationStats {
   std::int64_t logical = 0;
   std::int64_t component = 0;
   std::int64_t mincut = 0;
+  std::int64_t blossom = 0;
 };
 
 class Separator {
@@ -27,11 +29,15 @@ class Separator {
   int separate(const double* x, std::vector<SparseRow>& out);
 
   const SeparationStats& stats() const noexcept { return stats_; }
+  /// Whether blossom inequalities are separated (on by default).
+  void set_blossoms(bool on) noexcept { blossoms_ = on; }
 
  private:
   // Max-flow from the start to `sink` on the support graph, stopping at `limit`.
   double max_flow(NodeIndex sink, double limit);
   void add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k, std::vector<SparseRow>& out);
+  // Fast 2-matching (blossom) inequalities: handles from the fractional support.
+  int separate_blossoms(std::vector<SparseRow>& out);
   double travel_value(const Pair& p) const;
   int find(int i);
 
@@ -40,6 +46,7 @@ class Separator {
   std::vector<double> y_;
   std::vector<int> parent_;
   SeparationStats stats_;
+  bool blossoms_ = true;
 
   // Support graph for max-flow (arc k and k^1 are the two directions of one edge).
   std::vector<int> head_;

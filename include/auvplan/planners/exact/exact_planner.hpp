@@ -18,6 +18,10 @@ struct ExactParams {
   std::int64_t strong = 0;        ///< strong: strong-branching candidates per node
   double gap = 0.0;               ///< gap: stop at this relative gap (0: prove optimality)
   std::int64_t log = 0;           ///< log: CBC log level (0-3), stderr
+  bool best_first = true;         ///< best_first: open nodes by best bound (else CBC's default)
+  bool rc_fixing = true;          ///< rc_fixing: fix columns by root reduced costs
+  bool cover = false;             ///< cover: CGL lifted knapsack covers on the budget row
+  bool blossom = true;            ///< blossom: 2-matching (blossom) inequalities
 };
 
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.
