@@ -178,8 +178,8 @@ int Separator::separate(const double* x, std::vector<SparseRow>& out) {
   return static_cast<int>(out.size() - before);
 }
 
-// Handles H: the components of the edges with 0 < x_e < 1; teeth T: the edges of delta(H)
-// at 1. Adding the degree rows of H (2 x(E(H)) + x(delta(H)) = 2 y(H) - c, c the path ends
+// Handles H: the components of the edges with 0 < x_e < 1; teeth T: any edges of
+// delta(H) (chosen below). Adding the degree rows of H (2 x(E(H)) + x(delta(H)) = 2 y(H) - c, c the path ends
 // in H) to x_e <= 1 on T and dividing by 2 gives, for integral vectors,
 //   x(E(H)) + x(T) <= y(H) + floor((|T| - c) / 2),
 // a Chvatal-Gomory cut, globally valid, not implied by the LP when |T| - c is odd.
@@ -197,50 +197,78 @@ int Separator::separate_blossoms(std::vector<SparseRow>& out) {
       touched[static_cast<std::size_t>(p.a)] = touched[static_cast<std::size_t>(p.b)] = 1;
     }
   }
-  // Per root: number of teeth, lhs value, and how many path ends it holds.
-  std::vector<int> teeth(static_cast<std::size_t>(n), 0);
-  std::vector<double> lhs(static_cast<std::size_t>(n), 0.0);
+  // Per root: x(E(H)) - y(H), the path ends it holds, and the edges of delta(H) in the support.
+  std::vector<double> inner(static_cast<std::size_t>(n), 0.0);
   std::vector<int> ends(static_cast<std::size_t>(n), 0);
   std::vector<int> root(static_cast<std::size_t>(n), -1);
+  std::vector<std::vector<int>> crossing(static_cast<std::size_t>(n));
   for (NodeIndex i = 0; i < n; ++i) {
     if (touched[static_cast<std::size_t>(i)] == 0) continue;
     const int r = find(i);
     root[static_cast<std::size_t>(i)] = r;
-    lhs[static_cast<std::size_t>(r)] -= y_[static_cast<std::size_t>(i)];
+    inner[static_cast<std::size_t>(r)] -= y_[static_cast<std::size_t>(i)];
     if (!model_.closed() && (i == model_.start() || i == model_.destination())) {
       ++ends[static_cast<std::size_t>(r)];
     }
   }
-  for (const Pair& p : model_.pairs()) {
+  const auto& pairs = model_.pairs();
+  for (int pi = 0; pi < static_cast<int>(pairs.size()); ++pi) {
+    const Pair& p = pairs[static_cast<std::size_t>(pi)];
     const int ra = root[static_cast<std::size_t>(p.a)];
     const int rb = root[static_cast<std::size_t>(p.b)];
     if (ra < 0 && rb < 0) continue;
     const double v = travel_value(p);
     if (ra == rb) {
-      lhs[static_cast<std::size_t>(ra)] += v;
-    } else if (v >= kOne) {
+      inner[static_cast<std::size_t>(ra)] += v;
+    } else if (v > kSupport) {
       for (const int r : {ra, rb}) {
-        if (r < 0) continue;
-        ++teeth[static_cast<std::size_t>(r)];
-        lhs[static_cast<std::size_t>(r)] += v;
+        if (r >= 0) crossing[static_cast<std::size_t>(r)].push_back(pi);
       }
     }
   }
+  // Teeth: any subset T of delta(H) gives a valid cut; each tooth adds x_e - 1/2 to the
+  // violation, so take the edges above 1/2 and repair the parity by the cheapest flip.
   int found = 0;
+  std::vector<std::uint8_t> is_tooth(pairs.size(), 0);
   for (NodeIndex r = 0; r < n; ++r) {
     const auto ru = static_cast<std::size_t>(r);
     if (root[ru] != r) continue;
-    const int odd = teeth[ru] - ends[ru];
-    if (odd < 1 || odd % 2 == 0) continue;
+    int count = 0;
+    double lhs = inner[ru];
+    int flip = -1;
+    double flip_loss = kInfinity;
+    for (const int pi : crossing[ru]) {
+      const double v = travel_value(pairs[static_cast<std::size_t>(pi)]);
+      if (v > 0.5) {
+        ++count;
+        lhs += v;
+      }
+      if (std::abs(v - 0.5) < flip_loss) {
+        flip_loss = std::abs(v - 0.5);
+        flip = pi;
+      }
+    }
+    const bool flipped = (count - ends[ru]) % 2 == 0;
+    if (flipped) {
+      if (flip < 0) continue;
+      const double v = travel_value(pairs[static_cast<std::size_t>(flip)]);
+      count += v > 0.5 ? -1 : 1;
+      lhs += v > 0.5 ? -v : v;
+    }
+    const int odd = count - ends[ru];
+    if (odd < 1) continue;
     const double rhs = std::floor(0.5 * odd);
-    if (lhs[ru] <= rhs + kViolation) continue;
+    if (lhs <= rhs + kViolation) continue;
+    for (const int pi : crossing[ru]) {
+      const bool above = travel_value(pairs[static_cast<std::size_t>(pi)]) > 0.5;
+      is_tooth[static_cast<std::size_t>(pi)] = above != (flipped && pi == flip) ? 1 : 0;
+    }
     SparseRow row;
-    for (const Pair& p : model_.pairs()) {
-      const int ra = root[static_cast<std::size_t>(p.a)];
-      const int rb = root[static_cast<std::size_t>(p.b)];
-      const bool inner = ra == r && rb == r;
-      const bool tooth = (ra == r) != (rb == r) && travel_value(p) >= kOne;
-      if (!inner && !tooth) continue;
+    for (int pi = 0; pi < static_cast<int>(pairs.size()); ++pi) {
+      const Pair& p = pairs[static_cast<std::size_t>(pi)];
+      const bool in_h =
+          root[static_cast<std::size_t>(p.a)] == r && root[static_cast<std::size_t>(p.b)] == r;
+      if (!in_h && is_tooth[static_cast<std::size_t>(pi)] == 0) continue;
       for (const int c : p.travel) {
         if (c >= 0) {
           row.idx.push_back(c);
@@ -248,6 +276,7 @@ int Separator::separate_blossoms(std::vector<SparseRow>& out) {
         }
       }
     }
+    for (const int pi : crossing[ru]) is_tooth[static_cast<std::size_t>(pi)] = 0;
     for (NodeIndex i = 0; i < n; ++i) {
       if (root[static_cast<std::size_t>(i)] != r) continue;
       row.idx.push_back(model_.node_col(i));
