@@ -95,6 +95,18 @@ TEST(ExactPlanner, GuardedCbcHeuristicsMatchBruteForce) {
   check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 1100, 15, cbc);
 }
 
+// Every switch of a bound-affecting feature must keep the search exact: CBC's node order,
+// root reduced-cost fixing, blossom cuts, CGL knapsack covers.
+TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
+  const PlannerParams plain = {
+      {"best_first", "false"}, {"rc_fixing", "false"}, {"blossom", "false"}, {"cover", "true"}};
+  check_against_brute_force({.n = 8, .node_tasks = true}, 1200, 15, plain);
+  check_against_brute_force({.n = 7, .closed = true}, 1300, 15, plain);
+  const PlannerParams blossom_only = {{"rc_fixing", "false"}, {"warm_start", "false"}};
+  check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 1400,
+                            15, blossom_only);
+}
+
 TEST(ExactPlanner, MissionWithNoRouteInTimeIsInfeasible) {
   MissionSpec spec = test_exact::random_spec({.n = 6, .edge_probability = 1.0}, 7);
   spec.time_available = 1.0;  // no leg is that short
