@@ -561,37 +561,6 @@ bool LocalSearch::restart_small(SearchRoute& r, Rng& rng) {
   return false;
 }
 
-bool LocalSearch::segment_kick(SearchRoute& r, Rng& rng) {
-  // A block of 2..8 waypoints moved next to a near neighbour of one of its ends, in either
-  // orientation (a long Or-opt move taken whatever it costs): reorders whole blocks, which
-  // the improving moves (segments of at most or_opt) cannot do step by step.
-  const int m = r.legs();
-  if (m < 5) return false;
-  for (int attempt = 0; attempt < 8; ++attempt) {
-    const int len = 2 + static_cast<int>(rng.below(7));
-    if (len > m - 2) continue;
-    const int i = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(m - len)));
-    const int e = i + len - 1;
-    const bool reversed = rng.chance(0.5);
-    const NodeIndex end = rng.chance(0.5) ? r.node(i) : r.node(e);
-    const auto list = rb_.of(end);
-    if (list.empty()) continue;
-    const NodeIndex c = list[rng.below(list.size())];
-    int qs[2];
-    const int count = positions(r, c, qs);
-    if (count == 0) continue;
-    const int q = qs[rng.below(static_cast<std::uint64_t>(count))];
-    const int to = rng.chance(0.5) ? q : q - 1;
-    if (to < 0 || to > m - 1 || (to >= i - 1 && to <= e)) continue;
-    const Delta d = or_opt_delta(t_, r, i, e, to, reversed, kInfinity);
-    if (!d.ok) continue;
-    for (const int x : {i - 1, e + 1, to, to + 1, i, e}) mark(r.node(x));
-    r.move_segment(i, e, to, reversed, d.modes.data());
-    return true;
-  }
-  return false;
-}
-
 void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
   if (t_.closed_tour() && r.legs() <= 3 && restart_small(r, rng)) return;
   const int interior = r.legs() - 1;
@@ -599,8 +568,7 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
       std::clamp(std::floor(params_.perturb_fraction * static_cast<double>(interior)), 1.0,
                  static_cast<double>(std::max(1, params_.perturb_max))));
   // Nothing to remove from a bare start -> destination: only an insertion can perturb it.
-  const std::uint64_t kind = interior <= 0 ? 4 : rng.below(6);
-  if (kind == 5 && segment_kick(r, rng)) return;
+  const std::uint64_t kind = interior <= 0 ? 4 : rng.below(5);
   if (kind == 4) {
     // Force a random unvisited waypoint in at its quickest position, even over time; the
     // repair then makes room around it (it is pinned until release_tabu()).

@@ -85,7 +85,6 @@ class LocalSearch {
   /// Inserts unvisited k together with one unvisited neighbour j at the quickest leg.
   bool insert_through(SearchRoute& r, NodeIndex k);
   bool restart_small(SearchRoute& r, Rng& rng);
-  bool segment_kick(SearchRoute& r, Rng& rng);
   bool moves_from(SearchRoute& r, int p);
   bool removal_at(SearchRoute& r, int p);
   bool two_opt_at(SearchRoute& r, int p);
