@@ -2,7 +2,7 @@
 //
 //   bench_replan_bench [--states 100] [--missions 5] [--planner auto] [--limit 0.005]
 //                      [--reference 1.0] [--seed 1] [--plan-iterations N] [--ref-cache FILE]
-//                      [--csv FILE] [--malloc default|tuned]
+//                      [--csv FILE] [--malloc default|tuned] [--param key=value]...
 //
 // For each of `missions` G2 missions (100 waypoints, 4886 edges) a 1 s plan is flown for a
 // random number of legs with log-normal leg-time noise (cv 0.2), then random changes are
@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
   std::string ref_cache;
   std::string csv;
   bool malloc_default = false;
+  PlannerParams params;  // of the warm-started planner only (not the plan, not the reference)
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
     const char* v = argv[i + 1];
@@ -129,7 +130,15 @@ int main(int argc, char** argv) {
       ref_cache = v;
     else if (k == "--csv")
       csv = v;
-    else if (k == "--malloc")
+    else if (k == "--param") {
+      const std::string kv = v;
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) {
+        fmt::print(stderr, "--param expects key=value, got {}\n", kv);
+        return 2;
+      }
+      params[kv.substr(0, eq)] = kv.substr(eq + 1);
+    } else if (k == "--malloc")
       malloc_default = std::string(v) == "default";
     else {
       fmt::print(stderr, "unknown option {}\n", k);
@@ -162,7 +171,7 @@ int main(int argc, char** argv) {
   if (!csv.empty()) {
     rows.open(csv);
     rows << "mission,state,planner,ms,cpu_ms,update,prefix,residual,repair,planner_ms,finish,"
-            "weight,reference,feasible,iterations\n";
+            "planner_cpu_ms,planner_limit_ms,weight,reference,feasible,iterations\n";
   }
   std::vector<Sample> repair_samples;
   std::vector<Sample> planner_samples;
@@ -208,6 +217,7 @@ int main(int argc, char** argv) {
       for (const bool use_planner : {false, true}) {
         ReplanOptions ro;
         ro.planner = use_planner ? planner : "repair";
+        if (use_planner) ro.params = params;
         ro.solve.seed = seed;
         StopCondition stop;
         stop.with_time_limit(limit);
@@ -224,11 +234,12 @@ int main(int argc, char** argv) {
         if (rows.is_open()) {
           const auto& p = r.phases;
           rows << fmt::format(
-              "{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{},{}"
-              "\n",
+              "{},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
+              "{:.6f},{:.6f},{},{}\n",
               mi, si, ro.planner, s.ms, s.cpu_ms, p.update * 1e3, p.prefix * 1e3, p.residual * 1e3,
-              p.repair * 1e3, p.planner * 1e3, p.finish * 1e3, r.planned_weight, ref_weight,
-              r.feasible ? 1 : 0, r.solve.iterations);
+              p.repair * 1e3, p.planner * 1e3, p.finish * 1e3, p.planner_cpu * 1e3,
+              p.planner_limit * 1e3, r.planned_weight, ref_weight, r.feasible ? 1 : 0,
+              r.solve.iterations);
         }
       }
       ++done;
@@ -268,6 +279,21 @@ int main(int argc, char** argv) {
         percentile(cpu, 0.99), avg, q.empty() ? 0.0 : *std::min_element(q.begin(), q.end()),
         100.0 * good / static_cast<double>(std::max<std::size_t>(samples->size(), 1)),
         100.0 * feasible / static_cast<double>(std::max<std::size_t>(samples->size(), 1)));
+  }
+  {
+    // How far the planner ran past the time it was given (wall and its CPU time).
+    std::vector<double> over;
+    std::vector<double> over_cpu;
+    for (const auto& s : planner_samples) {
+      if (s.phases.planner_limit <= 0.0) continue;
+      over.push_back((s.phases.planner - s.phases.planner_limit) * 1e3);
+      over_cpu.push_back((s.phases.planner_cpu - s.phases.planner_limit) * 1e3);
+    }
+    fmt::print(
+        "\n{} past its limit (ms, {} runs): wall p50 {:.3f} p99 {:.3f} max {:.3f}, cpu p50 {:.3f} "
+        "p99 {:.3f} max {:.3f}\n",
+        planner, over.size(), percentile(over, 0.5), percentile(over, 0.99), percentile(over, 1.0),
+        percentile(over_cpu, 0.5), percentile(over_cpu, 0.99), percentile(over_cpu, 1.0));
   }
   fmt::print("\nphases, wall ms p50 / p99\n{:<16}", "re-plan");
   const char* names[] = {"update", "prefix", "residual", "repair", "planner", "finish"};

@@ -439,6 +439,10 @@ class Repair {
   // until none of them improves or the time is up.
   void improve(const StopCondition& stop) {
     double t = time();
+    // The slack is filled whatever the clock says (a few microseconds: a route that fits
+    // but leaves time unused is the worst warm start there is).
+    while (best_insertion(t)) {
+    }
     for (std::int64_t it = 0; !stop.time_is_up() && it < 100000; ++it) {
       if (best_insertion(t) || free_removal(t) || two_opt(t) || or_opt(t) || best_swap(t) ||
           exchange(t))

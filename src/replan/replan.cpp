@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 #include "auvplan/eval/metrics.hpp"
 #include "auvplan/model/errors.hpp"
@@ -11,6 +12,12 @@
 
 namespace auvplan {
 namespace {
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -105,7 +112,10 @@ ReplanResult replan(const Mission& mission, const MissionState& state,
       out.solve.found_feasible = false;
       out.solve.status = SolveStatus::Timeout;
     } else {
+      if (stop.has_time_limit()) out.phases.planner_limit = planner_stop.remaining();
+      const double cpu0 = thread_cpu_seconds();
       out.solve = planner->solve(residual, planner_stop, so);
+      out.phases.planner_cpu = thread_cpu_seconds() - cpu0;
     }
     if (out.solve.found_feasible) {
       const ValidationReport r = validate(residual, out.solve.route);

@@ -17,12 +17,14 @@ namespace auvplan {
 
 /// Wall seconds of the phases of one re-plan (benchmarks; they add up to about the total).
 struct ReplanPhases {
-  double update = 0.0;    ///< the state applied: index, updated spec and Mission
-  double prefix = 0.0;    ///< the executed part resolved and checked
-  double residual = 0.0;  ///< the residual spec and Mission
-  double repair = 0.0;    ///< repair of the previous route
-  double planner = 0.0;   ///< the planner (warm-started)
-  double finish = 0.0;    ///< validation, stitching
+  double update = 0.0;         ///< the state applied: index, updated spec and Mission
+  double prefix = 0.0;         ///< the executed part resolved and checked
+  double residual = 0.0;       ///< the residual spec and Mission
+  double repair = 0.0;         ///< repair of the previous route
+  double planner = 0.0;        ///< the planner (warm-started)
+  double finish = 0.0;         ///< validation, stitching
+  double planner_cpu = 0.0;    ///< CPU seconds of the calling thread in the planner
+  double planner_limit = 0.0;  ///< seconds the planner was given (0: no limit, or skipped)
 };
 
 /// What a state means for a mission, resolved and checked against it.
