@@ -65,6 +65,7 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
   p.search.perturb_max =
       static_cast<int>(in.get_int("perturb_max", p.search.perturb_max, 1, 100000));
   p.search.exchange_rate = in.get_double("rate", p.search.exchange_rate, 0.0, 100.0);
+  p.spatial_ruin = static_cast<int>(in.get_int("spatial_ruin", p.spatial_ruin, -1, 1));
   p.accept = in.get_double("accept", p.accept, 0.0, 1.0);
   p.pool = in.get_int("pool", p.pool, 1, 1000);
   p.crossover = in.get_double("crossover", p.crossover, 0.0, 1.0);
@@ -92,7 +93,12 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   const NeighbourLists& neighbours = insert_wider ? wider : narrower;
   const NeighbourLists& reorder = insert_wider ? narrower : wider;
   LocalSearchParams search_params = params_.search;
-  search_params.or_opt_max = params_.or_opt >= 0 ? params_.or_opt : automatic_or_opt(mission);
+  const bool edge_profits = automatic_or_opt(mission) == 2;
+  search_params.or_opt_max = params_.or_opt >= 0 ? params_.or_opt : (edge_profits ? 2 : 3);
+  // Spatial ruin: a clear gain on node-profit instances (OPLib pr226-gen1: 115 -> 124 of
+  // 126 at 1 s), mixed on the paper's edge-profit missions (G2 better, G1 worse).
+  search_params.spatial_ruin =
+      params_.spatial_ruin >= 0 ? params_.spatial_ruin == 1 : !edge_profits;
   LocalSearch ls(table, neighbours, reorder, search_params);
   // Without any limit a run stops when every thread has stalled, or at the time cap.
   StopCondition limits = stop;

@@ -568,7 +568,8 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
       std::clamp(std::floor(params_.perturb_fraction * static_cast<double>(interior)), 1.0,
                  static_cast<double>(std::max(1, params_.perturb_max))));
   // Nothing to remove from a bare start -> destination: only an insertion can perturb it.
-  const std::uint64_t kind = interior <= 0 ? 4 : rng.below(5);
+  const std::uint64_t kinds = params_.spatial_ruin ? 6 : 5;
+  const std::uint64_t kind = interior <= 0 ? 4 : rng.below(kinds);
   if (kind == 4) {
     // Force a random unvisited waypoint in at its quickest position, even over time; the
     // repair then makes room around it (it is pinned until release_tabu()).
@@ -622,6 +623,29 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
     }
   }
   const std::uint64_t count = 1 + rng.below(most);
+  if (kind == 5) {
+    // Spatial ruin: a random visited waypoint and its nearest visited neighbours, so that
+    // the (tabu) region is left and the route has to cover another one.
+    const NodeIndex c =
+        r.node(1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(interior))));
+    std::uint64_t removed = 0;
+    auto drop = [&](NodeIndex v) {
+      const int q = r.position(v);
+      if (q < 1 || q >= r.legs() || pinned(v)) return;
+      const Delta d = remove_delta(t_, r, q, kInfinity);
+      if (!d.ok) return;
+      tabu_[static_cast<std::size_t>(v)] = stamp_;
+      r.remove(q, d.modes[0]);
+      mark_at(r, q);
+      ++removed;
+    };
+    drop(c);
+    for (const NodeIndex v : nb_.of(c)) {
+      if (removed >= count) break;
+      drop(v);
+    }
+    return;
+  }
   if (kind <= 1) {
     // A run of consecutive waypoints.
     int p = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(interior)));

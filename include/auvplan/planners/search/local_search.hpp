@@ -25,6 +25,8 @@ struct LocalSearchParams {
   /// Reordering moves (2-opt, Or-opt, swap) accept dw - rate * dt > 0, rate being this
   /// factor times the route's weight per time: time saved is worth weight (0: lexicographic).
   double exchange_rate = 1.0;
+  /// Perturbations include a spatial ruin (a waypoint and its nearest visited neighbours).
+  bool spatial_ruin = true;
 };
 
 class LocalSearch {
