@@ -70,7 +70,7 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
   p.pool = in.get_int("pool", p.pool, 1, 1000);
   p.crossover = in.get_double("crossover", p.crossover, 0.0, 1.0);
   p.noise = in.get_double("noise", p.noise, 0.0, 10.0);
-  p.fresh_noise = in.get_double("fresh_noise", p.fresh_noise, 0.0, 10.0);
+  p.fresh_noise = in.get_double("fresh_noise", p.fresh_noise, -1.0, 10.0);
   p.restart = in.get_int("restart", p.restart, 1, std::int64_t{1} << 40);
   p.stall = in.get_int("stall", p.stall, 1, std::int64_t{1} << 40);
   p.default_time = in.get_double("default_time", p.default_time, 1e-3, 1e6);
@@ -99,6 +99,10 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   // 126 at 1 s), mixed on the paper's edge-profit missions (G2 better, G1 worse).
   search_params.spatial_ruin =
       params_.spatial_ruin >= 0 ? params_.spatial_ruin == 1 : !edge_profits;
+  // Fresh pool routes: likewise (G1 seed 3 9 -> 7 / 10 and G2 seed 1 233.9 -> 233.1 mean
+  // at the targets' budgets with them; G1 seed 2 and G2 seeds 2, 3 a little better).
+  const double fresh_noise =
+      params_.fresh_noise >= 0.0 ? params_.fresh_noise : (edge_profits ? 0.0 : 1.0);
   LocalSearch ls(table, neighbours, reorder, search_params);
   // Without any limit a run stops when every thread has stalled, or at the time cap.
   StopCondition limits = stop;
@@ -163,7 +167,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
       };
       auto fresh = [&](SearchRoute& r) {
         search.mark_all(r);
-        search.set_noise(&rng, params_.fresh_noise);
+        search.set_noise(&rng, fresh_noise);
         search.optimise(r);
         search.set_noise(nullptr, 0.0);
         search.optimise(r);
@@ -193,7 +197,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
           // Fill the elite pool: every other member a perturbed copy of the start, the others
           // fresh routes built from the bare start by noisy ratio insertion (diversity for
           // the recombination).
-          if (pool.size() % 2 == 1 && params_.fresh_noise > 0.0) {
+          if (pool.size() % 2 == 1 && fresh_noise > 0.0) {
             candidate = base;
             fresh(candidate);
           } else {
@@ -247,7 +251,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
             if (better(pool[worst], pool[q])) worst = q;
           }
           if (!duplicate(w.best)) pool[worst] = w.best;
-          if (params_.fresh_noise > 0.0 && pool.size() >= 3) {
+          if (fresh_noise > 0.0 && pool.size() >= 3) {
             // And a fresh route in place of a random member other than the best.
             std::size_t q = rng.below(pool.size());
             if (!better(w.best, pool[q]) && !better(pool[q], w.best)) q = (q + 1) % pool.size();

@@ -16,9 +16,11 @@ struct AutoParams {
   int reorder_neighbours = 16;  ///< "reorder_neighbours": list length of 2-opt/Or-opt/swap, 0 = all
   LocalSearchParams search;     ///< "perturb", "rate" (see LocalSearchParams)
   int or_opt = -1;  ///< "or_opt" [-1, 8]: longest Or-opt segment, -1 = 2 with edge profits, else 3
-  double noise = 0.2;          ///< "noise" [0, 10]: randomised ratio insertion after a perturbation
-  int spatial_ruin = -1;       ///< "spatial_ruin" [-1, 1]: -1 = on without edge profits, else off
-  double fresh_noise = 1.0;    ///< "fresh_noise" [0, 10]: noise of the fresh pool routes (0: none)
+  double noise = 0.2;     ///< "noise" [0, 10]: randomised ratio insertion after a perturbation
+  int spatial_ruin = -1;  ///< "spatial_ruin" [-1, 1]: -1 = on without edge profits, else off
+  /// "fresh_noise" [-1, 10]: noise of the fresh pool routes (0: none; -1: 1 without edge
+  /// profits, else none)
+  double fresh_noise = -1.0;
   double accept = 0.01;        ///< "accept" [0, 1]: keep a worse route within this share
   std::int64_t pool = 8;       ///< "pool" [1, 1000]: elite routes each thread keeps
   double crossover = 0.3;      ///< "crossover" [0, 1]: share of iterations that recombine
