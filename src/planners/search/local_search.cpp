@@ -61,9 +61,10 @@ void LocalSearch::optimise(SearchRoute& r) {
   for (int round = 0; round < 64 && !time_up(); ++round) {
     shorten(r);
     if (time_up()) break;
-    if (add(r)) continue;
+    if (add_scan(r, true)) continue;
     if (time_up()) break;
-    if (exchange(r)) continue;
+    // add() found nothing: its last scan, on this very route, left exchange()'s insertions.
+    if (exchange_from(r, spend_ready_)) continue;
     break;
   }
   if (fits && (input_.weight() > r.weight() + kWeightEps || r.time() > t_.budget())) r = input_;
@@ -244,38 +245,109 @@ bool LocalSearch::or_opt_at(SearchRoute& r, int p) {
   return false;
 }
 
-bool LocalSearch::add(SearchRoute& r) {
-  bool any = false;
+bool LocalSearch::add(SearchRoute& r) { return add_scan(r, false); }
+
+void LocalSearch::collect_free(const SearchRoute& r) {
+  free_.clear();
   const auto n = static_cast<NodeIndex>(t_.size());
+  for (NodeIndex k = 0; k < n; ++k) {
+    if (!r.visited(k) && !tabu(k)) free_.push_back(k);
+  }
+}
+
+bool LocalSearch::add_scan(SearchRoute& r, bool record) {
+  bool any = false;
+  // Without transit a leg's mode does not depend on the slack, so the deltas of this scan
+  // are those exchange() needs: its best insertion of every waypoint by weight and by time.
+  record = record && !t_.allow_transit();
+  spend_ready_ = false;
+  collect_free(r);
   for (;;) {
     const double slack = t_.budget() - r.time();
     double best_ratio = -1.0;
     NodeIndex best_k = -1;
     int best_p = -1;
+    std::size_t best_i = 0;
     Delta best;
-    for (NodeIndex k = 0; k < n; ++k) {
-      if (r.visited(k) || tabu(k)) continue;
+    if (record) spend_ops_.clear();
+    for (std::size_t i = 0; i < free_.size(); ++i) {
+      const NodeIndex k = free_[i];
       const double factor = noise_rng_ != nullptr ? 1.0 + noise_ * noise_rng_->uniform() : 1.0;
+      Op by_weight{Op::Insert, -1, k, kInfinity, 0.0, {0, 0}};
+      Op by_time = by_weight;
+      if (!t_.allow_transit()) {
+        // Every leg does its task: insert_delta's sums in its order, without the modes.
+        const auto n = t_.size();
+        const double* in_t = t_.task_times() + k;
+        const double* in_w = t_.task_weights() + k;
+        const double* out_t = t_.task_times() + static_cast<std::size_t>(k) * n;
+        const double* out_w = t_.task_weights() + static_cast<std::size_t>(k) * n;
+        const double nt = t_.node_time(k);
+        const double nw = t_.node_weight(k);
+        for_each_insert_leg(r, k, [&](int p) {
+          const auto a = static_cast<std::size_t>(r.node(p)) * n;
+          const auto b = static_cast<std::size_t>(r.node(p + 1));
+          const double dt = nt - r.leg_time(p) + in_t[a] + out_t[b];
+          const double dw = nw - r.leg_weight(p) + in_w[a] + out_w[b];
+          if (!(dt < kInfinity) || dw <= kWeightEps) return;
+          if (record) note_spend(by_weight, by_time, dt, dw, p, k);
+          if (dt > slack) return;
+          const double ratio = factor * (dt > 1e-12 ? dw / dt : 1e300 * (1.0 + dw));
+          if (ratio > best_ratio) {
+            best_ratio = ratio;
+            best_k = k;
+            best_p = p;
+            best_i = i;
+            best.dt = dt;
+            best.dw = dw;
+            best.modes = {kTask, kTask, kTask, kTask};
+          }
+        });
+        if (record) push_spend(by_weight, by_time);
+        continue;
+      }
       for_each_insert_leg(r, k, [&](int p) {
         const Delta d = insert_delta(t_, r, k, p, slack);
-        if (!d.ok || d.dt > slack || d.dw <= kWeightEps) return;
+        if (!d.ok || d.dw <= kWeightEps) return;
+        if (record) note_spend(by_weight, by_time, d.dt, d.dw, p, k, d.modes[0], d.modes[1]);
+        if (d.dt > slack) return;
         // Weight per added time; an insertion that saves time ranks above all others.
         const double ratio = factor * (d.dt > 1e-12 ? d.dw / d.dt : 1e300 * (1.0 + d.dw));
         if (ratio > best_ratio) {
           best_ratio = ratio;
           best_k = k;
           best_p = p;
+          best_i = i;
           best = d;
         }
       });
+      if (record) push_spend(by_weight, by_time);
     }
-    if (best_k < 0) break;
+    if (best_k < 0) {
+      spend_ready_ = record;
+      break;
+    }
     r.insert(best_p, best_k, best.modes[0], best.modes[1]);
+    free_.erase(free_.begin() + static_cast<std::ptrdiff_t>(best_i));
     mark_at(r, best_p + 1);
     any = true;
     if (time_up()) break;
   }
   return any;
+}
+
+void LocalSearch::note_spend(Op& by_weight, Op& by_time, double dt, double dw, int p, NodeIndex k,
+                             std::uint8_t m1, std::uint8_t m2) {
+  if (by_weight.p < 0 || dw > by_weight.dw + kWeightEps ||
+      (dw >= by_weight.dw - kWeightEps && dt < by_weight.dt)) {
+    by_weight = {Op::Insert, p, k, dt, dw, {m1, m2}};
+  }
+  if (by_time.p < 0 || dt < by_time.dt) by_time = {Op::Insert, p, k, dt, dw, {m1, m2}};
+}
+
+void LocalSearch::push_spend(const Op& by_weight, const Op& by_time) {
+  if (by_weight.p >= 0) spend_ops_.push_back(by_weight);
+  if (by_time.p >= 0 && by_time.p != by_weight.p) spend_ops_.push_back(by_time);
 }
 
 bool LocalSearch::conflict(const Op& spend, const Op& free) {
@@ -323,10 +395,11 @@ void LocalSearch::apply_pair(SearchRoute& r, const Op& spend, const Op* free) {
   }
 }
 
-bool LocalSearch::exchange(SearchRoute& r) {
+bool LocalSearch::exchange(SearchRoute& r) { return exchange_from(r, false); }
+
+bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
   const int m = r.legs();
   const double slack = t_.budget() - r.time();
-  const auto n = static_cast<NodeIndex>(t_.size());
 
   free_ops_.clear();
   for (int p = 1; p < m; ++p) {
@@ -350,25 +423,22 @@ bool LocalSearch::exchange(SearchRoute& r) {
     return a.dw > b.dw || (a.dw == b.dw && (a.p < b.p || (a.p == b.p && a.dt < b.dt)));
   });
 
-  spend_ops_.clear();
-  for (NodeIndex k = 0; k < n; ++k) {
-    if (r.visited(k) || tabu(k)) continue;
-    Op by_weight{Op::Insert, -1, k, kInfinity, 0.0, {0, 0}};
-    Op by_time = by_weight;
-    for_each_insert_leg(r, k, [&](int p) {
-      const Delta d = insert_delta(t_, r, k, p, kInfinity);
-      if (!d.ok || d.dw <= kWeightEps) return;
-      if (by_weight.p < 0 || d.dw > by_weight.dw + kWeightEps ||
-          (d.dw >= by_weight.dw - kWeightEps && d.dt < by_weight.dt)) {
-        by_weight = {Op::Insert, p, k, d.dt, d.dw, {d.modes[0], d.modes[1]}};
-      }
-      if (by_time.p < 0 || d.dt < by_time.dt) {
-        by_time = {Op::Insert, p, k, d.dt, d.dw, {d.modes[0], d.modes[1]}};
-      }
-    });
-    if (by_weight.p >= 0) spend_ops_.push_back(by_weight);
-    if (by_time.p >= 0 && by_time.p != by_weight.p) spend_ops_.push_back(by_time);
+  if (!have_spend) {
+    // The best insertion of every free waypoint, by weight and by time.
+    collect_free(r);
+    spend_ops_.clear();
+    for (const NodeIndex k : free_) {
+      Op by_weight{Op::Insert, -1, k, kInfinity, 0.0, {0, 0}};
+      Op by_time = by_weight;
+      for_each_insert_leg(r, k, [&](int p) {
+        const Delta d = insert_delta(t_, r, k, p, kInfinity);
+        if (!d.ok || d.dw <= kWeightEps) return;
+        note_spend(by_weight, by_time, d.dt, d.dw, p, k, d.modes[0], d.modes[1]);
+      });
+      push_spend(by_weight, by_time);
+    }
   }
+  spend_ready_ = false;
   if (t_.allow_transit()) {
     for (int p = 0; p < m; ++p) {
       if (r.mode(p) != kTransit) continue;
@@ -409,10 +479,7 @@ bool LocalSearch::exchange(SearchRoute& r) {
   NodeIndex rp_k = -1;
   Delta rp;
   double best_saving = -kTimeEps;
-  auto try_replace = [&](int p, NodeIndex k) {
-    if (r.visited(k) || tabu(k)) return;
-    const Delta d = replace_delta(t_, r, p, k, slack);
-    if (!d.ok || d.dt > slack) return;
+  auto consider_replace = [&](int p, NodeIndex k, const Delta& d) {
     const bool gain = d.dw > best_gain;
     const bool saving = best_gain <= kWeightEps && d.dw >= -kWeightEps && d.dw <= kWeightEps &&
                         d.dt < best_saving && (rp_p < 0 || rp.dw <= kWeightEps);
@@ -424,10 +491,46 @@ bool LocalSearch::exchange(SearchRoute& r) {
       rp = d;
     }
   };
+  auto try_replace = [&](int p, NodeIndex k) {
+    if (r.visited(k) || tabu(k)) return;
+    const Delta d = replace_delta(t_, r, p, k, slack);
+    if (!d.ok || d.dt > slack) return;
+    consider_replace(p, k, d);
+  };
   for (int p = 1; p < m; ++p) {
     if (pinned(r.node(p))) continue;
     if (nb_.full()) {
-      for (NodeIndex k = 0; k < n; ++k) try_replace(p, k);
+      // free_ holds the unvisited, non-tabu waypoints in increasing order.
+      if (t_.allow_transit()) {
+        for (const NodeIndex k : free_) try_replace(p, k);
+        continue;
+      }
+      // Every leg does its task: replace_delta's sums in its order; a Delta only for the
+      // candidates that fit.
+      const auto n = t_.size();
+      const double* tt = t_.task_times();
+      const double* tw = t_.task_weights();
+      const NodeIndex u = r.node(p);
+      const auto a = static_cast<std::size_t>(r.node(p - 1)) * n;
+      const auto b = static_cast<std::size_t>(r.node(p + 1));
+      const double nt_u = t_.node_time(u);
+      const double nw_u = t_.node_weight(u);
+      const double lt0 = r.leg_time(p - 1);
+      const double lt1 = r.leg_time(p);
+      const double lw0 = r.leg_weight(p - 1);
+      const double lw1 = r.leg_weight(p);
+      for (const NodeIndex k : free_) {
+        const auto kn = static_cast<std::size_t>(k) * n;
+        const double dt =
+            t_.node_time(k) - nt_u - lt0 - lt1 + tt[a + static_cast<std::size_t>(k)] + tt[kn + b];
+        if (!(dt < kInfinity) || dt > slack) continue;
+        Delta d;
+        d.ok = true;
+        d.dt = dt;
+        d.dw =
+            t_.node_weight(k) - nw_u - lw0 - lw1 + tw[a + static_cast<std::size_t>(k)] + tw[kn + b];
+        consider_replace(p, k, d);
+      }
     } else {
       for (const NodeIndex k : nb_.of(r.node(p - 1))) try_replace(p, k);
       for (const NodeIndex k : nb_.of(r.node(p + 1))) try_replace(p, k);

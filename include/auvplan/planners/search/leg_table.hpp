@@ -45,6 +45,9 @@ class LegTable {
     const std::size_t k = at(a, b);
     return (allow_transit_ && weight_[k] <= 0.0 && transit_[k] < leg_[k]) ? kTransit : kTask;
   }
+  /// Row-major n x n task times and task weights (a -> b at a * size() + b).
+  const double* task_times() const noexcept { return leg_; }
+  const double* task_weights() const noexcept { return weight_; }
   double node_weight(NodeIndex i) const noexcept {
     return node_weight_[static_cast<std::size_t>(i)];
   }

@@ -96,6 +96,18 @@ class LocalSearch {
   /// Marks the waypoints at positions p-1..p+1.
   void mark_at(const SearchRoute& r, int p);
   static bool conflict(const Op& spend, const Op& free);
+  /// add(); with `record`, its last scan (finding nothing) leaves exchange()'s insertions
+  /// of the same route in spend_ops_ (spend_ready_).
+  bool add_scan(SearchRoute& r, bool record);
+  /// exchange(); `have_spend`: spend_ops_ already holds the route's best insertions and
+  /// free_ its unvisited, non-tabu waypoints.
+  bool exchange_from(SearchRoute& r, bool have_spend);
+  /// free_ = the unvisited, non-tabu waypoints in increasing order.
+  void collect_free(const SearchRoute& r);
+  /// Keeps the best insertion of k by weight (ties: less time) and by time.
+  static void note_spend(Op& by_weight, Op& by_time, double dt, double dw, int p, NodeIndex k,
+                         std::uint8_t m1 = kTask, std::uint8_t m2 = kTask);
+  void push_spend(const Op& by_weight, const Op& by_time);
   void apply_pair(SearchRoute& r, const Op& spend, const Op* free);
 
   const LegTable& t_;
@@ -122,6 +134,8 @@ class LocalSearch {
   SearchRoute input_;  ///< optimise()'s input, returned if the search ended below it
   std::vector<Op> free_ops_;
   std::vector<Op> spend_ops_;
+  bool spend_ready_ = false;
+  std::vector<NodeIndex> free_;  ///< unvisited, non-tabu waypoints (add, exchange)
   std::vector<std::uint32_t> tabu_;
   std::vector<std::uint32_t> pinned_;
   std::vector<std::uint8_t> dirty_;
