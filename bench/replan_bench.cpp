@@ -21,7 +21,6 @@
 // heap (see below; the default here is "tuned": M_TRIM_THRESHOLD 512 MB, M_MMAP_THRESHOLD 64 MB).
 
 #include <fmt/format.h>
-#include <malloc.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -36,6 +35,7 @@
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/rng.hpp"
 #include "auvplan/planners/registry.hpp"
+#include "auvplan/replan/heap.hpp"
 #include "auvplan/replan/replan.hpp"
 #include "auvplan/scenario/generator.hpp"
 
@@ -145,14 +145,7 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (!malloc_default) {
-    // As a long-running planner process should: freed memory stays in the heap. By default
-    // glibc gives the top of the heap back to the kernel once more than ~128 KB-32 MB is
-    // free and maps large blocks afresh, so that every re-plan (two G2 Missions of ~1.4 MB)
-    // pays a page fault per 4 KB page again: 5-8 ms per Mission on this VM.
-    mallopt(M_TRIM_THRESHOLD, 512 << 20);
-    mallopt(M_MMAP_THRESHOLD, 64 << 20);
-  }
+  if (!malloc_default) retain_freed_memory();
   // Reference cache: "mission state edges time_left weight found" per line.
   using Key = std::tuple<int, int, std::size_t, long long>;
   std::map<Key, std::pair<double, bool>> cached;

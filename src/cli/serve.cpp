@@ -7,6 +7,7 @@
 #include <iostream>
 #include <thread>
 
+#include "auvplan/replan/heap.hpp"
 #include "auvplan/service/service.hpp"
 #include "cli/command.hpp"
 
@@ -63,7 +64,10 @@ const CommandRegistration registration{Command{
       sub.add_option("--threads", o->threads, "planner threads per request")
           ->check(CLI::Range(1, 64))
           ->capture_default_str();
-      return [o] { return run_serve(*o); };
+      return [o] {
+        retain_freed_memory();  // a long-running re-planning process
+        return run_serve(*o);
+      };
     }}};
 
 }  // namespace

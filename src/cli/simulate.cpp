@@ -11,6 +11,7 @@
 #include "auvplan/io/route_json.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/registry.hpp"
+#include "auvplan/replan/heap.hpp"
 #include "auvplan/replan/replan.hpp"
 #include "auvplan/sim/simulator.hpp"
 #include "cli/command.hpp"
@@ -133,7 +134,10 @@ const CommandRegistration registration{Command{
           ->description("time limit of each re-plan, seconds (default 0.02)");
       sub.get_option("--iterations")
           ->description("iteration limit of each re-plan (reproducible runs)");
-      return [a] { return run_simulate(*a); };
+      return [a] {
+        retain_freed_memory();  // a long-running re-planning process
+        return run_simulate(*a);
+      };
     }}};
 
 }  // namespace
