@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <queue>
+#include <utility>
 #include <vector>
 
 #include "auvplan/replan/replan.hpp"
@@ -275,6 +276,14 @@ class Repair {
 
   // A reordering or removal is taken when it gains weight and fits, or frees time without
   // losing weight (the time is then filled by insertions).
+  // Time and weight changes of removing the waypoint at position k (its neighbours joined).
+  std::pair<double, double> removal(std::size_t k) const {
+    const NodeIndex a = r_[k - 1];
+    const NodeIndex v = r_[k];
+    const NodeIndex b = r_[k + 1];
+    return {leg(a, b) - leg(a, v) - nt(v) - leg(v, b), w(a, b) - w(a, v) - w(v, b) - nw(v)};
+  }
+
   bool worth(double t, double dt, double dw) const {
     return (dw > kEps && t + dt <= budget_) || (dt < -1e-7 && dw >= -kEps);
   }
@@ -362,14 +371,10 @@ class Repair {
     const bool closed = r_.front() == r_.back();
     if (r_.size() <= (closed ? 4U : 2U)) return false;
     for (std::size_t k = 1; k + 1 < r_.size(); ++k) {
-      const NodeIndex a = r_[k - 1];
-      const NodeIndex v = r_[k];
-      const NodeIndex b = r_[k + 1];
-      if (!has(a, b)) continue;
-      const double dt = leg(a, b) - leg(a, v) - nt(v) - leg(v, b);
-      const double dw = w(a, b) - w(a, v) - w(v, b) - nw(v);
+      if (!has(r_[k - 1], r_[k + 1])) continue;
+      const auto [dt, dw] = removal(k);
       if (!worth(t, dt, dw)) continue;
-      in_[idx(v)] = 0;
+      in_[idx(r_[k])] = 0;
       r_.erase(r_.begin() + static_cast<std::ptrdiff_t>(k));
       t += dt;
       return true;
@@ -408,12 +413,8 @@ class Repair {
     NodeIndex best_v = -1;
     double best_dt = 0.0;
     for (std::size_t k = 1; k + 1 < L; ++k) {
-      const NodeIndex a = r_[k - 1];
-      const NodeIndex u = r_[k];
-      const NodeIndex b = r_[k + 1];
-      if (!has(a, b)) continue;
-      const double rt = leg(a, b) - leg(a, u) - nt(u) - leg(u, b);
-      const double rw = w(a, b) - w(a, u) - w(u, b) - nw(u);
+      if (!has(r_[k - 1], r_[k + 1])) continue;
+      const auto [rt, rw] = removal(k);
       for (const Ins& x : ins_) {
         if (x.dw + rw <= best) break;
         if (x.p == k - 1 || x.p == k) continue;  // its leg is gone with u

@@ -6,7 +6,7 @@
 
 namespace auvplan::search {
 
-NeighbourLists::NeighbourLists(const Mission& mission, int k) {
+std::size_t NeighbourLists::start(const Mission& mission, int k) {
   const std::size_t n = mission.size();
   std::size_t max_degree = 0;
   for (std::size_t i = 0; i < n; ++i) {
@@ -16,6 +16,12 @@ NeighbourLists::NeighbourLists(const Mission& mission, int k) {
   const std::size_t keep = full_ ? max_degree : static_cast<std::size_t>(k);
   offset_.assign(n + 1, 0);
   list_.reserve(n * keep);
+  return keep;
+}
+
+NeighbourLists::NeighbourLists(const Mission& mission, int k) {
+  const std::size_t n = mission.size();
+  const std::size_t keep = start(mission, k);
   std::vector<std::pair<double, NodeIndex>> ranked;
   for (std::size_t i = 0; i < n; ++i) {
     const auto u = static_cast<NodeIndex>(i);
@@ -38,14 +44,7 @@ NeighbourLists::NeighbourLists(const Mission& mission, int k) {
 
 NeighbourLists::NeighbourLists(const Mission& mission, const NeighbourLists& wider, int k) {
   const std::size_t n = mission.size();
-  std::size_t max_degree = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    max_degree = std::max(max_degree, mission.neighbours(static_cast<NodeIndex>(i)).size());
-  }
-  full_ = k <= 0 || static_cast<std::size_t>(k) >= max_degree;
-  const std::size_t keep = full_ ? max_degree : static_cast<std::size_t>(k);
-  offset_.assign(n + 1, 0);
-  list_.reserve(n * keep);
+  const std::size_t keep = start(mission, k);
   for (std::size_t i = 0; i < n; ++i) {
     const auto all = wider.of(static_cast<NodeIndex>(i));
     const std::size_t take = std::min(keep, all.size());

@@ -29,6 +29,9 @@ class NeighbourLists {
  private:
   std::vector<NodeIndex> list_;
   std::vector<std::int64_t> offset_;
+  /// Sets full_, sizes offset_ and list_ for k per node; returns how many each list keeps.
+  std::size_t start(const Mission& mission, int k);
+
   bool full_ = true;
 };
 
