@@ -66,10 +66,12 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
       static_cast<int>(in.get_int("perturb_max", p.search.perturb_max, 1, 100000));
   p.search.exchange_rate = in.get_double("rate", p.search.exchange_rate, 0.0, 100.0);
   p.spatial_ruin = static_cast<int>(in.get_int("spatial_ruin", p.spatial_ruin, -1, 1));
+  p.run_moves = static_cast<int>(in.get_int("run_moves", p.run_moves, -1, 1));
   p.accept = in.get_double("accept", p.accept, 0.0, 1.0);
   p.pool = in.get_int("pool", p.pool, 1, 1000);
   p.crossover = in.get_double("crossover", p.crossover, 0.0, 1.0);
   p.noise = in.get_double("noise", p.noise, 0.0, 10.0);
+  p.anchor = in.get_double("anchor", p.anchor, 0.0, 1.0);
   p.fresh_noise = in.get_double("fresh_noise", p.fresh_noise, -1.0, 10.0);
   p.restart = in.get_int("restart", p.restart, 1, std::int64_t{1} << 40);
   p.stall = in.get_int("stall", p.stall, 1, std::int64_t{1} << 40);
@@ -99,6 +101,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   // 126 at 1 s), mixed on the paper's edge-profit missions (G2 better, G1 worse).
   search_params.spatial_ruin =
       params_.spatial_ruin >= 0 ? params_.spatial_ruin == 1 : !edge_profits;
+  search_params.run_moves = params_.run_moves >= 0 ? params_.run_moves == 1 : edge_profits;
   // Fresh pool routes: likewise (G1 seed 3 9 -> 7 / 10 and G2 seed 1 233.9 -> 233.1 mean
   // at the targets' budgets with them; G1 seed 2 and G2 seeds 2, 3 a little better).
   const double fresh_noise =
@@ -166,9 +169,15 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
         return true;
       };
       auto fresh = [&](SearchRoute& r) {
+        // From a random anchor (pinned during the first search) the route grows in another
+        // region than ratio insertion from the start alone would take it.
+        if (rng.chance(params_.anchor) && (!search.force_random(r, rng) || !search.repair(r))) {
+          r = base;
+        }
         search.mark_all(r);
         search.set_noise(&rng, fresh_noise);
         search.optimise(r);
+        search.release_tabu();
         search.set_noise(nullptr, 0.0);
         search.optimise(r);
       };

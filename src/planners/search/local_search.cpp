@@ -18,6 +18,13 @@ LocalSearch::LocalSearch(const LegTable& table, const NeighbourLists& neighbours
       nb_(neighbours),
       rb_(reorder),
       params_(params),
+      fits_(table.size()),
+      by_weight_(table.size()),
+      by_time_(table.size()),
+      factor_(table.size(), 1.0),
+      seen_(table.size(), 0),
+      next_at_scan_(table.size(), -1),
+      next_scan_(table.size(), 0),
       tabu_(table.size(), 0),
       pinned_(table.size(), 0),
       dirty_(table.size(), 1) {}
@@ -105,16 +112,33 @@ bool LocalSearch::moves_from(SearchRoute& r, int p) {
 }
 
 bool LocalSearch::removal_at(SearchRoute& r, int p) {
-  if (p < 1 || p >= r.legs() || pinned(r.node(p))) return false;
+  if (p < 1 || p >= r.legs()) return false;
   const double slack = t_.budget() - r.time();
-  const Delta d = remove_delta(t_, r, p, slack);
-  if (!improves(d, slack)) return false;
-  const NodeIndex a = r.node(p - 1);
-  const NodeIndex b = r.node(p + 1);
-  r.remove(p, d.modes[0]);
-  mark(a);
-  mark(b);
-  return true;
+  if (!pinned(r.node(p))) {
+    const Delta d = remove_delta(t_, r, p, slack);
+    if (improves(d, slack)) {
+      const NodeIndex a = r.node(p - 1);
+      const NodeIndex b = r.node(p + 1);
+      r.remove(p, d.modes[0]);
+      mark(a);
+      mark(b);
+      return true;
+    }
+  }
+  if (!params_.run_moves) return false;
+  // Two consecutive waypoints whose outer neighbours share a heavier edge.
+  for (const int q : {p, p - 1}) {
+    if (q < 1 || q + 2 > r.legs() || pinned(r.node(q)) || pinned(r.node(q + 1))) continue;
+    const Delta d = run_delta(t_, r, q, 2, nullptr, 0, slack);
+    if (!improves(d, slack)) continue;
+    const NodeIndex a = r.node(q - 1);
+    const NodeIndex b = r.node(q + 2);
+    r.replace_run(q, 2, {}, d.modes.data());
+    mark(a);
+    mark(b);
+    return true;
+  }
+  return false;
 }
 
 bool LocalSearch::two_opt_at(SearchRoute& r, int p) {
@@ -256,12 +280,146 @@ void LocalSearch::collect_free(const SearchRoute& r) {
 }
 
 bool LocalSearch::add_scan(SearchRoute& r, bool record) {
-  bool any = false;
-  // Without transit a leg's mode does not depend on the slack, so the deltas of this scan
-  // are those exchange() needs: its best insertion of every waypoint by weight and by time.
-  record = record && !t_.allow_transit();
   spend_ready_ = false;
   collect_free(r);
+  if (t_.allow_transit()) return add_with_modes(r);
+  // Every leg does its task. Each free waypoint keeps its best insertion that fits (by
+  // ratio) and its best by weight and by time over all legs, each into a leg named by its
+  // two ends, from one call to the next, whatever happened to the route in between: the
+  // legs made since the last call (those whose start node was then followed by another
+  // node) are compared with the bests, and a waypoint is scanned again only when one of
+  // its bests lost its leg, its best fit no longer fits, the slack grew enough for a leg
+  // of the last call to fit now, or it was not free in the last call. Within a call an
+  // insertion of K into A -> B destroys that leg and makes A -> K and K -> B alike.
+  // Ratios are kept without the noise factor, which is drawn anew for each call (a
+  // factor per waypoint does not change which of its legs is best).
+  bool any = false;
+  double slack = t_.budget() - r.time();
+  const std::uint32_t id = ++scan_id_;
+  new_legs_.clear();
+  for (int p = 0; p < r.legs(); ++p) {
+    const auto a = static_cast<std::size_t>(r.node(p));
+    if (next_at_scan_[a] != r.node(p + 1) || next_scan_[a] + 1 != id) new_legs_.push_back(p);
+  }
+  auto leg_exists = [&](const InsertBest& e) {
+    if (e.a < 0) return true;
+    const int q = r.position(e.a);
+    return q >= 0 && q < r.legs() && r.node(q + 1) == e.b;
+  };
+  for (const NodeIndex k : free_) {
+    const auto ki = static_cast<std::size_t>(k);
+    bool rescan = seen_[ki] + 1 != id || !leg_exists(fits_[ki]) || !leg_exists(by_weight_[ki]) ||
+                  !leg_exists(by_time_[ki]);
+    // With candidate lists a full scan costs about two legs per neighbour: with more new
+    // legs than that (a long 2-opt reversal), scan instead.
+    if (!rescan && !nb_.full()) rescan = new_legs_.size() > 2 * nb_.of(k).size();
+    if (!rescan) {
+      const double quickest_old = by_time_[ki].a >= 0 ? by_time_[ki].dt : kInfinity;
+      for (const int p : new_legs_) consider_insertion(r, k, p, slack);
+      const InsertBest& c = fits_[ki];
+      // A leg that did not fit the last slack may fit this larger one.
+      rescan = (c.a >= 0 && c.dt > slack) || (slack > last_slack_ && quickest_old <= slack);
+    }
+    factor_[ki] = noise_rng_ != nullptr ? 1.0 + noise_ * noise_rng_->uniform() : 1.0;
+    if (rescan) scan_insertions(r, k, slack);
+    seen_[ki] = id;
+  }
+  for (;;) {
+    double best_ratio = -1.0;
+    std::size_t best_i = free_.size();
+    for (std::size_t i = 0; i < free_.size(); ++i) {
+      const auto ki = static_cast<std::size_t>(free_[i]);
+      const InsertBest& c = fits_[ki];
+      if (c.a >= 0 && c.ratio * factor_[ki] > best_ratio) {
+        best_ratio = c.ratio * factor_[ki];
+        best_i = i;
+      }
+    }
+    if (best_i == free_.size()) break;
+    const NodeIndex k_in = free_[best_i];
+    const NodeIndex a_in = fits_[static_cast<std::size_t>(k_in)].a;
+    const int p = r.position(a_in);
+    r.insert(p, k_in, kTask, kTask);
+    free_.erase(free_.begin() + static_cast<std::ptrdiff_t>(best_i));
+    mark_at(r, p + 1);
+    any = true;
+    if (time_up()) {
+      scan_id_ += 2;  // left half-updated
+      return any;
+    }
+    slack = t_.budget() - r.time();
+    for (const NodeIndex k : free_) {
+      const auto ki = static_cast<std::size_t>(k);
+      const InsertBest& c = fits_[ki];
+      const bool stale = (c.a >= 0 && (c.a == a_in || c.dt > slack)) || by_weight_[ki].a == a_in ||
+                         by_time_[ki].a == a_in;
+      if (stale) {
+        scan_insertions(r, k, slack);
+      } else {
+        consider_insertion(r, k, p, slack);
+        consider_insertion(r, k, p + 1, slack);
+      }
+    }
+  }
+  // The route as this scan leaves it: the next call compares only the legs made since.
+  last_slack_ = slack;
+  for (int p = 0; p < r.legs(); ++p) {
+    const auto a = static_cast<std::size_t>(r.node(p));
+    next_at_scan_[a] = r.node(p + 1);
+    next_scan_[a] = id;
+  }
+  if (record) {
+    spend_ops_.clear();
+    for (const NodeIndex k : free_) {
+      const auto ki = static_cast<std::size_t>(k);
+      const InsertBest& w = by_weight_[ki];
+      const InsertBest& t = by_time_[ki];
+      if (w.a >= 0) spend_ops_.push_back({Op::Insert, r.position(w.a), k, w.dt, w.dw, {0, 0}});
+      if (t.a >= 0 && t.a != w.a) {
+        spend_ops_.push_back({Op::Insert, r.position(t.a), k, t.dt, t.dw, {0, 0}});
+      }
+    }
+    spend_ready_ = true;
+  }
+  return any;
+}
+
+void LocalSearch::scan_insertions(const SearchRoute& r, NodeIndex k, double slack) {
+  const auto ki = static_cast<std::size_t>(k);
+  fits_[ki].a = -1;
+  by_weight_[ki].a = -1;
+  by_time_[ki].a = -1;
+  for_each_insert_leg(r, k, [&](int p) { consider_insertion(r, k, p, slack); });
+}
+
+void LocalSearch::consider_insertion(const SearchRoute& r, NodeIndex k, int p, double slack) {
+  // insert_delta's sums in its order, without the modes.
+  const auto n = t_.size();
+  const auto ki = static_cast<std::size_t>(k);
+  const NodeIndex a = r.node(p);
+  const auto ai = static_cast<std::size_t>(a);
+  const auto bi = static_cast<std::size_t>(r.node(p + 1));
+  const double dt =
+      t_.node_time(k) - r.leg_time(p) + t_.task_times()[ai * n + ki] + t_.task_times()[ki * n + bi];
+  const double dw = t_.node_weight(k) - r.leg_weight(p) + t_.task_weights()[ai * n + ki] +
+                    t_.task_weights()[ki * n + bi];
+  if (!(dt < kInfinity) || dw <= kWeightEps) return;
+  const auto b = static_cast<NodeIndex>(bi);
+  InsertBest& w = by_weight_[ki];
+  if (w.a < 0 || dw > w.dw + kWeightEps || (dw >= w.dw - kWeightEps && dt < w.dt)) {
+    w = {0.0, dt, dw, a, b};
+  }
+  InsertBest& t = by_time_[ki];
+  if (t.a < 0 || dt < t.dt) t = {0.0, dt, dw, a, b};
+  if (dt > slack) return;
+  // Weight per added time; an insertion that saves time ranks above all others.
+  const double ratio = dt > 1e-12 ? dw / dt : 1e300 * (1.0 + dw);
+  InsertBest& c = fits_[ki];
+  if (c.a < 0 || ratio > c.ratio) c = {ratio, dt, dw, a, b};
+}
+
+bool LocalSearch::add_with_modes(SearchRoute& r) {
+  bool any = false;
   for (;;) {
     const double slack = t_.budget() - r.time();
     double best_ratio = -1.0;
@@ -269,48 +427,12 @@ bool LocalSearch::add_scan(SearchRoute& r, bool record) {
     int best_p = -1;
     std::size_t best_i = 0;
     Delta best;
-    if (record) spend_ops_.clear();
     for (std::size_t i = 0; i < free_.size(); ++i) {
       const NodeIndex k = free_[i];
       const double factor = noise_rng_ != nullptr ? 1.0 + noise_ * noise_rng_->uniform() : 1.0;
-      Op by_weight{Op::Insert, -1, k, kInfinity, 0.0, {0, 0}};
-      Op by_time = by_weight;
-      if (!t_.allow_transit()) {
-        // Every leg does its task: insert_delta's sums in its order, without the modes.
-        const auto n = t_.size();
-        const double* in_t = t_.task_times() + k;
-        const double* in_w = t_.task_weights() + k;
-        const double* out_t = t_.task_times() + static_cast<std::size_t>(k) * n;
-        const double* out_w = t_.task_weights() + static_cast<std::size_t>(k) * n;
-        const double nt = t_.node_time(k);
-        const double nw = t_.node_weight(k);
-        for_each_insert_leg(r, k, [&](int p) {
-          const auto a = static_cast<std::size_t>(r.node(p)) * n;
-          const auto b = static_cast<std::size_t>(r.node(p + 1));
-          const double dt = nt - r.leg_time(p) + in_t[a] + out_t[b];
-          const double dw = nw - r.leg_weight(p) + in_w[a] + out_w[b];
-          if (!(dt < kInfinity) || dw <= kWeightEps) return;
-          if (record) note_spend(by_weight, by_time, dt, dw, p, k);
-          if (dt > slack) return;
-          const double ratio = factor * (dt > 1e-12 ? dw / dt : 1e300 * (1.0 + dw));
-          if (ratio > best_ratio) {
-            best_ratio = ratio;
-            best_k = k;
-            best_p = p;
-            best_i = i;
-            best.dt = dt;
-            best.dw = dw;
-            best.modes = {kTask, kTask, kTask, kTask};
-          }
-        });
-        if (record) push_spend(by_weight, by_time);
-        continue;
-      }
       for_each_insert_leg(r, k, [&](int p) {
         const Delta d = insert_delta(t_, r, k, p, slack);
-        if (!d.ok || d.dw <= kWeightEps) return;
-        if (record) note_spend(by_weight, by_time, d.dt, d.dw, p, k, d.modes[0], d.modes[1]);
-        if (d.dt > slack) return;
+        if (!d.ok || d.dw <= kWeightEps || d.dt > slack) return;
         // Weight per added time; an insertion that saves time ranks above all others.
         const double ratio = factor * (d.dt > 1e-12 ? d.dw / d.dt : 1e300 * (1.0 + d.dw));
         if (ratio > best_ratio) {
@@ -321,12 +443,8 @@ bool LocalSearch::add_scan(SearchRoute& r, bool record) {
           best = d;
         }
       });
-      if (record) push_spend(by_weight, by_time);
     }
-    if (best_k < 0) {
-      spend_ready_ = record;
-      break;
-    }
+    if (best_k < 0) break;
     r.insert(best_p, best_k, best.modes[0], best.modes[1]);
     free_.erase(free_.begin() + static_cast<std::ptrdiff_t>(best_i));
     mark_at(r, best_p + 1);
@@ -353,6 +471,8 @@ void LocalSearch::push_spend(const Op& by_weight, const Op& by_time) {
 bool LocalSearch::conflict(const Op& spend, const Op& free) {
   // A removal at q touches legs q-1 and q; a leg toggle touches its own leg.
   if (free.kind == Op::Remove) return free.p == spend.p || free.p == spend.p + 1;
+  // Two removed at q, q+1: legs q-1 .. q+1.
+  if (free.kind == Op::RemoveRun) return spend.p >= free.p - 1 && spend.p <= free.p + 1;
   return free.p == spend.p;
 }
 
@@ -362,9 +482,13 @@ void LocalSearch::apply_pair(SearchRoute& r, const Op& spend, const Op* free) {
   mark(r.node(spend.p + 1));
   if (spend.kind == Op::Insert) mark(spend.k);
   if (free != nullptr) {
-    mark(r.node(free->p));
-    mark(r.node(free->kind == Op::Remove ? free->p - 1 : free->p + 1));
-    if (free->kind == Op::Remove) mark(r.node(free->p + 1));
+    if (free->kind == Op::Toggle) {
+      mark(r.node(free->p));
+      mark(r.node(free->p + 1));
+    } else {
+      mark(r.node(free->p - 1));
+      mark(r.node(free->p + (free->kind == Op::RemoveRun ? 2 : 1)));
+    }
   }
   auto apply_spend = [&] {
     if (spend.kind == Op::Insert) {
@@ -382,6 +506,8 @@ void LocalSearch::apply_pair(SearchRoute& r, const Op& spend, const Op* free) {
   auto apply_free = [&] {
     if (free->kind == Op::Remove) {
       r.remove(free->p, free->modes[0]);
+    } else if (free->kind == Op::RemoveRun) {
+      r.replace_run(free->p, 2, {}, free->modes);
     } else {
       r.set_mode(free->p, free->modes[0]);
     }
@@ -408,6 +534,13 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
       const Delta d = remove_delta(t_, r, p, s);
       if (d.ok && d.dt < -kTimeEps)
         free_ops_.push_back({Op::Remove, p, -1, d.dt, d.dw, {d.modes[0], 0}});
+      if (!t_.allow_transit()) break;
+    }
+    if (!params_.run_moves || p + 2 > m || pinned(r.node(p + 1))) continue;
+    for (const double s : {kInfinity, kNoSlack}) {
+      const Delta d = run_delta(t_, r, p, 2, nullptr, 0, s);
+      if (d.ok && d.dt < -kTimeEps)
+        free_ops_.push_back({Op::RemoveRun, p, -1, d.dt, d.dw, {d.modes[0], 0}});
       if (!t_.allow_transit()) break;
     }
   }
@@ -472,14 +605,15 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
     }
   }
 
-  // A waypoint replaced in place.
+  // A waypoint (or, with run moves, two consecutive ones) replaced in place by one.
   // Without a weight gain anywhere, a replacement of equal weight that saves time (unit
   // scores: a nearer waypoint for a farther one) frees time for the next insertion.
   int rp_p = -1;
+  int rp_len = 1;
   NodeIndex rp_k = -1;
   Delta rp;
   double best_saving = -kTimeEps;
-  auto consider_replace = [&](int p, NodeIndex k, const Delta& d) {
+  auto consider_replace = [&](int p, int len, NodeIndex k, const Delta& d) {
     const bool gain = d.dw > best_gain;
     const bool saving = best_gain <= kWeightEps && d.dw >= -kWeightEps && d.dw <= kWeightEps &&
                         d.dt < best_saving && (rp_p < 0 || rp.dw <= kWeightEps);
@@ -487,59 +621,62 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
       if (gain) best_gain = d.dw;
       if (!gain) best_saving = d.dt;
       rp_p = p;
+      rp_len = len;
       rp_k = k;
       rp = d;
     }
   };
-  auto try_replace = [&](int p, NodeIndex k) {
+  auto try_replace = [&](int p, int len, NodeIndex k) {
     if (r.visited(k) || tabu(k)) return;
-    const Delta d = replace_delta(t_, r, p, k, slack);
+    const Delta d = run_delta(t_, r, p, len, &k, 1, slack);
     if (!d.ok || d.dt > slack) return;
-    consider_replace(p, k, d);
+    consider_replace(p, len, k, d);
   };
+  const int longest = params_.run_moves ? 2 : 1;
   for (int p = 1; p < m; ++p) {
     if (pinned(r.node(p))) continue;
-    if (nb_.full()) {
-      // free_ holds the unvisited, non-tabu waypoints in increasing order.
-      if (t_.allow_transit()) {
-        for (const NodeIndex k : free_) try_replace(p, k);
+    for (int len = 1; len <= longest; ++len) {
+      if (len == 2 && (p + 2 > m || pinned(r.node(p + 1)))) break;
+      if (!run_replaceable(t_, r, p, len, 1)) continue;
+      if (!nb_.full()) {
+        for (const NodeIndex k : nb_.of(r.node(p - 1))) try_replace(p, len, k);
+        for (const NodeIndex k : nb_.of(r.node(p + len))) try_replace(p, len, k);
         continue;
       }
-      // Every leg does its task: replace_delta's sums in its order; a Delta only for the
+      // free_ holds the unvisited, non-tabu waypoints in increasing order.
+      if (t_.allow_transit()) {
+        for (const NodeIndex k : free_) try_replace(p, len, k);
+        continue;
+      }
+      // Every leg does its task: run_delta's sums in its order; a Delta only for the
       // candidates that fit.
       const auto n = t_.size();
       const double* tt = t_.task_times();
       const double* tw = t_.task_weights();
-      const NodeIndex u = r.node(p);
       const auto a = static_cast<std::size_t>(r.node(p - 1)) * n;
-      const auto b = static_cast<std::size_t>(r.node(p + 1));
-      const double nt_u = t_.node_time(u);
-      const double nw_u = t_.node_weight(u);
-      const double lt0 = r.leg_time(p - 1);
-      const double lt1 = r.leg_time(p);
-      const double lw0 = r.leg_weight(p - 1);
-      const double lw1 = r.leg_weight(p);
+      const auto b = static_cast<std::size_t>(r.node(p + len));
+      double out_t = -r.forward_time(p - 1, p + len);
+      double out_w = 0.0;
+      for (int q = p - 1; q < p + len; ++q) out_w -= r.leg_weight(q);
+      for (int q = p; q < p + len; ++q) {
+        out_t -= t_.node_time(r.node(q));
+        out_w -= t_.node_weight(r.node(q));
+      }
       for (const NodeIndex k : free_) {
         const auto kn = static_cast<std::size_t>(k) * n;
         const double dt =
-            t_.node_time(k) - nt_u - lt0 - lt1 + tt[a + static_cast<std::size_t>(k)] + tt[kn + b];
+            out_t + t_.node_time(k) + tt[a + static_cast<std::size_t>(k)] + tt[kn + b];
         if (!(dt < kInfinity) || dt > slack) continue;
         Delta d;
         d.ok = true;
         d.dt = dt;
-        d.dw =
-            t_.node_weight(k) - nw_u - lw0 - lw1 + tw[a + static_cast<std::size_t>(k)] + tw[kn + b];
-        consider_replace(p, k, d);
+        d.dw = out_w + t_.node_weight(k) + tw[a + static_cast<std::size_t>(k)] + tw[kn + b];
+        consider_replace(p, len, k, d);
       }
-    } else {
-      for (const NodeIndex k : nb_.of(r.node(p - 1))) try_replace(p, k);
-      for (const NodeIndex k : nb_.of(r.node(p + 1))) try_replace(p, k);
     }
   }
   if (rp_p >= 0 && (rp.dw > kWeightEps || best_spend == nullptr)) {
-    const NodeIndex a = r.node(rp_p - 1);
-    r.remove(rp_p, t_.default_mode(a, r.node(rp_p + 1)));
-    r.insert(rp_p - 1, rp_k, rp.modes[0], rp.modes[1]);
+    r.replace_run(rp_p, rp_len, {&rp_k, 1}, rp.modes.data());
     mark_at(r, rp_p);
   } else if (best_spend != nullptr) {
     apply_pair(r, *best_spend, direct ? nullptr : best_free);
@@ -664,6 +801,35 @@ bool LocalSearch::restart_small(SearchRoute& r, Rng& rng) {
   return false;
 }
 
+bool LocalSearch::force_random(SearchRoute& r, Rng& rng) {
+  // A random unvisited waypoint at its quickest position, even over time; the repair then
+  // makes room around it (it is pinned until release_tabu()).
+  const auto n = static_cast<std::uint64_t>(t_.size());
+  for (int attempt = 0; attempt < 8; ++attempt) {
+    const auto k = static_cast<NodeIndex>(rng.below(n));
+    if (r.visited(k)) continue;
+    int best_p = -1;
+    Delta best;
+    for (int p = 0; p < r.legs(); ++p) {
+      const Delta d = insert_delta(t_, r, k, p, kInfinity);
+      if (d.ok && (best_p < 0 || d.dt < best.dt)) {
+        best = d;
+        best_p = p;
+      }
+    }
+    if (best_p >= 0) {
+      r.insert(best_p, k, best.modes[0], best.modes[1]);
+      mark_at(r, best_p + 1);
+      pinned_[static_cast<std::size_t>(k)] = stamp_;
+      return true;
+    }
+    // No leg has both ends next to k (sparse graphs): reach it through one more unvisited
+    // waypoint j, as a -> j -> k -> b or a -> k -> j -> b.
+    if (insert_through(r, k)) return true;
+  }
+  return false;
+}
+
 void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
   if (t_.closed_tour() && r.legs() <= 3 && restart_small(r, rng)) return;
   const int interior = r.legs() - 1;
@@ -674,31 +840,7 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
   const std::uint64_t kinds = params_.spatial_ruin ? 6 : 5;
   const std::uint64_t kind = interior <= 0 ? 4 : rng.below(kinds);
   if (kind == 4) {
-    // Force a random unvisited waypoint in at its quickest position, even over time; the
-    // repair then makes room around it (it is pinned until release_tabu()).
-    const auto n = static_cast<std::uint64_t>(t_.size());
-    for (int attempt = 0; attempt < 8; ++attempt) {
-      const auto k = static_cast<NodeIndex>(rng.below(n));
-      if (r.visited(k)) continue;
-      int best_p = -1;
-      Delta best;
-      for (int p = 0; p < r.legs(); ++p) {
-        const Delta d = insert_delta(t_, r, k, p, kInfinity);
-        if (d.ok && (best_p < 0 || d.dt < best.dt)) {
-          best = d;
-          best_p = p;
-        }
-      }
-      if (best_p >= 0) {
-        r.insert(best_p, k, best.modes[0], best.modes[1]);
-        mark_at(r, best_p + 1);
-        pinned_[static_cast<std::size_t>(k)] = stamp_;
-        return;
-      }
-      // No leg has both ends next to k (sparse graphs): reach it through one more unvisited
-      // waypoint j, as a -> j -> k -> b or a -> k -> j -> b.
-      if (insert_through(r, k)) return;
-    }
+    if (force_random(r, rng)) return;
     if (interior <= 0) return;
   }
   if (kind == 3 && r.legs() >= 8) {

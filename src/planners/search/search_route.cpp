@@ -198,6 +198,18 @@ void SearchRoute::swap(int p, int q, const std::uint8_t* modes) {
   recompute();
 }
 
+void SearchRoute::replace_run(int p, int len, std::span<const NodeIndex> ks,
+                              const std::uint8_t* modes) {
+  const auto at = static_cast<std::ptrdiff_t>(p);
+  for (int q = p; q < p + len; ++q) pos_[static_cast<std::size_t>(node(q))] = -1;
+  nodes_.erase(nodes_.begin() + at, nodes_.begin() + at + len);
+  nodes_.insert(nodes_.begin() + at, ks.begin(), ks.end());
+  // Legs p-1 .. p+len-1 become legs p-1 .. p-1+ks.size().
+  modes_.erase(modes_.begin() + at - 1, modes_.begin() + at + len);
+  modes_.insert(modes_.begin() + at - 1, modes, modes + ks.size() + 1);
+  recompute();
+}
+
 void SearchRoute::set_mode(int p, std::uint8_t mode) {
   modes_[static_cast<std::size_t>(p)] = mode;
   recompute();

@@ -20,8 +20,9 @@ using testing::random_mission;
 using testing::RandomMissionOptions;
 
 SolveResult solve(const Mission& m, std::int64_t iterations, std::uint64_t seed = 1,
-                  int threads = 1, std::optional<Route> warm = std::nullopt) {
-  auto planner = make_auto_planner({});
+                  int threads = 1, std::optional<Route> warm = std::nullopt,
+                  const PlannerParams& params = {}) {
+  auto planner = make_auto_planner(params);
   StopCondition stop;
   stop.with_max_iterations(iterations);
   SolveOptions o;
@@ -33,12 +34,13 @@ SolveResult solve(const Mission& m, std::int64_t iterations, std::uint64_t seed 
 
 /// Solves `count` random missions and compares with brute force: never above the optimum,
 /// equal to it on all but `misses` of them.
-void expect_optimal(const RandomMissionOptions& o, int count, std::uint64_t salt, int misses = 0) {
+void expect_optimal(const RandomMissionOptions& o, int count, std::uint64_t salt, int misses = 0,
+                    const PlannerParams& params = {}) {
   int missed = 0;
   for (int k = 0; k < count; ++k) {
     const Mission m = random_mission(salt * 1000 + static_cast<std::uint64_t>(k), o);
     const double best = brute_force_weight(m);
-    const SolveResult r = solve(m, 60, static_cast<std::uint64_t>(k) + 1);
+    const SolveResult r = solve(m, 60, static_cast<std::uint64_t>(k) + 1, 1, std::nullopt, params);
     const ValidationReport v = validate(m, r.route);
     if (best < 0.0) {
       EXPECT_FALSE(r.found_feasible) << "mission " << k;
@@ -77,6 +79,21 @@ TEST(AutoPlanner, NodeAndEdgeProfitsAreOptimal) {
   o.edge_tasks = false;
   o.tour = true;
   expect_optimal(o, 30, 6);
+}
+
+// Moves on runs of two waypoints are automatic with edge profits only: forced on and off
+// they must still give valid, optimal routes everywhere.
+TEST(AutoPlanner, RunMovesOnAndOffAreOptimal) {
+  RandomMissionOptions o;
+  expect_optimal(o, 20, 11, 0, {{"run_moves", "0"}});
+  o.node_tasks = true;
+  o.edge_tasks = false;
+  expect_optimal(o, 20, 12, 0, {{"run_moves", "1"}});
+  o.tour = true;
+  o.allow_transit = true;
+  o.edge_tasks = true;
+  o.waypoints = 6;
+  expect_optimal(o, 20, 13, 0, {{"run_moves", "1"}});
 }
 
 TEST(AutoPlanner, TransitLegsAreOptimal) {

@@ -127,6 +127,37 @@ TEST_P(MovesTest, DeltasEqualRecomputedChanges) {
         EXPECT_EQ(after.node(p), r.node(q));
       }
     }
+    // Runs: 0..2 nodes at p.. give way to 0..2 unvisited ones (the first two free nodes).
+    std::vector<NodeIndex> unvisited;
+    for (NodeIndex k = 0; k < static_cast<NodeIndex>(m.size()); ++k) {
+      if (!r.visited(k)) unvisited.push_back(k);
+    }
+    ASSERT_GE(unvisited.size(), 2U);
+    for (int p = 1; p <= legs; ++p) {
+      for (int len = 0; len <= 2; ++len) {
+        for (int count = 0; count <= 2; ++count) {
+          if (len == 0 && count == 0) continue;
+          const Delta d = run_delta(t, r, p, len, unvisited.data(), count, kInfinity);
+          if (!run_replaceable(t, r, p, len, count)) {
+            EXPECT_FALSE(d.ok);
+            continue;
+          }
+          ASSERT_TRUE(d.ok);
+          SearchRoute after = r;
+          after.replace_run(p, len, {unvisited.data(), static_cast<std::size_t>(count)},
+                            d.modes.data());
+          expect_delta(r, after, d, "run");
+          ASSERT_EQ(after.legs(), legs - len + count);
+          for (int c = 0; c < count; ++c) EXPECT_EQ(after.position(unvisited[c]), p + c);
+          for (int q = p; q < p + len; ++q) EXPECT_FALSE(after.visited(r.node(q)));
+          if (len == 1 && count == 1) {
+            const Delta e = replace_delta(t, r, p, unvisited[0], kInfinity);
+            EXPECT_NEAR(e.dt, d.dt, kTol);
+            EXPECT_NEAR(e.dw, d.dw, kTol);
+          }
+        }
+      }
+    }
     for (int p = 0; p < legs; ++p) {
       const Delta d = toggle_delta(t, r, p);
       if (!d.ok) continue;

@@ -17,7 +17,9 @@ struct AutoParams {
   LocalSearchParams search;     ///< "perturb", "rate" (see LocalSearchParams)
   int or_opt = -1;  ///< "or_opt" [-1, 8]: longest Or-opt segment, -1 = 2 with edge profits, else 3
   double noise = 0.2;     ///< "noise" [0, 10]: randomised ratio insertion after a perturbation
+  double anchor = 1.0;    ///< "anchor" [0, 1]: share of fresh routes grown from a random waypoint
   int spatial_ruin = -1;  ///< "spatial_ruin" [-1, 1]: -1 = on without edge profits, else off
+  int run_moves = -1;     ///< "run_moves" [-1, 1]: moves on two waypoints; -1 = with edge profits
   /// "fresh_noise" [-1, 10]: noise of the fresh pool routes (0: none; -1: 1 without edge
   /// profits, else none)
   double fresh_noise = -1.0;

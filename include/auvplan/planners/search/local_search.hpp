@@ -27,6 +27,10 @@ struct LocalSearchParams {
   double exchange_rate = 1.0;
   /// Perturbations include a spatial ruin (a waypoint and its nearest visited neighbours).
   bool spatial_ruin = true;
+  /// Moves on runs of two waypoints: drop two consecutive ones, pay for an insertion with
+  /// them, or put one in their place. With profits on edges two waypoints joined by a heavy
+  /// edge often come and go together.
+  bool run_moves = false;
 };
 
 class LocalSearch {
@@ -57,6 +61,9 @@ class LocalSearch {
   /// optimise() has to look elsewhere instead of rebuilding the same route.
   void perturb(SearchRoute& r, Rng& rng);
   void release_tabu() noexcept { ++stamp_; }
+  /// Forces a random unvisited waypoint in at its quickest position (possibly over time),
+  /// pinned until release_tabu(); false when none could be placed in a few draws.
+  bool force_random(SearchRoute& r, Rng& rng);
   /// Ratio insertion ranks by ratio * (1 + noise * u), u uniform in [0, 1) from `rng`
   /// (nullptr or noise 0: exact ranking).
   void set_noise(Rng* rng, double noise) noexcept {
@@ -71,8 +78,8 @@ class LocalSearch {
 
  private:
   struct Op {
-    enum Kind : std::uint8_t { Insert, Remove, Toggle, Replace } kind;
-    int p;        ///< leg (Insert, Toggle) or position (Remove, Replace)
+    enum Kind : std::uint8_t { Insert, Remove, RemoveRun, Toggle } kind;
+    int p;        ///< leg (Insert, Toggle) or first position (Remove, RemoveRun)
     NodeIndex k;  ///< inserted node (Insert, Replace)
     double dt;
     double dw;
@@ -99,6 +106,13 @@ class LocalSearch {
   /// add(); with `record`, its last scan (finding nothing) leaves exchange()'s insertions
   /// of the same route in spend_ops_ (spend_ready_).
   bool add_scan(SearchRoute& r, bool record);
+  /// add() with transit allowed: the legs' modes depend on the slack, so every insertion
+  /// scans all free waypoints again.
+  bool add_with_modes(SearchRoute& r);
+  /// Every leg in task mode: k's best insertions over all its legs (see add_scan).
+  void scan_insertions(const SearchRoute& r, NodeIndex k, double slack);
+  /// Compares inserting k into leg p with k's best insertions so far.
+  void consider_insertion(const SearchRoute& r, NodeIndex k, int p, double slack);
   /// exchange(); `have_spend`: spend_ops_ already holds the route's best insertions and
   /// free_ its unvisited, non-tabu waypoints.
   bool exchange_from(SearchRoute& r, bool have_spend);
@@ -136,6 +150,29 @@ class LocalSearch {
   std::vector<Op> spend_ops_;
   bool spend_ready_ = false;
   std::vector<NodeIndex> free_;  ///< unvisited, non-tabu waypoints (add, exchange)
+  /// A waypoint's best insertion: into the leg a -> b (a = -1: none), which stays the same
+  /// leg, at whatever position, while other legs change.
+  struct InsertBest {
+    double ratio = 0.0;
+    double dt = 0.0;
+    double dw = 0.0;
+    NodeIndex a = -1;
+    NodeIndex b = -1;
+  };
+  std::vector<InsertBest> fits_;       ///< per waypoint: best ratio (no noise) that fits
+  std::vector<InsertBest> by_weight_;  ///< per waypoint: most weight (ties: less time)
+  std::vector<InsertBest> by_time_;    ///< per waypoint: least time
+  std::vector<double> factor_;         ///< per waypoint: this add()'s noise factor
+  /// add_scan() calls are numbered; a waypoint's bests are current when it was free in the
+  /// previous call (seen_), and a leg is new when its start node was not followed by the
+  /// same node in the previous call (next_at_scan_, next_scan_). A call cut short by the
+  /// clock skips a number, so that nothing half-updated carries over.
+  std::uint32_t scan_id_ = 1;
+  std::vector<std::uint32_t> seen_;
+  std::vector<NodeIndex> next_at_scan_;
+  std::vector<std::uint32_t> next_scan_;
+  std::vector<int> new_legs_;
+  double last_slack_ = 0.0;
   std::vector<std::uint32_t> tabu_;
   std::vector<std::uint32_t> pinned_;
   std::vector<std::uint8_t> dirty_;

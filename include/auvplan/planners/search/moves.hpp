@@ -144,6 +144,41 @@ inline Delta replace_delta(const LegTable& t, const SearchRoute& r, int p, NodeI
                        a, b, 2, slack);
 }
 
+/// Whether the `len` nodes at positions p..p+len-1 may give way to `count` others: all
+/// interior (len 0: p-1 and p are consecutive positions), a closed tour keeps 3 legs.
+inline bool run_replaceable(const LegTable& t, const SearchRoute& r, int p, int len,
+                            int count) noexcept {
+  return p >= 1 && p + len <= r.legs() + (len == 0 ? 1 : 0) &&
+         (!t.closed_tour() || r.legs() - len + count >= 3);
+}
+
+/// Replace the `len` (0..2) nodes at positions p..p+len-1 by the `count` (0..2) unvisited
+/// nodes ks, in order: legs p-1 .. p+len-1 give way to node(p-1) -> ks... -> node(p+len).
+inline Delta run_delta(const LegTable& t, const SearchRoute& r, int p, int len, const NodeIndex* ks,
+                       int count, double slack) noexcept {
+  if (!run_replaceable(t, r, p, len, count)) return {};
+  double base_dt = -r.forward_time(p - 1, p + len);
+  double base_dw = 0.0;
+  for (int q = p - 1; q < p + len; ++q) base_dw -= r.leg_weight(q);
+  for (int q = p; q < p + len; ++q) {
+    base_dt -= t.node_time(r.node(q));
+    base_dw -= t.node_weight(r.node(q));
+  }
+  NodeIndex a[3];
+  NodeIndex b[3];
+  NodeIndex prev = r.node(p - 1);
+  for (int c = 0; c < count; ++c) {
+    base_dt += t.node_time(ks[c]);
+    base_dw += t.node_weight(ks[c]);
+    a[c] = prev;
+    b[c] = ks[c];
+    prev = ks[c];
+  }
+  a[count] = prev;
+  b[count] = r.node(p + len);
+  return with_new_legs(t, base_dt, base_dw, a, b, count + 1, slack);
+}
+
 /// 2-opt: reverse positions i+1..j (0 <= i, i+2 <= j <= legs()-1). The reversed legs keep
 /// their weights; their time is read from the reverse prefix sums.
 inline Delta two_opt_delta(const LegTable& t, const SearchRoute& r, int i, int j,

@@ -60,6 +60,9 @@ class SearchRoute {
   /// Double bridge: A B C D -> A C B D for cut positions 0 < p1 < p2 < p3 < legs().
   void double_bridge(int p1, int p2, int p3);
   void set_mode(int p, std::uint8_t mode);
+  /// Replaces the `len` nodes at positions p..p+len-1 by `ks` (len 0: inserts them between
+  /// p-1 and p); `modes` holds the ks.size() + 1 new legs' modes, first to last.
+  void replace_run(int p, int len, std::span<const NodeIndex> ks, const std::uint8_t* modes);
   /// Exchanges the waypoints at positions p < q; modes: the new legs in swap_delta's order.
   void swap(int p, int q, const std::uint8_t* modes);
 
