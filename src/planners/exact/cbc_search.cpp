@@ -13,7 +13,9 @@
 #include <CbcHeuristicRINS.hpp>
 #include <CbcSimpleInteger.hpp>
 #include <CglCutGenerator.hpp>
+#include <CglGomory.hpp>
 #include <CglKnapsackCover.hpp>
+#include <CglZeroHalf.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <CoinPackedVector.hpp>
 #include <OsiClpSolverInterface.hpp>
@@ -30,6 +32,16 @@
 namespace auvplan::exact {
 namespace {
 
+constexpr double kStepTolerance = 1e-4;
+
+// Whether every weight is an integer (then so is every route's weight).
+bool integral_objective(const OpModel& model) {
+  for (const Column& c : model.columns()) {
+    if (std::abs(c.weight - std::round(c.weight)) > 1e-9 || std::abs(c.weight) > 1e9) return false;
+  }
+  return true;
+}
+
 // State shared by CBC's clones of the generator and the handler.
 struct Shared {
   const OpModel* model = nullptr;
@@ -44,7 +56,24 @@ struct Shared {
   // (on the OPLib gen4 set it took 40 % of the time once the warm start was optimal).
   std::int64_t heuristic_ticks = 0;
   std::int64_t heuristic_fails = 0;
-  explicit Shared(const OpModel& m) : model(&m), separator(m) {}
+  bool exact_in_tree = false;  // exact blossom separation also in the tree
+  // CBC's LP holds only the core columns (those not fixed at the root): core[k] is the
+  // model column of LP column k, to_core the inverse (-1 outside the core).
+  std::vector<int> core;
+  std::vector<int> to_core;
+  std::vector<double> full;  // scratch: an LP vector expanded to the model's columns
+  explicit Shared(const OpModel& m) : model(&m), separator(m) {
+    core.resize(m.columns().size());
+    for (std::size_t c = 0; c < core.size(); ++c) core[c] = static_cast<int>(c);
+    to_core = core;
+  }
+  int lp_columns() const noexcept { return static_cast<int>(core.size()); }
+  // An LP vector over the core, expanded to the model's columns (zero outside the core).
+  const double* expand(const double* x, std::vector<double>& into) const {
+    into.assign(to_core.size(), 0.0);
+    for (std::size_t k = 0; k < core.size(); ++k) into[static_cast<std::size_t>(core[k])] = x[k];
+    return into.data();
+  }
 };
 
 class LazyCuts final : public CglCutGenerator {
@@ -54,11 +83,23 @@ class LazyCuts final : public CglCutGenerator {
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs,
                     const CglTreeInfo /*info*/ = CglTreeInfo()) override {
     // A heuristic's sub-model has other columns: our cuts are written for the main one.
-    if (si.getNumCols() != static_cast<int>(shared_->model->columns().size())) return;
+    if (si.getNumCols() != shared_->lp_columns()) return;
     auto& buf = shared_->buffer;
     buf.clear();
-    shared_->separator.separate(si.getColSolution(), buf);
-    for (const SparseRow& r : buf) {
+    shared_->separator.set_exact_blossoms(shared_->exact_in_tree);
+    shared_->separator.separate(shared_->expand(si.getColSolution(), shared_->full), buf);
+    for (SparseRow& r : buf) {
+      // Columns outside the core are zero for the rest of the search: dropped.
+      std::size_t k = 0;
+      for (std::size_t j = 0; j < r.idx.size(); ++j) {
+        const int lp = shared_->to_core[static_cast<std::size_t>(r.idx[j])];
+        if (lp < 0) continue;
+        r.idx[k] = lp;
+        r.val[k] = r.val[j];
+        ++k;
+      }
+      r.idx.resize(k);
+      r.val.resize(k);
       OsiRowCut cut;
       cut.setRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data());
       cut.setLb(std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo);
@@ -82,12 +123,12 @@ class Guard final : public CbcEventHandler {
       // CBC's RINS / small-B&B heuristics run sub-models (fewer or presolved columns) that
       // clone this handler; their solutions reach the main model, and are judged, only
       // through its own beforeSolution2. Reading them against our columns would overrun.
-      if (model_->parentModel() != nullptr ||
-          model_->getNumCols() != static_cast<int>(shared_->model->columns().size())) {
+      if (model_->parentModel() != nullptr || model_->getNumCols() != shared_->lp_columns()) {
         return noAction;
       }
-      const double* x = model_->bestSolution();
-      if (x == nullptr) return noAction;
+      const double* lp = model_->bestSolution();
+      if (lp == nullptr) return noAction;
+      const double* x = shared_->expand(lp, full_);
       Route route = shared_->model->extract_route(x);
       const bool ok = !route.nodes.empty() && validate(shared_->model->mission(), route).ok();
       if (!ok) {
@@ -111,6 +152,7 @@ class Guard final : public CbcEventHandler {
 
  private:
   std::shared_ptr<Shared> shared_;
+  std::vector<double> full_;
 };
 
 // Rounds the node's LP solution into a route: walk from the start along the largest
@@ -138,8 +180,9 @@ class LpRouteHeuristic final : public CbcHeuristic {
   int round_lp(double& objective, double* new_solution) {
     const OpModel& om = *shared_->model;
     const Mission& m = om.mission();
-    const double* x = model_->solver()->getColSolution();
-    if (x == nullptr) return 0;
+    const double* lp = model_->solver()->getColSolution();
+    if (lp == nullptr || model_->solver()->getNumCols() != shared_->lp_columns()) return 0;
+    const double* x = shared_->expand(lp, full_);
     const auto n = static_cast<NodeIndex>(om.nodes());
     const NodeIndex s = om.start();
     const NodeIndex d = om.destination();
@@ -193,7 +236,13 @@ class LpRouteHeuristic final : public CbcHeuristic {
     if (v.empty()) return 0;
     const double w = om.weight_of(v.data());
     if (-w >= objective - 1e-9) return 0;
-    std::copy(v.begin(), v.end(), new_solution);
+    // A route through a column outside the core is no better than the incumbent.
+    for (std::size_t c = 0; c < v.size(); ++c) {
+      if (v[c] != 0.0 && shared_->to_core[c] < 0) return 0;
+    }
+    for (std::size_t k = 0; k < shared_->core.size(); ++k) {
+      new_solution[k] = v[static_cast<std::size_t>(shared_->core[k])];
+    }
     objective = -w;
     return 1;
   }
@@ -201,6 +250,7 @@ class LpRouteHeuristic final : public CbcHeuristic {
   std::shared_ptr<Shared> shared_;
   std::vector<std::uint8_t> visited_;
   std::vector<double> bias_;
+  std::vector<double> full_;
 };
 
 }  // namespace
@@ -235,10 +285,12 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   auto shared = std::make_shared<Shared>(model);
   shared->stop = &stop;
   shared->separator.set_blossoms(params.blossom);
+  shared->separator.set_exact_blossoms(params.blossom_exact);
   solver.initialSolve();
   out.lp_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   std::vector<SparseRow> root_cuts;
-  bool root_complete = false;  // an interrupted loop may leave an integral non-route LP
+  std::vector<SparseRow> all_root_cuts;  // rows added to the LP, in order
+  bool root_complete = false;            // an interrupted loop may leave an integral non-route LP
   while (solver.isProvenOptimal() && !stop.should_stop(0)) {
     root_cuts.clear();
     if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) {
@@ -251,31 +303,86 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
                     std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
     }
     shared->cuts += static_cast<std::int64_t>(root_cuts.size());
+    for (SparseRow& r : root_cuts) all_root_cuts.push_back(std::move(r));
     solver.resolve();
   }
   out.root_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
+  // Integral weights (OPLib, Tsiligirides): a better route is worth at least one more, so
+  // anything bounded below incumbent + 1 is pruned.
+  const double step = integral_objective(model) ? 1.0 - kStepTolerance : 0.0;
   // Root reduced-cost fixing: a column whose reduced cost alone takes the root bound below
-  // the incumbent can never be in a better route. This empties most of a dense graph.
+  // the incumbent (+ step) can never be in a better route. This empties most of a dense graph.
+  std::vector<std::uint8_t> fixed;
   if (params.rc_fixing && !warm.empty() && solver.isProvenOptimal()) {
     const double* rc = solver.getReducedCost();
     const double* x = solver.getColSolution();
-    const double slack = out.root_bound - warm_weight;
+    const double slack = out.root_bound - warm_weight - step;
+    fixed.assign(cols.size(), 0);
     for (int c = 0; c < ncols; ++c) {
       if (x[c] < 1e-9 && cols[static_cast<std::size_t>(c)].lb == 0.0 && rc[c] > slack + 1e-6) {
-        solver.setColUpper(c, 0.0);
+        fixed[static_cast<std::size_t>(c)] = 1;
         ++out.fixed;
       }
     }
-    solver.resolve();
   }
+  // Only the root cuts binding at the root LP stay (the others are separated again when
+  // violated), and the fixed columns, zero in every route still searched, leave them and
+  // every later cut: the dense blossom rows shrink to the few free columns.
+  if (solver.isProvenOptimal() && !all_root_cuts.empty()) {
+    shared->separator.set_fixed(fixed);
+    const int first_cut = static_cast<int>(model.rows().size());
+    const double* activity = solver.getRowActivity();
+    std::vector<SparseRow> binding;
+    for (std::size_t k = 0; k < all_root_cuts.size(); ++k) {
+      const SparseRow& r = all_root_cuts[k];
+      const double a = activity[first_cut + static_cast<int>(k)];
+      if (a >= r.hi - 1e-6 || a <= r.lo + 1e-6) binding.push_back(std::move(all_root_cuts[k]));
+    }
+    out.root_cuts_kept = static_cast<std::int64_t>(binding.size());
+    std::vector<int> del(all_root_cuts.size());
+    for (std::size_t k = 0; k < del.size(); ++k) del[k] = first_cut + static_cast<int>(k);
+    solver.deleteRows(static_cast<int>(del.size()), del.data());
+    for (SparseRow& r : binding) {
+      shared->separator.strip_fixed(r);
+      solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
+                    std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
+                    std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
+    }
+  }
+  if (!fixed.empty()) {
+    for (int c = 0; c < ncols; ++c) {
+      if (fixed[static_cast<std::size_t>(c)] != 0) solver.setColUpper(c, 0.0);
+    }
+  }
+  if (!fixed.empty() || !all_root_cuts.empty()) solver.resolve();
   if (solver.isProvenPrimalInfeasible()) {
-    out.finished = warm.empty();
+    // Without a warm start the LP itself is infeasible; with one, nothing beats it.
+    out.finished = true;
     out.proven_infeasible = warm.empty();
     out.bound = warm.empty() ? -kInfinity : warm_weight;
     out.weight = warm_weight;
     if (!warm.empty()) out.route = model.extract_route(warm.data());
     return out;
   }
+
+  // Drop the fixed columns from the LP: CBC's per-node work scales with the columns.
+  if (!fixed.empty() && out.fixed > 0) {
+    std::vector<int> del;
+    shared->core.clear();
+    for (int c = 0; c < ncols; ++c) {
+      if (fixed[static_cast<std::size_t>(c)] != 0) {
+        del.push_back(c);
+        shared->to_core[static_cast<std::size_t>(c)] = -1;
+      } else {
+        shared->to_core[static_cast<std::size_t>(c)] = static_cast<int>(shared->core.size());
+        shared->core.push_back(c);
+      }
+    }
+    solver.deleteCols(static_cast<int>(del.size()), del.data());
+    for (int k = 0; k < shared->lp_columns(); ++k) solver.setInteger(k);
+    solver.resolve();
+  }
+  const int lp_cols = shared->lp_columns();
 
   CbcModel cbc(solver);
   const int log = static_cast<int>(params.log > 0 ? params.log : (verbose ? 1 : 0));
@@ -287,6 +394,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   if (stop.has_time_limit()) cbc.setMaximumSeconds(std::max(0.0, stop.remaining()));
   if (params.gap > 0.0) cbc.setAllowableFractionGap(params.gap);
   cbc.setNumberStrong(static_cast<int>(params.strong));
+  if (step > 0.0) cbc.setCutoffIncrement(step);
   cbc.setMaximumCutPassesAtRoot(-200);  // negative: keep going while cuts are found
   cbc.setMaximumCutPasses(50);
 
@@ -297,6 +405,10 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   g->setGlobalCuts(true);
   CglKnapsackCover cover;
   if (params.cover) cbc.addCutGenerator(&cover, 1, "cover");
+  CglZeroHalf zerohalf;
+  if (params.zerohalf) cbc.addCutGenerator(&zerohalf, 1, "zerohalf");
+  CglGomory gomory;
+  if (params.gomory) cbc.addCutGenerator(&gomory, 1, "gomory");
   CbcCompareObjective best_first;
   if (params.best_first) cbc.setNodeComparison(best_first);
   Guard guard(shared);
@@ -323,12 +435,27 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     OsiObject* object = cbc.modifiableObject(k);
     const auto* simple = dynamic_cast<const CbcSimpleInteger*>(object);
     if (simple == nullptr) continue;
-    const Column& c = cols[static_cast<std::size_t>(simple->columnNumber())];
+    const Column& c = cols[static_cast<std::size_t>(
+        shared->core[static_cast<std::size_t>(simple->columnNumber())])];
     object->setPriority(c.kind == ColumnKind::Node ? 1 : (c.kind == ColumnKind::Travel ? 2 : 3));
   }
 
   if (!warm.empty()) {
-    cbc.setBestSolution(warm.data(), ncols, -warm_weight, false);
+    bool in_core = true;
+    std::vector<double> lp_warm(static_cast<std::size_t>(lp_cols), 0.0);
+    for (std::size_t c = 0; c < warm.size(); ++c) {
+      const int k = shared->to_core[c];
+      if (k >= 0) {
+        lp_warm[static_cast<std::size_t>(k)] = warm[c];
+      } else if (warm[c] != 0.0) {
+        in_core = false;
+      }
+    }
+    if (in_core) {
+      cbc.setBestSolution(lp_warm.data(), lp_cols, -warm_weight, false);
+    } else {
+      cbc.setCutoff(-warm_weight - step);  // the warm route is kept here, outside CBC
+    }
     shared->best = model.extract_route(warm.data());
     shared->best_weight = warm_weight;
   }
@@ -342,10 +469,12 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   const bool stopped = cbc.isSecondsLimitReached() || cbc.status() == 1 ||
                        cbc.isNodeLimitReached() || cbc.isSolutionLimitReached();
   out.finished = root_complete && !stopped && cbc.status() == 0;
-  out.proven_infeasible = out.finished && cbc.bestSolution() == nullptr;
-  if (cbc.bestSolution() != nullptr) {
-    Route r = model.extract_route(cbc.bestSolution());
-    const double w = model.weight_of(cbc.bestSolution());
+  out.proven_infeasible = out.finished && cbc.bestSolution() == nullptr && warm.empty();
+  if (cbc.bestSolution() != nullptr && cbc.getNumCols() == lp_cols) {
+    std::vector<double> full;
+    const double* x = shared->expand(cbc.bestSolution(), full);
+    Route r = model.extract_route(x);
+    const double w = model.weight_of(x);
     if (!r.nodes.empty() && validate(model.mission(), r).ok() && w > shared->best_weight) {
       shared->best = std::move(r);
       shared->best_weight = w;

@@ -19,12 +19,13 @@ struct CbcOutcome {
   Route route;                 ///< best route CBC accepted; empty if none
   double weight = -kInfinity;  ///< its weight
   std::int64_t nodes = 0;
-  std::int64_t cuts = 0;          ///< lazy cuts generated
-  std::int64_t blossoms = 0;      ///< of which blossom inequalities
-  std::int64_t rejected = 0;      ///< candidate incumbents killed by the guard
-  std::int64_t fixed = 0;         ///< columns fixed to 0 by root reduced costs
-  double lp_bound = kInfinity;    ///< LP relaxation before any cut
-  double root_bound = kInfinity;  ///< LP bound after the root's cutting-plane loop
+  std::int64_t cuts = 0;            ///< lazy cuts generated
+  std::int64_t blossoms = 0;        ///< of which blossom inequalities
+  std::int64_t rejected = 0;        ///< candidate incumbents killed by the guard
+  std::int64_t root_cuts_kept = 0;  ///< root cuts binding at the root LP (the rest dropped)
+  std::int64_t fixed = 0;           ///< columns fixed to 0 by root reduced costs
+  double lp_bound = kInfinity;      ///< LP relaxation before any cut
+  double root_bound = kInfinity;    ///< LP bound after the root's cutting-plane loop
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within

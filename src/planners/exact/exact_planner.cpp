@@ -75,6 +75,9 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.rc_fixing = r.get_bool("rc_fixing", p.rc_fixing);
   p.cover = r.get_bool("cover", p.cover);
   p.blossom = r.get_bool("blossom", p.blossom);
+  p.blossom_exact = r.get_bool("blossom_exact", p.blossom_exact);
+  p.zerohalf = r.get_bool("zerohalf", p.zerohalf);
+  p.gomory = r.get_bool("gomory", p.gomory);
   r.finish();
   return p;
 }
@@ -131,9 +134,9 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     std::cerr << fmt::format(
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), {} "
         "candidates "
-        "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at the root\n",
+        "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at the root, {} root cuts kept\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
-        out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed);
+        out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.root_cuts_kept);
   }
   return result;
 }

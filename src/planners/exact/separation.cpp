@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
+#include <string>
 
 namespace auvplan::exact {
 namespace {
@@ -41,6 +43,30 @@ int Separator::find(int i) {
 }
 
 int Separator::separate(const double* x, std::vector<SparseRow>& out) {
+  const std::size_t before = out.size();
+  const int found = separate_all(x, out);
+  if (!fixed_.empty()) {
+    for (std::size_t r = before; r < out.size(); ++r) strip_fixed(out[r]);
+  }
+  return found;
+}
+
+void Separator::set_fixed(std::vector<std::uint8_t> fixed) { fixed_ = std::move(fixed); }
+
+void Separator::strip_fixed(SparseRow& row) const {
+  if (fixed_.empty()) return;
+  std::size_t k = 0;
+  for (std::size_t j = 0; j < row.idx.size(); ++j) {
+    if (fixed_[static_cast<std::size_t>(row.idx[j])] != 0) continue;
+    row.idx[k] = row.idx[j];
+    row.val[k] = row.val[j];
+    ++k;
+  }
+  row.idx.resize(k);
+  row.val.resize(k);
+}
+
+int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
   x_ = x;
   ++stats_.rounds;
   const std::size_t before = out.size();
@@ -174,13 +200,20 @@ int Separator::separate(const double* x, std::vector<SparseRow>& out) {
     ++mincuts;
   }
   stats_.mincut += mincuts;
-  if (mincuts == 0 && blossoms_) stats_.blossom += separate_blossoms(out);
+  if (mincuts == 0 && blossoms_) {
+    int found = separate_blossoms(out);
+    if (found == 0 && exact_blossoms_) {
+      found = separate_blossoms_exact(out);
+      stats_.blossom_exact += found;
+    }
+    stats_.blossom += found;
+  }
   return static_cast<int>(out.size() - before);
 }
 
 // Handles H: the components of the edges with 0 < x_e < 1; teeth T: any edges of
-// delta(H) (chosen below). Adding the degree rows of H (2 x(E(H)) + x(delta(H)) = 2 y(H) - c, c the path ends
-// in H) to x_e <= 1 on T and dividing by 2 gives, for integral vectors,
+// delta(H) (chosen below). Adding the degree rows of H (2 x(E(H)) + x(delta(H)) = 2 y(H) - c, c the
+// path ends in H) to x_e <= 1 on T and dividing by 2 gives, for integral vectors,
 //   x(E(H)) + x(T) <= y(H) + floor((|T| - c) / 2),
 // a Chvatal-Gomory cut, globally valid, not implied by the LP when |T| - c is odd.
 int Separator::separate_blossoms(std::vector<SparseRow>& out) {
@@ -288,6 +321,248 @@ int Separator::separate_blossoms(std::vector<SparseRow>& out) {
     ++found;
   }
   return found;
+}
+
+namespace {
+
+// A small undirected max-flow (Dinic) for the Gomory-Hu search of the exact blossom
+// separation; nodes 0..n-1, each edge one arc pair (k, k ^ 1).
+class SmallFlow {
+ public:
+  void reset(int n) {
+    first_.assign(static_cast<std::size_t>(n), -1);
+    head_.clear();
+    cap_.clear();
+    next_.clear();
+  }
+  void add_edge(int a, int b, double c) {
+    for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, a}}) {
+      head_.push_back(v);
+      cap_.push_back(c);
+      next_.push_back(first_[static_cast<std::size_t>(u)]);
+      first_[static_cast<std::size_t>(u)] = static_cast<int>(head_.size()) - 1;
+    }
+  }
+  // Max-flow from src to sink, stopped once it reaches `limit`; afterwards source_side(i)
+  // says whether i is reachable from src in the residual graph.
+  double run(int src, int sink, double limit) {
+    const std::size_t n = first_.size();
+    res_ = cap_;
+    level_.assign(n, -1);
+    double total = 0.0;
+    while (total < limit - kSupport && bfs(src, sink)) {
+      iter_ = first_;
+      double phase = 0.0;
+      while (total < limit - kSupport) {
+        const double f = dfs(src, sink, limit - total);
+        if (f <= kSupport) break;
+        total += f;
+        phase += f;
+      }
+      if (phase <= 0.0) break;
+    }
+    bfs(src, sink);
+    return total;
+  }
+  bool source_side(int i) const { return level_[static_cast<std::size_t>(i)] >= 0; }
+
+ private:
+  bool bfs(int src, int sink) {
+    std::fill(level_.begin(), level_.end(), -1);
+    queue_.clear();
+    queue_.push_back(src);
+    level_[static_cast<std::size_t>(src)] = 0;
+    for (std::size_t q = 0; q < queue_.size(); ++q) {
+      const int u = queue_[q];
+      for (int a = first_[static_cast<std::size_t>(u)]; a >= 0;
+           a = next_[static_cast<std::size_t>(a)]) {
+        const int v = head_[static_cast<std::size_t>(a)];
+        if (res_[static_cast<std::size_t>(a)] > kSupport &&
+            level_[static_cast<std::size_t>(v)] < 0) {
+          level_[static_cast<std::size_t>(v)] = level_[static_cast<std::size_t>(u)] + 1;
+          queue_.push_back(v);
+        }
+      }
+    }
+    return level_[static_cast<std::size_t>(sink)] >= 0;
+  }
+  double dfs(int u, int sink, double f) {
+    if (u == sink) return f;
+    for (int& a = iter_[static_cast<std::size_t>(u)]; a >= 0;
+         a = next_[static_cast<std::size_t>(a)]) {
+      const int v = head_[static_cast<std::size_t>(a)];
+      const auto au = static_cast<std::size_t>(a);
+      if (res_[au] <= kSupport ||
+          level_[static_cast<std::size_t>(v)] != level_[static_cast<std::size_t>(u)] + 1) {
+        continue;
+      }
+      const double g = dfs(v, sink, std::min(f, res_[au]));
+      if (g > kSupport) {
+        res_[au] -= g;
+        res_[au ^ 1U] += g;
+        return g;
+      }
+    }
+    return 0.0;
+  }
+
+  std::vector<int> first_, head_, next_, level_, iter_, queue_;
+  std::vector<double> cap_, res_;
+};
+
+}  // namespace
+
+// Letchford, Reinelt and Theis (2008): with w_e = min(x_e, 1 - x_e), a blossom
+//   x(delta(H) \ T) + sum_{e in T} (1 - x_e) >= 1   (|T| - c odd, c the path ends in H)
+// is violated iff one is, with T the edges above 1/2 and the parity repaired by the
+// cheapest flip, for a handle H among the cuts of a Gomory-Hu tree under w. With the
+// degree rows this is the cut x(E(H)) + x(T) <= y(H) + (|T| - c - 1) / 2 used by the
+// heuristic; it is emitted on H or on the rest of the support, whichever is smaller.
+int Separator::separate_blossoms_exact(std::vector<SparseRow>& out) {
+  const auto n = static_cast<NodeIndex>(model_.nodes());
+  const auto& pairs = model_.pairs();
+  const bool path = !model_.closed();
+  std::vector<NodeIndex> nodes;  // support nodes
+  std::vector<int> local(static_cast<std::size_t>(n), -1);
+  for (NodeIndex i = 0; i < n; ++i) {
+    if (model_.node_col(i) >= 0 && y_[static_cast<std::size_t>(i)] > kSupport) {
+      local[static_cast<std::size_t>(i)] = static_cast<int>(nodes.size());
+      nodes.push_back(i);
+    }
+  }
+  const int m = static_cast<int>(nodes.size());
+  if (m < 3) return 0;
+  std::vector<int> support;  // pairs with x_e > 0 between support nodes
+  std::vector<double> xv;
+  SmallFlow flow;
+  flow.reset(m);
+  for (int pi = 0; pi < static_cast<int>(pairs.size()); ++pi) {
+    const Pair& p = pairs[static_cast<std::size_t>(pi)];
+    const int a = local[static_cast<std::size_t>(p.a)];
+    const int b = local[static_cast<std::size_t>(p.b)];
+    if (a < 0 || b < 0) continue;
+    const double v = travel_value(p);
+    if (v <= kSupport) continue;
+    support.push_back(pi);
+    xv.push_back(v);
+    const double w = std::min(v, 1.0 - v);
+    if (w > kSupport) flow.add_edge(a, b, w);
+  }
+  // Gusfield's Gomory-Hu tree: n - 1 minimum cuts, each a candidate handle.
+  std::vector<int> parent(static_cast<std::size_t>(m), 0);
+  std::vector<std::uint8_t> side(static_cast<std::size_t>(m), 0);
+  struct Candidate {
+    double violation;
+    std::vector<std::uint8_t> in_h;
+    std::vector<int> teeth;  // indices into support
+  };
+  std::vector<Candidate> found;
+  std::set<std::string> seen;
+  for (int i = 1; i < m; ++i) {
+    const int t = parent[static_cast<std::size_t>(i)];
+    const double cut = flow.run(i, t, 1.0);
+    for (int j = 0; j < m; ++j) side[static_cast<std::size_t>(j)] = flow.source_side(j) ? 1 : 0;
+    for (int j = i + 1; j < m; ++j) {
+      if (side[static_cast<std::size_t>(j)] != 0 && parent[static_cast<std::size_t>(j)] == t) {
+        parent[static_cast<std::size_t>(j)] = i;
+      }
+    }
+    if (cut >= 1.0 - kViolation) continue;
+    // Teeth and parity on H = the source side.
+    double cost = 0.0;
+    int count = 0;
+    int ends = 0;
+    int flip = -1;
+    double flip_cost = kInfinity;
+    std::vector<int> teeth;
+    for (int k = 0; k < static_cast<int>(support.size()); ++k) {
+      const Pair& p = pairs[static_cast<std::size_t>(support[static_cast<std::size_t>(k)])];
+      const bool ha = side[static_cast<std::size_t>(local[static_cast<std::size_t>(p.a)])] != 0;
+      const bool hb = side[static_cast<std::size_t>(local[static_cast<std::size_t>(p.b)])] != 0;
+      if (ha == hb) continue;
+      const double v = xv[static_cast<std::size_t>(k)];
+      cost += std::min(v, 1.0 - v);
+      if (v > 0.5) {
+        ++count;
+        teeth.push_back(k);
+      }
+      if (std::abs(1.0 - 2.0 * v) < flip_cost) {
+        flip_cost = std::abs(1.0 - 2.0 * v);
+        flip = k;
+      }
+    }
+    if (path) {
+      for (const NodeIndex e : {model_.start(), model_.destination()}) {
+        ends += side[static_cast<std::size_t>(local[static_cast<std::size_t>(e)])];
+      }
+    }
+    if ((count - ends) % 2 == 0) {
+      if (flip < 0) continue;
+      cost += flip_cost;
+      const auto it = std::find(teeth.begin(), teeth.end(), flip);
+      if (it != teeth.end()) {
+        teeth.erase(it);
+      } else {
+        teeth.push_back(flip);
+      }
+    }
+    if (cost >= 1.0 - kViolation) continue;
+    // Normalise H to the side without the first support node, for de-duplication.
+    std::string key(side.size(), '0');
+    for (std::size_t j = 0; j < side.size(); ++j) key[j] = (side[j] != side[0]) ? '1' : '0';
+    if (!seen.insert(key).second) continue;
+    found.push_back({1.0 - cost, std::vector<std::uint8_t>(side.begin(), side.end()), teeth});
+  }
+  std::sort(found.begin(), found.end(),
+            [](const Candidate& a, const Candidate& b) { return a.violation > b.violation; });
+  constexpr std::size_t kMaxPerRound = 20;
+  if (found.size() > kMaxPerRound) found.resize(kMaxPerRound);
+  std::vector<std::uint8_t> is_tooth(support.size(), 0);
+  for (Candidate& c : found) {
+    // Emit on H or on its complement within the support (same parity, same violation).
+    int h_size = 0;
+    for (const auto b : c.in_h) h_size += b;
+    if (2 * h_size > m) {
+      for (auto& b : c.in_h) b = b != 0 ? 0 : 1;
+    }
+    int ends = 0;
+    if (path) {
+      for (const NodeIndex e : {model_.start(), model_.destination()}) {
+        ends += c.in_h[static_cast<std::size_t>(local[static_cast<std::size_t>(e)])];
+      }
+    }
+    auto in_h = [&](NodeIndex v) {
+      const int l = local[static_cast<std::size_t>(v)];
+      return l >= 0 && c.in_h[static_cast<std::size_t>(l)] != 0;
+    };
+    for (const int k : c.teeth) is_tooth[static_cast<std::size_t>(k)] = 1;
+    SparseRow row;
+    auto add_pair = [&](const Pair& p) {
+      for (const int col : p.travel) {
+        if (col >= 0) {
+          row.idx.push_back(col);
+          row.val.push_back(1.0);
+        }
+      }
+    };
+    for (const Pair& p : pairs) {
+      if (in_h(p.a) && in_h(p.b)) add_pair(p);
+    }
+    for (const int k : c.teeth) {
+      add_pair(pairs[static_cast<std::size_t>(support[static_cast<std::size_t>(k)])]);
+      is_tooth[static_cast<std::size_t>(k)] = 0;
+    }
+    for (const NodeIndex v : nodes) {
+      if (in_h(v)) {
+        row.idx.push_back(model_.node_col(v));
+        row.val.push_back(-1.0);
+      }
+    }
+    row.lo = -kInfinity;
+    row.hi = std::floor(0.5 * static_cast<double>(static_cast<int>(c.teeth.size()) - ends));
+    out.push_back(std::move(row));
+  }
+  return static_cast<int>(found.size());
 }
 
 // Dinic's algorithm; on return level_[i] >= 0 exactly for the nodes reachable from the

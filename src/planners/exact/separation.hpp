@@ -18,6 +18,7 @@ struct SeparationStats {
   std::int64_t component = 0;
   std::int64_t mincut = 0;
   std::int64_t blossom = 0;
+  std::int64_t blossom_exact = 0;  ///< of the blossoms, found by the Gomory-Hu search
 };
 
 class Separator {
@@ -28,16 +29,28 @@ class Separator {
   /// Finds a violated cut whenever an integral x is not a route.
   int separate(const double* x, std::vector<SparseRow>& out);
 
+  /// Columns fixed to zero for the whole search (1 = fixed; empty = none): they are left
+  /// out of every cut separated from now on.
+  void set_fixed(std::vector<std::uint8_t> fixed);
+  /// Removes the fixed columns from a row (they are zero in every route still searched).
+  void strip_fixed(SparseRow& row) const;
+
   const SeparationStats& stats() const noexcept { return stats_; }
   /// Whether blossom inequalities are separated (on by default).
   void set_blossoms(bool on) noexcept { blossoms_ = on; }
+  /// Whether the exact (Gomory-Hu, Letchford-Reinelt-Theis) blossom search runs when the
+  /// heuristic finds nothing (off by default; needs blossoms on).
+  void set_exact_blossoms(bool on) noexcept { exact_blossoms_ = on; }
 
  private:
   // Max-flow from the start to `sink` on the support graph, stopping at `limit`.
+  int separate_all(const double* x, std::vector<SparseRow>& out);
   double max_flow(NodeIndex sink, double limit);
   void add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k, std::vector<SparseRow>& out);
   // Fast 2-matching (blossom) inequalities: handles from the fractional support.
   int separate_blossoms(std::vector<SparseRow>& out);
+  // Exact blossom separation: the cuts of a Gomory-Hu tree under min(x_e, 1 - x_e).
+  int separate_blossoms_exact(std::vector<SparseRow>& out);
   double travel_value(const Pair& p) const;
   int find(int i);
 
@@ -47,6 +60,8 @@ class Separator {
   std::vector<int> parent_;
   SeparationStats stats_;
   bool blossoms_ = true;
+  bool exact_blossoms_ = false;
+  std::vector<std::uint8_t> fixed_;
 
   // Support graph for max-flow (arc k and k^1 are the two directions of one edge).
   std::vector<int> head_;

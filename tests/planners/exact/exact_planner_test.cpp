@@ -105,6 +105,22 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
   const PlannerParams blossom_only = {{"rc_fixing", "false"}, {"warm_start", "false"}};
   check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 1400,
                             15, blossom_only);
+  // Exact blossoms, CGL zero-half and Gomory cuts, with and without root fixing (which also
+  // drops the fixed columns from CBC's LP).
+  const PlannerParams extra = {{"blossom_exact", "true"}, {"zerohalf", "true"}, {"gomory", "true"}};
+  check_against_brute_force({.n = 8, .node_tasks = true}, 1500, 15, extra);
+  check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 1600,
+                            15, extra);
+  const PlannerParams exact_no_fixing = {{"blossom_exact", "true"}, {"rc_fixing", "false"}};
+  check_against_brute_force({.n = 7, .closed = true}, 1700, 15, exact_no_fixing);
+}
+
+// Integral weights: root fixing and CBC's cutoff use "a better route is worth at least one
+// more"; node-profit-only missions with integer profits exercise it.
+TEST(ExactPlanner, IntegralWeightsMatchBruteForce) {
+  check_against_brute_force(
+      {.n = 8, .edge_probability = 0.8, .edge_tasks = false, .node_tasks = true, .closed = true},
+      1800, 20);
 }
 
 TEST(ExactPlanner, MissionWithNoRouteInTimeIsInfeasible) {

@@ -22,6 +22,9 @@ struct ExactParams {
   bool rc_fixing = true;          ///< rc_fixing: fix columns by root reduced costs
   bool cover = false;             ///< cover: CGL lifted knapsack covers on the budget row
   bool blossom = true;            ///< blossom: 2-matching (blossom) inequalities
+  bool blossom_exact = false;     ///< blossom_exact: exact (Gomory-Hu) blossoms at the root
+  bool zerohalf = false;          ///< zerohalf: CGL {0,1/2}-Chvatal-Gomory cuts
+  bool gomory = false;            ///< gomory: CGL Gomory mixed-integer cuts
 };
 
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.
