@@ -2,7 +2,8 @@
 //
 //   bench_replan_bench [--states 100] [--missions 5] [--planner auto] [--limit 0.005]
 //                      [--reference 1.0] [--seed 1] [--plan-iterations N] [--ref-cache FILE]
-//                      [--csv FILE] [--malloc default|tuned] [--param key=value]...
+//                      [--csv FILE] [--malloc default|tuned] [--threads T]
+//                      [--param key=value]...
 //
 // For each of `missions` G2 missions (100 waypoints, 4886 edges) a 1 s plan is flown for a
 // random number of legs with log-normal leg-time noise (cv 0.2), then random changes are
@@ -17,7 +18,8 @@
 // every run and machine). --ref-cache FILE: the reference weights are read from FILE when
 // it has them (keyed by mission, state and residual mission), else computed and written to
 // it, so that repeated runs compare against the same references. --csv FILE: one row per
-// re-plan (times in ms, phases, weights). --malloc default: glibc's default trimming of the
+// re-plan (times in ms, phases, weights). --threads T: the warm-started planner's threads
+// (the plan and the reference keep one). --malloc default: glibc's default trimming of the
 // heap (see below; the default here is "tuned": M_TRIM_THRESHOLD 512 MB, M_MMAP_THRESHOLD 64 MB).
 
 #include <fmt/format.h>
@@ -108,6 +110,7 @@ int main(int argc, char** argv) {
   std::string ref_cache;
   std::string csv;
   bool malloc_default = false;
+  int threads = 1;
   PlannerParams params;  // of the warm-started planner only (not the plan, not the reference)
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string k = argv[i];
@@ -130,6 +133,8 @@ int main(int argc, char** argv) {
       ref_cache = v;
     else if (k == "--csv")
       csv = v;
+    else if (k == "--threads")
+      threads = std::max(1, std::atoi(v));
     else if (k == "--param") {
       const std::string kv = v;
       const auto eq = kv.find('=');
@@ -212,6 +217,7 @@ int main(int argc, char** argv) {
         ro.planner = use_planner ? planner : "repair";
         if (use_planner) ro.params = params;
         ro.solve.seed = seed;
+        ro.solve.threads = use_planner ? threads : 1;
         StopCondition stop;
         stop.with_time_limit(limit);
         const double cpu0 = thread_cpu_seconds();

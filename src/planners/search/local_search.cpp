@@ -655,13 +655,9 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
       const double* tw = t_.task_weights();
       const auto a = static_cast<std::size_t>(r.node(p - 1)) * n;
       const auto b = static_cast<std::size_t>(r.node(p + len));
-      double out_t = -r.forward_time(p - 1, p + len);
-      double out_w = 0.0;
-      for (int q = p - 1; q < p + len; ++q) out_w -= r.leg_weight(q);
-      for (int q = p; q < p + len; ++q) {
-        out_t -= t_.node_time(r.node(q));
-        out_w -= t_.node_weight(r.node(q));
-      }
+      const RunOut out = run_out(t_, r, p, len);
+      const double out_t = out.dt;
+      const double out_w = out.dw;
       for (const NodeIndex k : free_) {
         const auto kn = static_cast<std::size_t>(k) * n;
         const double dt =

@@ -154,16 +154,28 @@ inline bool run_replaceable(const LegTable& t, const SearchRoute& r, int p, int 
 
 /// Replace the `len` (0..2) nodes at positions p..p+len-1 by the `count` (0..2) unvisited
 /// nodes ks, in order: legs p-1 .. p+len-1 give way to node(p-1) -> ks... -> node(p+len).
+/// What taking out the `len` nodes at positions p..p+len-1 and their len + 1 legs
+/// (p-1 .. p+len-1) changes, before any new leg: dt and dw (both <= 0).
+struct RunOut {
+  double dt = 0.0;
+  double dw = 0.0;
+};
+inline RunOut run_out(const LegTable& t, const SearchRoute& r, int p, int len) noexcept {
+  RunOut out{-r.forward_time(p - 1, p + len), 0.0};
+  for (int q = p - 1; q < p + len; ++q) out.dw -= r.leg_weight(q);
+  for (int q = p; q < p + len; ++q) {
+    out.dt -= t.node_time(r.node(q));
+    out.dw -= t.node_weight(r.node(q));
+  }
+  return out;
+}
+
 inline Delta run_delta(const LegTable& t, const SearchRoute& r, int p, int len, const NodeIndex* ks,
                        int count, double slack) noexcept {
   if (!run_replaceable(t, r, p, len, count)) return {};
-  double base_dt = -r.forward_time(p - 1, p + len);
-  double base_dw = 0.0;
-  for (int q = p - 1; q < p + len; ++q) base_dw -= r.leg_weight(q);
-  for (int q = p; q < p + len; ++q) {
-    base_dt -= t.node_time(r.node(q));
-    base_dw -= t.node_weight(r.node(q));
-  }
+  const RunOut out = run_out(t, r, p, len);
+  double base_dt = out.dt;
+  double base_dw = out.dw;
   NodeIndex a[3];
   NodeIndex b[3];
   NodeIndex prev = r.node(p - 1);
