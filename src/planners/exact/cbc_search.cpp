@@ -305,7 +305,9 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     shared->cuts += static_cast<std::int64_t>(root_cuts.size());
     for (SparseRow& r : root_cuts) all_root_cuts.push_back(std::move(r));
     solver.resolve();
+    ++out.root_rounds;
   }
+  out.root_seconds = stop.elapsed();
   out.root_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   // Integral weights (OPLib, Tsiligirides): a better route is worth at least one more, so
   // anything bounded below incumbent + 1 is pruned.
@@ -396,7 +398,8 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   cbc.setNumberStrong(static_cast<int>(params.strong));
   if (step > 0.0) cbc.setCutoffIncrement(step);
   cbc.setMaximumCutPassesAtRoot(-200);  // negative: keep going while cuts are found
-  cbc.setMaximumCutPasses(50);
+  cbc.setMaximumCutPasses(static_cast<int>(params.passes));
+  cbc.setNumberBeforeTrust(static_cast<int>(params.trust));
 
   LazyCuts generator(shared);
   cbc.addCutGenerator(&generator, 1, "gsec", true, true, false, 1);

@@ -26,6 +26,8 @@ struct CbcOutcome {
   std::int64_t fixed = 0;           ///< columns fixed to 0 by root reduced costs
   double lp_bound = kInfinity;      ///< LP relaxation before any cut
   double root_bound = kInfinity;    ///< LP bound after the root's cutting-plane loop
+  std::int64_t root_rounds = 0;     ///< LP solves in the root's cutting-plane loop
+  double root_seconds = 0.0;        ///< elapsed (stop condition's clock) when the loop ended
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within

@@ -76,6 +76,8 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.cover = r.get_bool("cover", p.cover);
   p.blossom = r.get_bool("blossom", p.blossom);
   p.blossom_exact = r.get_bool("blossom_exact", p.blossom_exact);
+  p.trust = r.get_int("trust", p.trust, 0, 1000);
+  p.passes = r.get_int("passes", p.passes, 1, 1000);
   p.zerohalf = r.get_bool("zerohalf", p.zerohalf);
   p.gomory = r.get_bool("gomory", p.gomory);
   r.finish();
@@ -134,9 +136,11 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     std::cerr << fmt::format(
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), {} "
         "candidates "
-        "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at the root, {} root cuts kept\n",
+        "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at the root, {} root cuts kept, root "
+        "loop {} rounds to {:.2f} s\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
-        out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.root_cuts_kept);
+        out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.root_cuts_kept,
+        out.root_rounds, out.root_seconds);
   }
   return result;
 }

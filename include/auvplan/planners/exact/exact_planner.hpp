@@ -23,6 +23,8 @@ struct ExactParams {
   bool cover = false;             ///< cover: CGL lifted knapsack covers on the budget row
   bool blossom = true;            ///< blossom: 2-matching (blossom) inequalities
   bool blossom_exact = false;     ///< blossom_exact: exact (Gomory-Hu) blossoms at the root
+  std::int64_t trust = 10;        ///< trust: CBC's strong branchings before trusting pseudo-costs
+  std::int64_t passes = 50;       ///< passes: cut passes per tree node
   bool zerohalf = false;          ///< zerohalf: CGL {0,1/2}-Chvatal-Gomory cuts
   bool gomory = false;            ///< gomory: CGL Gomory mixed-integer cuts
 };
