@@ -454,7 +454,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
         in_core = false;
       }
     }
-    if (in_core) {
+    if (in_core && params.warm_incumbent) {
       cbc.setBestSolution(lp_warm.data(), lp_cols, -warm_weight, false);
     } else {
       cbc.setCutoff(-warm_weight - step);  // the warm route is kept here, outside CBC

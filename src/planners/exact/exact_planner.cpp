@@ -78,6 +78,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.blossom_exact = r.get_bool("blossom_exact", p.blossom_exact);
   p.trust = r.get_int("trust", p.trust, 0, 1000);
   p.passes = r.get_int("passes", p.passes, 1, 1000);
+  p.warm_incumbent = r.get_bool("warm_incumbent", p.warm_incumbent);
   p.zerohalf = r.get_bool("zerohalf", p.zerohalf);
   p.gomory = r.get_bool("gomory", p.gomory);
   r.finish();

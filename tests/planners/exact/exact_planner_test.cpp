@@ -113,6 +113,10 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
                             15, extra);
   const PlannerParams exact_no_fixing = {{"blossom_exact", "true"}, {"rc_fixing", "false"}};
   check_against_brute_force({.n = 7, .closed = true}, 1700, 15, exact_no_fixing);
+  // The warm route only as CBC's cutoff (as when root fixing removed one of its columns).
+  const PlannerParams cutoff_only = {{"warm_incumbent", "false"}};
+  check_against_brute_force({.n = 8, .node_tasks = true}, 1900, 15, cutoff_only);
+  check_against_brute_force({.n = 7, .closed = true}, 1950, 15, cutoff_only);
 }
 
 // Integral weights: root fixing and CBC's cutoff use "a better route is worth at least one

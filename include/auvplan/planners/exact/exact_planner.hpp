@@ -25,8 +25,10 @@ struct ExactParams {
   bool blossom_exact = false;     ///< blossom_exact: exact (Gomory-Hu) blossoms at the root
   std::int64_t trust = 10;        ///< trust: CBC's strong branchings before trusting pseudo-costs
   std::int64_t passes = 50;       ///< passes: cut passes per tree node
-  bool zerohalf = false;          ///< zerohalf: CGL {0,1/2}-Chvatal-Gomory cuts
-  bool gomory = false;            ///< gomory: CGL Gomory mixed-integer cuts
+  bool warm_incumbent =
+      true;               ///< warm_incumbent: the warm route is CBC's incumbent (else a cutoff)
+  bool zerohalf = false;  ///< zerohalf: CGL {0,1/2}-Chvatal-Gomory cuts
+  bool gomory = false;    ///< gomory: CGL Gomory mixed-integer cuts
 };
 
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.
