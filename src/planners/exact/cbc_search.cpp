@@ -315,6 +315,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   // Root reduced-cost fixing: a column whose reduced cost alone takes the root bound below
   // the incumbent (+ step) can never be in a better route. This empties most of a dense graph.
   std::vector<std::uint8_t> fixed;
+  std::vector<int> fixed_one;  // columns at 1 whose removal costs more than the slack
   if (params.rc_fixing && !warm.empty() && solver.isProvenOptimal()) {
     const double* rc = solver.getReducedCost();
     const double* x = solver.getColSolution();
@@ -324,8 +325,12 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
       if (x[c] < 1e-9 && cols[static_cast<std::size_t>(c)].lb == 0.0 && rc[c] > slack + 1e-6) {
         fixed[static_cast<std::size_t>(c)] = 1;
         ++out.fixed;
+      } else if (x[c] > 1.0 - 1e-9 && cols[static_cast<std::size_t>(c)].lb == 0.0 &&
+                 -rc[c] > slack + 1e-6) {
+        fixed_one.push_back(c);
       }
     }
+    out.fixed_one = static_cast<std::int64_t>(fixed_one.size());
   }
   // Only the root cuts binding at the root LP stay (the others are separated again when
   // violated), and the fixed columns, zero in every route still searched, leave them and
@@ -355,6 +360,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     for (int c = 0; c < ncols; ++c) {
       if (fixed[static_cast<std::size_t>(c)] != 0) solver.setColUpper(c, 0.0);
     }
+    for (const int c : fixed_one) solver.setColLower(c, 1.0);
   }
   if (!fixed.empty() || !all_root_cuts.empty()) solver.resolve();
   if (solver.isProvenPrimalInfeasible()) {
@@ -453,6 +459,9 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
       } else if (warm[c] != 0.0) {
         in_core = false;
       }
+    }
+    for (const int c : fixed_one) {
+      if (warm[static_cast<std::size_t>(c)] == 0.0) in_core = false;
     }
     if (in_core && params.warm_incumbent) {
       cbc.setBestSolution(lp_warm.data(), lp_cols, -warm_weight, false);

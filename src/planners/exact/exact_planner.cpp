@@ -137,11 +137,12 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     std::cerr << fmt::format(
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), {} "
         "candidates "
-        "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at the root, {} root cuts kept, root "
+        "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at the root, {} root "
+        "cuts kept, root "
         "loop {} rounds to {:.2f} s\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
-        out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.root_cuts_kept,
-        out.root_rounds, out.root_seconds);
+        out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.fixed_one,
+        out.root_cuts_kept, out.root_rounds, out.root_seconds);
   }
   return result;
 }
