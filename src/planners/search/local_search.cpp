@@ -217,13 +217,53 @@ bool LocalSearch::swap_at(SearchRoute& r, int p) {
 }
 
 bool LocalSearch::or_opt_at(SearchRoute& r, int p) {
+  // Without transit every leg does its task: the segment's removal (the legs into and out
+  // of it, the closing leg, and for the reversed segment its reverse time) is the same for
+  // every target leg, so it is summed once per segment and orientation (`cut`), and each
+  // target adds its three scalar legs; with transit or_opt_delta chooses the modes.
+  const bool scalar = !t_.allow_transit();
+  const auto n = t_.size();
+  const double* tt = t_.task_times();
+  const double* tw = t_.task_weights();
+  struct Cut {
+    int i = -1;
+    int e = -1;
+    double dt[2] = {0.0, 0.0};  ///< forwards, reversed (+infinity: cannot be reversed)
+    double dw = 0.0;
+  } cut;
+  auto prepare = [&](int i, int e) {
+    cut.i = i;
+    cut.e = e;
+    const auto a = static_cast<std::size_t>(r.node(i - 1));
+    const auto b = static_cast<std::size_t>(r.node(e + 1));
+    const double out = tt[a * n + b] - r.leg_time(i - 1) - r.leg_time(e);
+    cut.dt[0] = out;
+    const double back = r.reverse_time(i, e);
+    cut.dt[1] = back == kInfinity ? kInfinity : out + back - r.forward_time(i, e);
+    cut.dw = tw[a * n + b] - r.leg_weight(i - 1) - r.leg_weight(e);
+  };
   auto attempt = [&](int i, int e, int to, bool reversed) {
     const int m = r.legs();
     if (i < 1 || e > m - 1 || e < i || to < 0 || to > m - 1 || (to >= i - 1 && to <= e)) {
       return false;
     }
     const double slack = t_.budget() - r.time();
-    const Delta d = or_opt_delta(t_, r, i, e, to, reversed, slack);
+    Delta d;
+    if (scalar) {
+      if (cut.i != i || cut.e != e) prepare(i, e);
+      const double base = cut.dt[reversed ? 1 : 0];
+      if (base == kInfinity) return false;
+      const auto first = static_cast<std::size_t>(reversed ? r.node(e) : r.node(i));
+      const auto last = static_cast<std::size_t>(reversed ? r.node(i) : r.node(e));
+      const auto x = static_cast<std::size_t>(r.node(to)) * n;
+      const auto y = static_cast<std::size_t>(r.node(to + 1));
+      d.dt = base - r.leg_time(to) + tt[x + first] + tt[last * n + y];
+      if (!(d.dt < kInfinity)) return false;
+      d.dw = cut.dw - r.leg_weight(to) + tw[x + first] + tw[last * n + y];
+      d.ok = true;
+    } else {
+      d = or_opt_delta(t_, r, i, e, to, reversed, slack);
+    }
     if (!reorders(d, slack)) return false;
     mark(r.node(i - 1));
     mark(r.node(e + 1));
@@ -385,37 +425,58 @@ bool LocalSearch::add_scan(SearchRoute& r, bool record) {
 }
 
 void LocalSearch::scan_insertions(const SearchRoute& r, NodeIndex k, double slack) {
+  // insert_delta's sums in its order, without the modes; the bests in locals until the end.
+  const auto n = t_.size();
   const auto ki = static_cast<std::size_t>(k);
-  fits_[ki].a = -1;
-  by_weight_[ki].a = -1;
-  by_time_[ki].a = -1;
-  for_each_insert_leg(r, k, [&](int p) { consider_insertion(r, k, p, slack); });
+  const double* in_t = t_.task_times() + ki;
+  const double* in_w = t_.task_weights() + ki;
+  const double* out_t = t_.task_times() + ki * n;
+  const double* out_w = t_.task_weights() + ki * n;
+  const double nt = t_.node_time(k);
+  const double nw = t_.node_weight(k);
+  InsertBest fit;
+  InsertBest by_weight;
+  InsertBest by_time;
+  for_each_insert_leg(r, k, [&](int p) {
+    const NodeIndex a = r.node(p);
+    const NodeIndex b = r.node(p + 1);
+    const auto ai = static_cast<std::size_t>(a) * n;
+    const auto bi = static_cast<std::size_t>(b);
+    note_insertion(fit, by_weight, by_time, nt - r.leg_time(p) + in_t[ai] + out_t[bi],
+                   nw - r.leg_weight(p) + in_w[ai] + out_w[bi], a, b, slack);
+  });
+  fits_[ki] = fit;
+  by_weight_[ki] = by_weight;
+  by_time_[ki] = by_time;
 }
 
 void LocalSearch::consider_insertion(const SearchRoute& r, NodeIndex k, int p, double slack) {
-  // insert_delta's sums in its order, without the modes.
   const auto n = t_.size();
   const auto ki = static_cast<std::size_t>(k);
   const NodeIndex a = r.node(p);
-  const auto ai = static_cast<std::size_t>(a);
-  const auto bi = static_cast<std::size_t>(r.node(p + 1));
-  const double dt =
-      t_.node_time(k) - r.leg_time(p) + t_.task_times()[ai * n + ki] + t_.task_times()[ki * n + bi];
-  const double dw = t_.node_weight(k) - r.leg_weight(p) + t_.task_weights()[ai * n + ki] +
-                    t_.task_weights()[ki * n + bi];
+  const NodeIndex b = r.node(p + 1);
+  const auto ai = static_cast<std::size_t>(a) * n;
+  const auto bi = static_cast<std::size_t>(b);
+  note_insertion(
+      fits_[ki], by_weight_[ki], by_time_[ki],
+      t_.node_time(k) - r.leg_time(p) + t_.task_times()[ai + ki] + t_.task_times()[ki * n + bi],
+      t_.node_weight(k) - r.leg_weight(p) + t_.task_weights()[ai + ki] +
+          t_.task_weights()[ki * n + bi],
+      a, b, slack);
+}
+
+void LocalSearch::note_insertion(InsertBest& fit, InsertBest& by_weight, InsertBest& by_time,
+                                 double dt, double dw, NodeIndex a, NodeIndex b, double slack) {
   if (!(dt < kInfinity) || dw <= kWeightEps) return;
-  const auto b = static_cast<NodeIndex>(bi);
-  InsertBest& w = by_weight_[ki];
-  if (w.a < 0 || dw > w.dw + kWeightEps || (dw >= w.dw - kWeightEps && dt < w.dt)) {
-    w = {0.0, dt, dw, a, b};
+  if (by_weight.a < 0 || dw > by_weight.dw + kWeightEps ||
+      (dw >= by_weight.dw - kWeightEps && dt < by_weight.dt)) {
+    by_weight = {0.0, dt, dw, a, b};
   }
-  InsertBest& t = by_time_[ki];
-  if (t.a < 0 || dt < t.dt) t = {0.0, dt, dw, a, b};
+  if (by_time.a < 0 || dt < by_time.dt) by_time = {0.0, dt, dw, a, b};
   if (dt > slack) return;
   // Weight per added time; an insertion that saves time ranks above all others.
   const double ratio = dt > 1e-12 ? dw / dt : 1e300 * (1.0 + dw);
-  InsertBest& c = fits_[ki];
-  if (c.a < 0 || ratio > c.ratio) c = {ratio, dt, dw, a, b};
+  if (fit.a < 0 || ratio > fit.ratio) fit = {ratio, dt, dw, a, b};
 }
 
 bool LocalSearch::add_with_modes(SearchRoute& r) {

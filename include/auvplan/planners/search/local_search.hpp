@@ -113,6 +113,10 @@ class LocalSearch {
   void scan_insertions(const SearchRoute& r, NodeIndex k, double slack);
   /// Compares inserting k into leg p with k's best insertions so far.
   void consider_insertion(const SearchRoute& r, NodeIndex k, int p, double slack);
+  struct InsertBest;
+  /// Keeps an insertion (dt, dw) into leg a -> b if it beats one of the three bests.
+  static void note_insertion(InsertBest& fit, InsertBest& by_weight, InsertBest& by_time, double dt,
+                             double dw, NodeIndex a, NodeIndex b, double slack);
   /// exchange(); `have_spend`: spend_ops_ already holds the route's best insertions and
   /// free_ its unvisited, non-tabu waypoints.
   bool exchange_from(SearchRoute& r, bool have_spend);
