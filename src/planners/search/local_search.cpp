@@ -9,6 +9,13 @@ namespace auvplan::search {
 namespace {
 
 constexpr double kNoSlack = -kInfinity;  // mode choice: the quickest combination
+// Path insertions of two (three) waypoints cost legs x degree^2 (^3) evaluations: searched
+// when the mean degree is at most these (a complete graph of 100 waypoints would cost
+// 44 x 99^2 per call).
+constexpr double kPathDegree2 = 12.0;
+constexpr double kPathDegree3 = 7.0;
+// Longest run the repair drops at once when no single waypoint can go.
+constexpr int kBypassRun = 4;
 
 }  // namespace
 
@@ -27,7 +34,14 @@ LocalSearch::LocalSearch(const LegTable& table, const NeighbourLists& neighbours
       next_scan_(table.size(), 0),
       tabu_(table.size(), 0),
       pinned_(table.size(), 0),
-      dirty_(table.size(), 1) {}
+      dirty_(table.size(), 1) {
+  if (!nb_.full() || t_.size() == 0) return;
+  std::size_t arcs = 0;
+  for (NodeIndex i = 0; i < static_cast<NodeIndex>(t_.size()); ++i) arcs += nb_.of(i).size();
+  const double degree = static_cast<double>(arcs) / static_cast<double>(t_.size());
+  path_insertions_ = degree <= kPathDegree3 ? 3 : degree <= kPathDegree2 ? 2 : 0;
+  if (path_insertions_ > 0) free_mark_.assign(t_.size(), 0);
+}
 
 int LocalSearch::positions(const SearchRoute& r, NodeIndex v, int out[2]) const {
   const int q = r.position(v);
@@ -529,6 +543,45 @@ void LocalSearch::push_spend(const Op& by_weight, const Op& by_time) {
   if (by_time.p >= 0 && by_time.p != by_weight.p) spend_ops_.push_back(by_time);
 }
 
+void LocalSearch::add_path_spends(const SearchRoute& r) {
+  // free_ holds the unvisited, non-tabu waypoints.
+  for (const NodeIndex k : free_) free_mark_[static_cast<std::size_t>(k)] = 1;
+  auto is_free = [&](NodeIndex v) { return free_mark_[static_cast<std::size_t>(v)] != 0; };
+  auto offer = [&](int p, const NodeIndex* ks, int count) {
+    const Delta d = run_delta(t_, r, p + 1, 0, ks, count, kInfinity);
+    if (!d.ok || d.dw <= kWeightEps) return;
+    spend_ops_.push_back({Op::InsertPath,
+                          p,
+                          ks[0],
+                          d.dt,
+                          d.dw,
+                          {d.modes[0], d.modes[1], d.modes[2], d.modes[3]},
+                          ks[1],
+                          count == 3 ? ks[2] : -1});
+  };
+  for (int p = 0; p < r.legs(); ++p) {
+    const NodeIndex a = r.node(p);
+    const NodeIndex b = r.node(p + 1);
+    for (const NodeIndex k1 : nb_.of(a)) {
+      if (!is_free(k1) || !t_.usable(a, k1)) continue;
+      for (const NodeIndex k2 : nb_.of(k1)) {
+        if (k2 == b || !is_free(k2) || !t_.usable(k1, k2)) continue;
+        NodeIndex ks[3] = {k1, k2, -1};
+        if (t_.usable(k2, b)) offer(p, ks, 2);
+        if (path_insertions_ < 3) continue;
+        for (const NodeIndex k3 : nb_.of(k2)) {
+          if (k3 == b || k3 == k1 || !is_free(k3) || !t_.usable(k2, k3) || !t_.usable(k3, b)) {
+            continue;
+          }
+          ks[2] = k3;
+          offer(p, ks, 3);
+        }
+      }
+    }
+  }
+  for (const NodeIndex k : free_) free_mark_[static_cast<std::size_t>(k)] = 0;
+}
+
 bool LocalSearch::conflict(const Op& spend, const Op& free) {
   // A removal at q touches legs q-1 and q; a leg toggle touches its own leg.
   if (free.kind == Op::Remove) return free.p == spend.p || free.p == spend.p + 1;
@@ -541,7 +594,9 @@ void LocalSearch::apply_pair(SearchRoute& r, const Op& spend, const Op* free) {
   // The waypoints next to every changed leg are marked for the next shorten().
   mark(r.node(spend.p));
   mark(r.node(spend.p + 1));
-  if (spend.kind == Op::Insert) mark(spend.k);
+  if (spend.kind == Op::Insert || spend.kind == Op::InsertPath) mark(spend.k);
+  if (spend.kind == Op::InsertPath) mark(spend.k2);
+  if (spend.kind == Op::InsertPath && spend.k3 >= 0) mark(spend.k3);
   if (free != nullptr) {
     if (free->kind == Op::Toggle) {
       mark(r.node(free->p));
@@ -554,6 +609,9 @@ void LocalSearch::apply_pair(SearchRoute& r, const Op& spend, const Op* free) {
   auto apply_spend = [&] {
     if (spend.kind == Op::Insert) {
       r.insert(spend.p, spend.k, spend.modes[0], spend.modes[1]);
+    } else if (spend.kind == Op::InsertPath) {
+      const NodeIndex ks[3] = {spend.k, spend.k2, spend.k3};
+      r.replace_run(spend.p + 1, 0, {ks, spend.k3 >= 0 ? 3U : 2U}, spend.modes);
     } else {
       r.set_mode(spend.p, spend.modes[0]);
     }
@@ -633,6 +691,7 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
     }
   }
   spend_ready_ = false;
+  if (path_insertions_ > 0) add_path_spends(r);
   if (t_.allow_transit()) {
     for (int p = 0; p < m; ++p) {
       if (r.mode(p) != kTransit) continue;
@@ -671,10 +730,11 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
   // scores: a nearer waypoint for a farther one) frees time for the next insertion.
   int rp_p = -1;
   int rp_len = 1;
-  NodeIndex rp_k = -1;
+  NodeIndex rp_ks[3] = {-1, -1, -1};
+  int rp_count = 1;
   Delta rp;
   double best_saving = -kTimeEps;
-  auto consider_replace = [&](int p, int len, NodeIndex k, const Delta& d) {
+  auto consider_replace = [&](int p, int len, const NodeIndex* ks, int count, const Delta& d) {
     const bool gain = d.dw > best_gain;
     const bool saving = best_gain <= kWeightEps && d.dw >= -kWeightEps && d.dw <= kWeightEps &&
                         d.dt < best_saving && (rp_p < 0 || rp.dw <= kWeightEps);
@@ -683,7 +743,8 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
       if (!gain) best_saving = d.dt;
       rp_p = p;
       rp_len = len;
-      rp_k = k;
+      std::copy(ks, ks + count, rp_ks);
+      rp_count = count;
       rp = d;
     }
   };
@@ -691,7 +752,7 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
     if (r.visited(k) || tabu(k)) return;
     const Delta d = run_delta(t_, r, p, len, &k, 1, slack);
     if (!d.ok || d.dt > slack) return;
-    consider_replace(p, len, k, d);
+    consider_replace(p, len, &k, 1, d);
   };
   const int longest = params_.run_moves ? 2 : 1;
   for (int p = 1; p < m; ++p) {
@@ -728,12 +789,46 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
         d.ok = true;
         d.dt = dt;
         d.dw = out_w + t_.node_weight(k) + tw[a + static_cast<std::size_t>(k)] + tw[kn + b];
-        consider_replace(p, len, k, d);
+        consider_replace(p, len, &k, 1, d);
       }
     }
   }
+  if (path_insertions_ > 0) {
+    // Sparse graphs: one or two waypoints replaced by a path of two or three free ones.
+    for (const NodeIndex k : free_) free_mark_[static_cast<std::size_t>(k)] = 1;
+    auto is_free = [&](NodeIndex v) { return free_mark_[static_cast<std::size_t>(v)] != 0; };
+    auto offer = [&](int p, int len, const NodeIndex* ks, int count) {
+      const Delta d = run_delta(t_, r, p, len, ks, count, slack);
+      if (d.ok && d.dt <= slack) consider_replace(p, len, ks, count, d);
+    };
+    for (int p = 1; p < m; ++p) {
+      if (pinned(r.node(p))) continue;
+      for (int len = 1; len <= 2; ++len) {
+        if (len == 2 && (p + 2 > m || pinned(r.node(p + 1)))) break;
+        const NodeIndex a = r.node(p - 1);
+        const NodeIndex b = r.node(p + len);
+        for (const NodeIndex k1 : nb_.of(a)) {
+          if (!is_free(k1) || !t_.usable(a, k1)) continue;
+          for (const NodeIndex k2 : nb_.of(k1)) {
+            if (k2 == b || !is_free(k2) || !t_.usable(k1, k2)) continue;
+            NodeIndex ks[3] = {k1, k2, -1};
+            if (t_.usable(k2, b)) offer(p, len, ks, 2);
+            if (path_insertions_ < 3) continue;
+            for (const NodeIndex k3 : nb_.of(k2)) {
+              if (k3 == b || k3 == k1 || !is_free(k3) || !t_.usable(k2, k3) || !t_.usable(k3, b)) {
+                continue;
+              }
+              ks[2] = k3;
+              offer(p, len, ks, 3);
+            }
+          }
+        }
+      }
+    }
+    for (const NodeIndex k : free_) free_mark_[static_cast<std::size_t>(k)] = 0;
+  }
   if (rp_p >= 0 && (rp.dw > kWeightEps || best_spend == nullptr)) {
-    r.replace_run(rp_p, rp_len, {&rp_k, 1}, rp.modes.data());
+    r.replace_run(rp_p, rp_len, {rp_ks, static_cast<std::size_t>(rp_count)}, rp.modes.data());
     mark_at(r, rp_p);
   } else if (best_spend != nullptr) {
     apply_pair(r, *best_spend, direct ? nullptr : best_free);
@@ -777,6 +872,25 @@ bool LocalSearch::repair(SearchRoute& r) {
         }
       }
     }
+    int best_len = 1;
+    if (best_p < 0) {
+      // No single waypoint can go (sparse graphs: no edge joins its neighbours): the run
+      // from p of at most kBypassRun waypoints whose outer neighbours are joined.
+      for (int p = 1; p < m; ++p) {
+        const int len = bypass_run(r, p, kBypassRun);
+        if (len <= 1) continue;
+        const Delta d = run_delta(t_, r, p, len, nullptr, 0, kNoSlack);
+        if (!d.ok || d.dt >= -kTimeEps) continue;
+        const double key = d.dw / d.dt;
+        if (key < best_key) {
+          best_key = key;
+          best_p = p;
+          best_len = len;
+          best_toggle = false;
+          best_mode = d.modes[0];
+        }
+      }
+    }
     if (best_p < 0) {
       // Only pinned waypoints left to drop: unpin them and try again.
       bool unpinned = false;
@@ -792,11 +906,12 @@ bool LocalSearch::repair(SearchRoute& r) {
     }
     if (best_toggle) {
       r.set_mode(best_p, best_mode);
-      mark_at(r, best_p);
+    } else if (best_len > 1) {
+      r.replace_run(best_p, best_len, {}, &best_mode);
     } else {
       r.remove(best_p, best_mode);
-      mark_at(r, best_p);
     }
+    mark_at(r, best_p);
   }
   return true;
 }
@@ -856,6 +971,16 @@ bool LocalSearch::restart_small(SearchRoute& r, Rng& rng) {
     return true;
   }
   return false;
+}
+
+int LocalSearch::bypass_run(const SearchRoute& r, int p, int longest) const {
+  const NodeIndex before = r.node(p - 1);
+  for (int len = 2; len <= longest && p + len <= r.legs(); ++len) {
+    if (pinned(r.node(p + len - 1))) return 0;
+    if (!run_replaceable(t_, r, p, len, 0)) return 0;
+    if (t_.usable(before, r.node(p + len))) return pinned(r.node(p)) ? 0 : len;
+  }
+  return 0;
 }
 
 bool LocalSearch::force_random(SearchRoute& r, Rng& rng) {
@@ -951,14 +1076,27 @@ void LocalSearch::perturb(SearchRoute& r, Rng& rng) {
   if (kind <= 1) {
     // A run of consecutive waypoints.
     int p = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(interior)));
-    for (std::uint64_t c = 0; c < count && p < r.legs(); ++c) {
+    for (std::uint64_t c = 0; c < count && p < r.legs();) {
       const Delta d = remove_delta(t_, r, p, kInfinity);
       if (d.ok) {
         tabu_[static_cast<std::size_t>(r.node(p))] = stamp_;
         r.remove(p, d.modes[0]);
         mark_at(r, p);
+        ++c;
+        continue;
+      }
+      // No edge joins p's neighbours (sparse graphs): the shortest longer run from p whose
+      // outer neighbours are joined goes instead.
+      const int len = bypass_run(r, p, static_cast<int>(count - c));
+      if (len > 0) {
+        for (int q = p; q < p + len; ++q) tabu_[static_cast<std::size_t>(r.node(q))] = stamp_;
+        const std::uint8_t mode = t_.default_mode(r.node(p - 1), r.node(p + len));
+        r.replace_run(p, len, {}, &mode);
+        mark_at(r, p);
+        c += static_cast<std::uint64_t>(len);
       } else {
         ++p;
+        ++c;
       }
     }
     return;

@@ -35,12 +35,13 @@ SolveResult solve(const Mission& m, std::int64_t iterations, std::uint64_t seed 
 /// Solves `count` random missions and compares with brute force: never above the optimum,
 /// equal to it on all but `misses` of them.
 void expect_optimal(const RandomMissionOptions& o, int count, std::uint64_t salt, int misses = 0,
-                    const PlannerParams& params = {}) {
+                    const PlannerParams& params = {}, std::int64_t iterations = 60) {
   int missed = 0;
   for (int k = 0; k < count; ++k) {
     const Mission m = random_mission(salt * 1000 + static_cast<std::uint64_t>(k), o);
     const double best = brute_force_weight(m);
-    const SolveResult r = solve(m, 60, static_cast<std::uint64_t>(k) + 1, 1, std::nullopt, params);
+    const SolveResult r =
+        solve(m, iterations, static_cast<std::uint64_t>(k) + 1, 1, std::nullopt, params);
     const ValidationReport v = validate(m, r.route);
     if (best < 0.0) {
       EXPECT_FALSE(r.found_feasible) << "mission " << k;
@@ -70,6 +71,21 @@ TEST(AutoPlanner, SparseGraphIsOptimal) {
   expect_optimal(o, 30, 3);
   o.tour = true;
   expect_optimal(o, 30, 4);
+}
+
+// Degree about 3: single removals and insertions rarely exist, so the search relies on
+// paths of 2-3 waypoints inserted into a leg or replacing 1-2 waypoints, and on dropping
+// runs whose ends are joined. Known misses: 4 and 2 of 20 (10 and 4 before those moves),
+// local optima that even 600 iterations do not leave.
+TEST(AutoPlanner, VerySparseGraphsAreNearlyOptimal) {
+  RandomMissionOptions o;
+  o.waypoints = 11;
+  o.density = 0.3;
+  o.budget_share = 0.6;
+  expect_optimal(o, 20, 14, 4, {}, 600);
+  o.node_tasks = true;
+  o.tour = true;
+  expect_optimal(o, 20, 15, 2, {}, 600);
 }
 
 TEST(AutoPlanner, NodeAndEdgeProfitsAreOptimal) {

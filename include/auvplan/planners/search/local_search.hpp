@@ -78,12 +78,14 @@ class LocalSearch {
 
  private:
   struct Op {
-    enum Kind : std::uint8_t { Insert, Remove, RemoveRun, Toggle } kind;
+    enum Kind : std::uint8_t { Insert, InsertPath, Remove, RemoveRun, Toggle } kind;
     int p;        ///< leg (Insert, Toggle) or first position (Remove, RemoveRun)
-    NodeIndex k;  ///< inserted node (Insert, Replace)
+    NodeIndex k;  ///< inserted node (Insert; InsertPath: the first)
     double dt;
     double dw;
-    std::uint8_t modes[2];
+    std::uint8_t modes[4];
+    NodeIndex k2 = -1;  ///< InsertPath: the second inserted node
+    NodeIndex k3 = -1;  ///< InsertPath: the third (-1: a path of two)
   };
 
   /// Calls f(p) for the legs p where inserting k is worth evaluating.
@@ -94,6 +96,9 @@ class LocalSearch {
   /// Inserts unvisited k together with one unvisited neighbour j at the quickest leg.
   bool insert_through(SearchRoute& r, NodeIndex k);
   bool restart_small(SearchRoute& r, Rng& rng);
+  /// The length (2..longest) of the shortest run of unpinned waypoints from position p
+  /// whose outer neighbours are joined by a usable leg, 0 if none.
+  int bypass_run(const SearchRoute& r, int p, int longest) const;
   bool moves_from(SearchRoute& r, int p);
   bool removal_at(SearchRoute& r, int p);
   bool two_opt_at(SearchRoute& r, int p);
@@ -126,6 +131,9 @@ class LocalSearch {
   static void note_spend(Op& by_weight, Op& by_time, double dt, double dw, int p, NodeIndex k,
                          std::uint8_t m1 = kTask, std::uint8_t m2 = kTask);
   void push_spend(const Op& by_weight, const Op& by_time);
+  /// Sparse graphs: every insertion of a path of two or three free waypoints
+  /// a -> k1 -> k2 (-> k3) -> b into a leg a -> b that gains weight, into spend_ops_.
+  void add_path_spends(const SearchRoute& r);
   void apply_pair(SearchRoute& r, const Op& spend, const Op* free);
 
   const LegTable& t_;
@@ -154,6 +162,11 @@ class LocalSearch {
   std::vector<Op> spend_ops_;
   bool spend_ready_ = false;
   std::vector<NodeIndex> free_;  ///< unvisited, non-tabu waypoints (add, exchange)
+  /// Longest path insertion searched: 0 (none), 2 or 3 waypoints, by the graph's mean
+  /// degree (candidate lists are then whole, short adjacency lists); free_mark_ flags
+  /// free_'s waypoints meanwhile.
+  int path_insertions_ = 0;
+  std::vector<std::uint8_t> free_mark_;
   /// A waypoint's best insertion: into the leg a -> b (a = -1: none), which stays the same
   /// leg, at whatever position, while other legs change.
   struct InsertBest {

@@ -152,7 +152,7 @@ inline bool run_replaceable(const LegTable& t, const SearchRoute& r, int p, int 
          (!t.closed_tour() || r.legs() - len + count >= 3);
 }
 
-/// Replace the `len` (0..2) nodes at positions p..p+len-1 by the `count` (0..2) unvisited
+/// Replace the `len` (any) nodes at positions p..p+len-1 by the `count` (0..3) unvisited
 /// nodes ks, in order: legs p-1 .. p+len-1 give way to node(p-1) -> ks... -> node(p+len).
 /// What taking out the `len` nodes at positions p..p+len-1 and their len + 1 legs
 /// (p-1 .. p+len-1) changes, before any new leg: dt and dw (both <= 0).
@@ -176,8 +176,8 @@ inline Delta run_delta(const LegTable& t, const SearchRoute& r, int p, int len, 
   const RunOut out = run_out(t, r, p, len);
   double base_dt = out.dt;
   double base_dw = out.dw;
-  NodeIndex a[3];
-  NodeIndex b[3];
+  NodeIndex a[4];
+  NodeIndex b[4];
   NodeIndex prev = r.node(p - 1);
   for (int c = 0; c < count; ++c) {
     base_dt += t.node_time(ks[c]);
