@@ -12,7 +12,7 @@ constexpr double kNoSlack = -kInfinity;  // mode choice: the quickest combinatio
 // Path insertions of two (three) waypoints cost legs x degree^2 (^3) evaluations: searched
 // when the mean degree is at most these (a complete graph of 100 waypoints would cost
 // 44 x 99^2 per call).
-constexpr double kPathDegree2 = 12.0;
+constexpr double kPathDegree2 = 24.0;
 constexpr double kPathDegree3 = 7.0;
 // Longest run the repair drops at once when no single waypoint can go.
 constexpr int kBypassRun = 4;
