@@ -33,6 +33,7 @@ namespace auvplan::exact {
 namespace {
 
 constexpr double kStepTolerance = 1e-4;
+constexpr double kProbeGap = 0.005;
 
 // Whether every weight is an integer (then so is every route's weight).
 bool integral_objective(const OpModel& model) {
@@ -332,11 +333,73 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     }
     out.fixed_one = static_cast<std::int64_t>(fixed_one.size());
   }
+  // Probing: y_i set to 0 (then to 1) with a short cutting-plane loop; when the bound falls
+  // below incumbent + step, no better route has that value and y_i is fixed to the other.
+  // Only when the root gap is large (above 0.5 %; the paper's missions mostly close in a
+  // few nodes), and within twice the root loop's time. Off by default (docs/planner-exact.md).
+  const bool wide_gap =
+      out.root_bound - warm_weight - step > kProbeGap * std::max(1.0, std::abs(warm_weight));
+  if (params.probe && wide_gap && !fixed.empty() && root_complete && solver.isProvenOptimal()) {
+    for (int c = 0; c < ncols; ++c) {
+      if (fixed[static_cast<std::size_t>(c)] != 0) solver.setColUpper(c, 0.0);
+    }
+    for (const int c : fixed_one) solver.setColLower(c, 1.0);
+    const double target = warm_weight + step - 1e-6;
+    // Probing gets at most twice the time to the end of the root loop, a tenth of the time
+    // left and 5 s; its cuts help the later probes but leave the LP at the end (kept, they
+    // made the tree's nodes slow).
+    const double probe_start = stop.elapsed();
+    const double probe_end =
+        probe_start + std::min({5.0, 2.0 * out.root_seconds,
+                                stop.has_time_limit() ? 0.1 * stop.remaining() : 5.0});
+    const int base_rows = solver.getNumRows();
+    std::vector<int> extra;
+    for (NodeIndex i = 0; i < static_cast<NodeIndex>(model.nodes()); ++i) {
+      const int c = model.node_col(i);
+      if (c < 0 || cols[static_cast<std::size_t>(c)].lb != 0.0) continue;
+      if (fixed[static_cast<std::size_t>(c)] != 0 || solver.getColLower()[c] > 0.5) continue;
+      if (stop.should_stop(0) || stop.elapsed() > probe_end) break;
+      for (const double v : {0.0, 1.0}) {
+        solver.setColBounds(c, v, v);
+        solver.resolve();
+        for (int round = 0;
+             round < 8 && solver.isProvenOptimal() && -solver.getObjValue() >= target; ++round) {
+          root_cuts.clear();
+          if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) break;
+          for (const SparseRow& r : root_cuts) {
+            solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
+                          std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
+                          std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
+          }
+          shared->cuts += static_cast<std::int64_t>(root_cuts.size());
+          solver.resolve();
+        }
+        const bool pruned = !solver.isProvenOptimal() || -solver.getObjValue() < target;
+        solver.setColBounds(c, 0.0, 1.0);
+        if (!pruned) continue;
+        ++out.probed;
+        if (v == 0.0) {
+          solver.setColLower(c, 1.0);
+          fixed_one.push_back(c);
+        } else {
+          solver.setColUpper(c, 0.0);
+          fixed[static_cast<std::size_t>(c)] = 1;
+          ++out.fixed;
+        }
+        break;
+      }
+    }
+    extra.resize(static_cast<std::size_t>(solver.getNumRows() - base_rows));
+    for (std::size_t k = 0; k < extra.size(); ++k) extra[k] = base_rows + static_cast<int>(k);
+    if (!extra.empty()) solver.deleteRows(static_cast<int>(extra.size()), extra.data());
+    solver.resolve();
+    out.probe_seconds = stop.elapsed() - probe_start;
+  }
   // Only the root cuts binding at the root LP stay (the others are separated again when
   // violated), and the fixed columns, zero in every route still searched, leave them and
   // every later cut: the dense blossom rows shrink to the few free columns.
+  shared->separator.set_fixed(fixed);
   if (solver.isProvenOptimal() && !all_root_cuts.empty()) {
-    shared->separator.set_fixed(fixed);
     const int first_cut = static_cast<int>(model.rows().size());
     const double* activity = solver.getRowActivity();
     std::vector<SparseRow> binding;
@@ -363,6 +426,26 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     for (const int c : fixed_one) solver.setColLower(c, 1.0);
   }
   if (!fixed.empty() || !all_root_cuts.empty()) solver.resolve();
+  // The fixings may leave an integral LP that is not a route: cut until it is a route or
+  // fractional again (CBC takes an integral first LP solution without the cut generator).
+  if (root_complete && !fixed.empty()) {
+    root_complete = false;
+    while (solver.isProvenOptimal() && !stop.should_stop(0)) {
+      root_cuts.clear();
+      if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) {
+        root_complete = true;
+        break;
+      }
+      for (const SparseRow& r : root_cuts) {
+        solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
+                      std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
+                      std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
+      }
+      shared->cuts += static_cast<std::int64_t>(root_cuts.size());
+      solver.resolve();
+    }
+    if (!solver.isProvenOptimal()) root_complete = true;  // infeasible: nothing beats the warm
+  }
   if (solver.isProvenPrimalInfeasible()) {
     // Without a warm start the LP itself is infeasible; with one, nothing beats it.
     out.finished = true;

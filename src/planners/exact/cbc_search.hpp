@@ -24,6 +24,8 @@ struct CbcOutcome {
   std::int64_t rejected = 0;        ///< candidate incumbents killed by the guard
   std::int64_t root_cuts_kept = 0;  ///< root cuts binding at the root LP (the rest dropped)
   std::int64_t fixed_one = 0;       ///< columns fixed to 1 by root reduced costs
+  double probe_seconds = 0.0;       ///< time spent probing
+  std::int64_t probed = 0;          ///< node columns fixed by probing
   std::int64_t fixed = 0;           ///< columns fixed to 0 by root reduced costs
   double lp_bound = kInfinity;      ///< LP relaxation before any cut
   double root_bound = kInfinity;    ///< LP bound after the root's cutting-plane loop

@@ -79,6 +79,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.trust = r.get_int("trust", p.trust, 0, 1000);
   p.passes = r.get_int("passes", p.passes, 1, 1000);
   p.warm_incumbent = r.get_bool("warm_incumbent", p.warm_incumbent);
+  p.probe = r.get_bool("probe", p.probe);
   p.zerohalf = r.get_bool("zerohalf", p.zerohalf);
   p.gomory = r.get_bool("gomory", p.gomory);
   r.finish();
@@ -135,14 +136,13 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   }
   if (options.verbose) {
     std::cerr << fmt::format(
-        "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), {} "
-        "candidates "
-        "rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at the root, {} root "
-        "cuts kept, root "
-        "loop {} rounds to {:.2f} s\n",
+        "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), "
+        "{} candidates rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at "
+        "the root ({} waypoints by probing in {:.2f} s), {} root cuts kept, root loop {} rounds "
+        "to {:.2f} s\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
         out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.fixed_one,
-        out.root_cuts_kept, out.root_rounds, out.root_seconds);
+        out.probed, out.probe_seconds, out.root_cuts_kept, out.root_rounds, out.root_seconds);
   }
   return result;
 }

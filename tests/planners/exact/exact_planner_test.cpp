@@ -113,6 +113,11 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
                             15, extra);
   const PlannerParams exact_no_fixing = {{"blossom_exact", "true"}, {"rc_fixing", "false"}};
   check_against_brute_force({.n = 7, .closed = true}, 1700, 15, exact_no_fixing);
+  // Root probing fixes waypoints to 0 or 1.
+  const PlannerParams probe = {{"probe", "true"}};
+  check_against_brute_force({.n = 8, .node_tasks = true}, 2200, 15, probe);
+  check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 2300,
+                            15, probe);
   // The warm route only as CBC's cutoff (as when root fixing removed one of its columns).
   const PlannerParams cutoff_only = {{"warm_incumbent", "false"}};
   check_against_brute_force({.n = 8, .node_tasks = true}, 1900, 15, cutoff_only);

@@ -27,6 +27,7 @@ struct ExactParams {
   std::int64_t passes = 50;       ///< passes: cut passes per tree node
   bool warm_incumbent =
       true;               ///< warm_incumbent: the warm route is CBC's incumbent (else a cutoff)
+  bool probe = false;     ///< probe: fix y_i by probing both values at the root
   bool zerohalf = false;  ///< zerohalf: CGL {0,1/2}-Chvatal-Gomory cuts
   bool gomory = false;    ///< gomory: CGL Gomory mixed-integer cuts
 };
