@@ -291,23 +291,27 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   out.lp_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   std::vector<SparseRow> root_cuts;
   std::vector<SparseRow> all_root_cuts;  // rows added to the LP, in order
-  bool root_complete = false;            // an interrupted loop may leave an integral non-route LP
-  while (solver.isProvenOptimal() && !stop.should_stop(0)) {
-    root_cuts.clear();
-    if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) {
-      root_complete = true;
-      break;
+  // Separates and re-solves until no cut is violated (true) or the clock stops it (false:
+  // an interrupted loop may leave an integral non-route LP); `keep` collects the rows.
+  auto cut_loop = [&](std::vector<SparseRow>* keep) {
+    while (solver.isProvenOptimal() && !stop.should_stop(0)) {
+      root_cuts.clear();
+      if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) return true;
+      for (const SparseRow& r : root_cuts) {
+        solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
+                      std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
+                      std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
+      }
+      shared->cuts += static_cast<std::int64_t>(root_cuts.size());
+      if (keep != nullptr) {
+        for (SparseRow& r : root_cuts) keep->push_back(std::move(r));
+      }
+      solver.resolve();
+      ++out.root_rounds;
     }
-    for (const SparseRow& r : root_cuts) {
-      solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
-                    std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
-                    std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
-    }
-    shared->cuts += static_cast<std::int64_t>(root_cuts.size());
-    for (SparseRow& r : root_cuts) all_root_cuts.push_back(std::move(r));
-    solver.resolve();
-    ++out.root_rounds;
-  }
+    return false;
+  };
+  bool root_complete = cut_loop(&all_root_cuts);
   out.root_seconds = stop.elapsed();
   out.root_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   // Integral weights (OPLib, Tsiligirides): a better route is worth at least one more, so
@@ -429,21 +433,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   // The fixings may leave an integral LP that is not a route: cut until it is a route or
   // fractional again (CBC takes an integral first LP solution without the cut generator).
   if (root_complete && !fixed.empty()) {
-    root_complete = false;
-    while (solver.isProvenOptimal() && !stop.should_stop(0)) {
-      root_cuts.clear();
-      if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) {
-        root_complete = true;
-        break;
-      }
-      for (const SparseRow& r : root_cuts) {
-        solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
-                      std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
-                      std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
-      }
-      shared->cuts += static_cast<std::int64_t>(root_cuts.size());
-      solver.resolve();
-    }
+    root_complete = cut_loop(nullptr);
     if (!solver.isProvenOptimal()) root_complete = true;  // infeasible: nothing beats the warm
   }
   if (solver.isProvenPrimalInfeasible()) {

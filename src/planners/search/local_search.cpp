@@ -827,6 +827,24 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
     }
     for (const NodeIndex k : free_) free_mark_[static_cast<std::size_t>(k)] = 0;
   }
+  // Nothing gains weight: an insertion paid for by a removal elsewhere that keeps the
+  // weight and saves more time than the best replacement in place (unit scores: one
+  // waypoint for another nearer the route), so that the next insertion may fit.
+  if (best_spend == nullptr && (rp_p < 0 || rp.dw <= kWeightEps)) {
+    double most_saved = rp_p >= 0 ? rp.dt : -kTimeEps;
+    for (const Op& sp : spend_ops_) {
+      // free_ops_ run by falling weight: the removals that balance sp are one window.
+      auto f = std::partition_point(free_ops_.begin(), free_ops_.end(),
+                                    [&](const Op& o) { return sp.dw + o.dw > kWeightEps; });
+      for (; f != free_ops_.end() && sp.dw + f->dw >= -kWeightEps; ++f) {
+        if (sp.dt + f->dt >= most_saved || conflict(sp, *f)) continue;
+        most_saved = sp.dt + f->dt;
+        best_spend = &sp;
+        best_free = &*f;
+      }
+    }
+    if (best_spend != nullptr) rp_p = -1;
+  }
   if (rp_p >= 0 && (rp.dw > kWeightEps || best_spend == nullptr)) {
     r.replace_run(rp_p, rp_len, {rp_ks, static_cast<std::size_t>(rp_count)}, rp.modes.data());
     mark_at(r, rp_p);
