@@ -35,6 +35,19 @@ LocalSearch::LocalSearch(const LegTable& table, const NeighbourLists& neighbours
       tabu_(table.size(), 0),
       pinned_(table.size(), 0),
       dirty_(table.size(), 1) {
+  // Unit scores: every waypoint that has a weight has the same one, and no leg has any.
+  double score = 0.0;
+  equal_scores_ = true;
+  for (NodeIndex i = 0; i < static_cast<NodeIndex>(t_.size()) && equal_scores_; ++i) {
+    const double w = t_.node_weight(i);
+    if (w <= 0.0) continue;
+    if (score == 0.0) score = w;
+    equal_scores_ = std::abs(w - score) <= kWeightEps;
+  }
+  const std::size_t cells = t_.size() * t_.size();
+  for (std::size_t c = 0; c < cells && equal_scores_; ++c) {
+    equal_scores_ = !(t_.task_weights()[c] > 0.0 && t_.task_times()[c] < kInfinity);
+  }
   if (!nb_.full() || t_.size() == 0) return;
   std::size_t arcs = 0;
   for (NodeIndex i = 0; i < static_cast<NodeIndex>(t_.size()); ++i) arcs += nb_.of(i).size();
@@ -830,7 +843,7 @@ bool LocalSearch::exchange_from(SearchRoute& r, bool have_spend) {
   // Nothing gains weight: an insertion paid for by a removal elsewhere that keeps the
   // weight and saves more time than the best replacement in place (unit scores: one
   // waypoint for another nearer the route), so that the next insertion may fit.
-  if (best_spend == nullptr && (rp_p < 0 || rp.dw <= kWeightEps)) {
+  if (equal_scores_ && best_spend == nullptr && (rp_p < 0 || rp.dw <= kWeightEps)) {
     double most_saved = rp_p >= 0 ? rp.dt : -kTimeEps;
     for (const Op& sp : spend_ops_) {
       // free_ops_ run by falling weight: the removals that balance sp are one window.

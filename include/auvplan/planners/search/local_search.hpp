@@ -166,6 +166,9 @@ class LocalSearch {
   /// degree (candidate lists are then whole, short adjacency lists); free_mark_ flags
   /// free_'s waypoints meanwhile.
   int path_insertions_ = 0;
+  /// Unit scores (OPLib gen1): exchange() also takes an equal-weight exchange that saves
+  /// time. With other scores it traps some runs (OPLib pr226-gen2 seed 2: 6027 of 6662).
+  bool equal_scores_ = false;
   std::vector<std::uint8_t> free_mark_;
   /// A waypoint's best insertion: into the leg a -> b (a = -1: none), which stays the same
   /// leg, at whatever position, while other legs change.
