@@ -154,22 +154,11 @@ int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
   if (components > 0) return static_cast<int>(out.size() - before);
 
   // 3. Exact GSEC separation: min s-k cut for every visited k, largest y first.
-  first_.assign(static_cast<std::size_t>(n), -1);
-  head_.clear();
-  cap_.clear();
-  next_.clear();
-  auto add_edge = [&](NodeIndex a, NodeIndex b, double c) {
-    for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, a}}) {
-      head_.push_back(v);
-      cap_.push_back(c);
-      next_.push_back(first_[static_cast<std::size_t>(u)]);
-      first_[static_cast<std::size_t>(u)] = static_cast<int>(head_.size()) - 1;
-    }
-  };
-  if (!model_.closed()) add_edge(s, d, 1.0);
+  flow_.reset(static_cast<int>(n));
+  if (!model_.closed()) flow_.add_edge(s, d, 1.0);
   for (const Pair& p : model_.pairs()) {
     const double v = travel_value(p);
-    if (v > kSupport) add_edge(p.a, p.b, v);
+    if (v > kSupport) flow_.add_edge(p.a, p.b, v);
   }
   std::vector<NodeIndex> order;
   for (NodeIndex i = 0; i < n; ++i) {
@@ -185,12 +174,12 @@ int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
   for (const NodeIndex k : order) {
     if (covered[static_cast<std::size_t>(k)] != 0) continue;
     const double need = 2.0 * y_[static_cast<std::size_t>(k)];
-    const double f = max_flow(k, need);
+    const double f = flow_.run(s, k, need);
     if (f >= need - kViolation) continue;
-    // Sink side: nodes not reachable from s in the residual graph (level_ < 0).
+    // Sink side: nodes not reachable from s in the residual graph.
     NodeIndex best = k;
     for (NodeIndex i = 0; i < n; ++i) {
-      in_s[static_cast<std::size_t>(i)] = level_[static_cast<std::size_t>(i)] < 0 ? 1 : 0;
+      in_s[static_cast<std::size_t>(i)] = flow_.source_side(i) ? 0 : 1;
       if (in_s[static_cast<std::size_t>(i)] != 0) {
         covered[static_cast<std::size_t>(i)] = 1;
         if (y_[static_cast<std::size_t>(i)] > y_[static_cast<std::size_t>(best)]) best = i;
@@ -323,95 +312,6 @@ int Separator::separate_blossoms(std::vector<SparseRow>& out) {
   return found;
 }
 
-namespace {
-
-// A small undirected max-flow (Dinic) for the Gomory-Hu search of the exact blossom
-// separation; nodes 0..n-1, each edge one arc pair (k, k ^ 1).
-class SmallFlow {
- public:
-  void reset(int n) {
-    first_.assign(static_cast<std::size_t>(n), -1);
-    head_.clear();
-    cap_.clear();
-    next_.clear();
-  }
-  void add_edge(int a, int b, double c) {
-    for (const auto& [u, v] : {std::pair{a, b}, std::pair{b, a}}) {
-      head_.push_back(v);
-      cap_.push_back(c);
-      next_.push_back(first_[static_cast<std::size_t>(u)]);
-      first_[static_cast<std::size_t>(u)] = static_cast<int>(head_.size()) - 1;
-    }
-  }
-  // Max-flow from src to sink, stopped once it reaches `limit`; afterwards source_side(i)
-  // says whether i is reachable from src in the residual graph.
-  double run(int src, int sink, double limit) {
-    const std::size_t n = first_.size();
-    res_ = cap_;
-    level_.assign(n, -1);
-    double total = 0.0;
-    while (total < limit - kSupport && bfs(src, sink)) {
-      iter_ = first_;
-      double phase = 0.0;
-      while (total < limit - kSupport) {
-        const double f = dfs(src, sink, limit - total);
-        if (f <= kSupport) break;
-        total += f;
-        phase += f;
-      }
-      if (phase <= 0.0) break;
-    }
-    bfs(src, sink);
-    return total;
-  }
-  bool source_side(int i) const { return level_[static_cast<std::size_t>(i)] >= 0; }
-
- private:
-  bool bfs(int src, int sink) {
-    std::fill(level_.begin(), level_.end(), -1);
-    queue_.clear();
-    queue_.push_back(src);
-    level_[static_cast<std::size_t>(src)] = 0;
-    for (std::size_t q = 0; q < queue_.size(); ++q) {
-      const int u = queue_[q];
-      for (int a = first_[static_cast<std::size_t>(u)]; a >= 0;
-           a = next_[static_cast<std::size_t>(a)]) {
-        const int v = head_[static_cast<std::size_t>(a)];
-        if (res_[static_cast<std::size_t>(a)] > kSupport &&
-            level_[static_cast<std::size_t>(v)] < 0) {
-          level_[static_cast<std::size_t>(v)] = level_[static_cast<std::size_t>(u)] + 1;
-          queue_.push_back(v);
-        }
-      }
-    }
-    return level_[static_cast<std::size_t>(sink)] >= 0;
-  }
-  double dfs(int u, int sink, double f) {
-    if (u == sink) return f;
-    for (int& a = iter_[static_cast<std::size_t>(u)]; a >= 0;
-         a = next_[static_cast<std::size_t>(a)]) {
-      const int v = head_[static_cast<std::size_t>(a)];
-      const auto au = static_cast<std::size_t>(a);
-      if (res_[au] <= kSupport ||
-          level_[static_cast<std::size_t>(v)] != level_[static_cast<std::size_t>(u)] + 1) {
-        continue;
-      }
-      const double g = dfs(v, sink, std::min(f, res_[au]));
-      if (g > kSupport) {
-        res_[au] -= g;
-        res_[au ^ 1U] += g;
-        return g;
-      }
-    }
-    return 0.0;
-  }
-
-  std::vector<int> first_, head_, next_, level_, iter_, queue_;
-  std::vector<double> cap_, res_;
-};
-
-}  // namespace
-
 // Letchford, Reinelt and Theis (2008): with w_e = min(x_e, 1 - x_e), a blossom
 //   x(delta(H) \ T) + sum_{e in T} (1 - x_e) >= 1   (|T| - c odd, c the path ends in H)
 // is violated iff one is, with T the edges above 1/2 and the parity repaired by the
@@ -434,7 +334,7 @@ int Separator::separate_blossoms_exact(std::vector<SparseRow>& out) {
   if (m < 3) return 0;
   std::vector<int> support;  // pairs with x_e > 0 between support nodes
   std::vector<double> xv;
-  SmallFlow flow;
+  MaxFlow flow;
   flow.reset(m);
   for (int pi = 0; pi < static_cast<int>(pairs.size()); ++pi) {
     const Pair& p = pairs[static_cast<std::size_t>(pi)];
@@ -563,85 +463,6 @@ int Separator::separate_blossoms_exact(std::vector<SparseRow>& out) {
     out.push_back(std::move(row));
   }
   return static_cast<int>(found.size());
-}
-
-// Dinic's algorithm; on return level_[i] >= 0 exactly for the nodes reachable from the
-// start in the final residual graph (when the flow is below `limit`).
-double Separator::max_flow(NodeIndex sink, double limit) {
-  const std::size_t n = model_.nodes();
-  const NodeIndex src = model_.start();
-  flow_cap_ = cap_;
-  level_.assign(n, -1);
-  iter_.assign(n, 0);
-  double total = 0.0;
-  auto bfs = [&]() {
-    std::fill(level_.begin(), level_.end(), -1);
-    queue_.clear();
-    queue_.push_back(src);
-    level_[static_cast<std::size_t>(src)] = 0;
-    for (std::size_t q = 0; q < queue_.size(); ++q) {
-      const int u = queue_[q];
-      for (int a = first_[static_cast<std::size_t>(u)]; a >= 0;
-           a = next_[static_cast<std::size_t>(a)]) {
-        const int v = head_[static_cast<std::size_t>(a)];
-        if (flow_cap_[static_cast<std::size_t>(a)] > kSupport &&
-            level_[static_cast<std::size_t>(v)] < 0) {
-          level_[static_cast<std::size_t>(v)] = level_[static_cast<std::size_t>(u)] + 1;
-          queue_.push_back(v);
-        }
-      }
-    }
-    return level_[static_cast<std::size_t>(sink)] >= 0;
-  };
-  // Iterative DFS pushing one augmenting path at a time along the level graph.
-  std::vector<int> path;
-  auto augment = [&]() -> double {
-    path.clear();
-    int u = src;
-    while (true) {
-      if (u == sink) {
-        double f = std::numeric_limits<double>::infinity();
-        for (const int a : path) f = std::min(f, flow_cap_[static_cast<std::size_t>(a)]);
-        for (const int a : path) {
-          flow_cap_[static_cast<std::size_t>(a)] -= f;
-          flow_cap_[static_cast<std::size_t>(a ^ 1)] += f;
-        }
-        return f;
-      }
-      int& a = iter_[static_cast<std::size_t>(u)];
-      while (a >= 0) {
-        const int v = head_[static_cast<std::size_t>(a)];
-        if (flow_cap_[static_cast<std::size_t>(a)] > kSupport &&
-            level_[static_cast<std::size_t>(v)] == level_[static_cast<std::size_t>(u)] + 1) {
-          break;
-        }
-        a = next_[static_cast<std::size_t>(a)];
-      }
-      if (a >= 0) {
-        path.push_back(a);
-        u = head_[static_cast<std::size_t>(a)];
-        continue;
-      }
-      // Dead end: retreat.
-      level_[static_cast<std::size_t>(u)] = -2;  // never enter again in this phase
-      if (path.empty()) return 0.0;
-      const int back = path.back();
-      path.pop_back();
-      u = head_[static_cast<std::size_t>(back ^ 1)];
-      iter_[static_cast<std::size_t>(u)] =
-          next_[static_cast<std::size_t>(iter_[static_cast<std::size_t>(u)])];
-    }
-  };
-  while (total < limit && bfs()) {
-    for (std::size_t i = 0; i < n; ++i) iter_[i] = first_[i];
-    while (total < limit) {
-      const double f = augment();
-      if (f <= 0.0) break;
-      total += f;
-    }
-  }
-  if (total < limit) bfs();  // leaves the source side marked for the caller
-  return total;
 }
 
 void Separator::add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k,

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "max_flow.hpp"
 #include "op_model.hpp"
 
 namespace auvplan::exact {
@@ -43,9 +44,7 @@ class Separator {
   void set_exact_blossoms(bool on) noexcept { exact_blossoms_ = on; }
 
  private:
-  // Max-flow from the start to `sink` on the support graph, stopping at `limit`.
   int separate_all(const double* x, std::vector<SparseRow>& out);
-  double max_flow(NodeIndex sink, double limit);
   void add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k, std::vector<SparseRow>& out);
   // Fast 2-matching (blossom) inequalities: handles from the fractional support.
   int separate_blossoms(std::vector<SparseRow>& out);
@@ -63,15 +62,7 @@ class Separator {
   bool exact_blossoms_ = false;
   std::vector<std::uint8_t> fixed_;
 
-  // Support graph for max-flow (arc k and k^1 are the two directions of one edge).
-  std::vector<int> head_;
-  std::vector<double> cap_;
-  std::vector<double> flow_cap_;
-  std::vector<int> first_;
-  std::vector<int> next_;
-  std::vector<int> level_;
-  std::vector<int> iter_;
-  std::vector<int> queue_;
+  MaxFlow flow_;  ///< the support graph of the GSEC min-cut search
   std::vector<int> side_;
 };
 

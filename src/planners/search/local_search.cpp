@@ -875,51 +875,35 @@ bool LocalSearch::repair(SearchRoute& r) {
     const int m = r.legs();
     double best_key = kInfinity;
     int best_p = -1;
+    int best_len = 1;
     bool best_toggle = false;
     std::uint8_t best_mode = kTask;
-    for (int p = 1; p < m; ++p) {
-      if (pinned(r.node(p))) continue;
-      const Delta d = remove_delta(t_, r, p, kNoSlack);
-      if (!d.ok || d.dt >= -kTimeEps) continue;
-      const double key = d.dw / d.dt;  // weight lost per time saved (both negative: >= 0)
+    // Keeps the change losing the least weight per time saved (both negative: key >= 0).
+    auto consider = [&](const Delta& d, int p, int len, bool toggle) {
+      if (!d.ok || d.dt >= -kTimeEps) return;
+      const double key = d.dw / d.dt;
       if (key < best_key) {
         best_key = key;
         best_p = p;
-        best_toggle = false;
+        best_len = len;
+        best_toggle = toggle;
         best_mode = d.modes[0];
       }
+    };
+    for (int p = 1; p < m; ++p) {
+      if (!pinned(r.node(p))) consider(remove_delta(t_, r, p, kNoSlack), p, 1, false);
     }
     if (t_.allow_transit()) {
       for (int p = 0; p < m; ++p) {
-        if (r.mode(p) != kTask) continue;
-        const Delta d = toggle_delta(t_, r, p);
-        if (!d.ok || d.dt >= -kTimeEps) continue;
-        const double key = d.dw / d.dt;
-        if (key < best_key) {
-          best_key = key;
-          best_p = p;
-          best_toggle = true;
-          best_mode = d.modes[0];
-        }
+        if (r.mode(p) == kTask) consider(toggle_delta(t_, r, p), p, 1, true);
       }
     }
-    int best_len = 1;
     if (best_p < 0) {
       // No single waypoint can go (sparse graphs: no edge joins its neighbours): the run
       // from p of at most kBypassRun waypoints whose outer neighbours are joined.
       for (int p = 1; p < m; ++p) {
         const int len = bypass_run(r, p, kBypassRun);
-        if (len <= 1) continue;
-        const Delta d = run_delta(t_, r, p, len, nullptr, 0, kNoSlack);
-        if (!d.ok || d.dt >= -kTimeEps) continue;
-        const double key = d.dw / d.dt;
-        if (key < best_key) {
-          best_key = key;
-          best_p = p;
-          best_len = len;
-          best_toggle = false;
-          best_mode = d.modes[0];
-        }
+        if (len > 1) consider(run_delta(t_, r, p, len, nullptr, 0, kNoSlack), p, len, false);
       }
     }
     if (best_p < 0) {
