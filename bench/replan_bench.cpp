@@ -3,7 +3,7 @@
 //   bench_replan_bench [--states 100] [--missions 5] [--planner auto] [--limit 0.005]
 //                      [--reference 1.0] [--seed 1] [--plan-iterations N] [--ref-cache FILE]
 //                      [--csv FILE] [--malloc default|tuned] [--threads T]
-//                      [--param key=value]...
+//                      [--iterations N] [--param key=value]...
 //
 // For each of `missions` G2 missions (100 waypoints, 4886 edges) a 1 s plan is flown for a
 // random number of legs with log-normal leg-time noise (cv 0.2), then random changes are
@@ -21,6 +21,9 @@
 // re-plan (times in ms, phases, weights). --threads T: the warm-started planner's threads
 // (the plan and the reference keep one). --malloc default: glibc's default trimming of the
 // heap (see below; the default here is "tuned": M_TRIM_THRESHOLD 512 MB, M_MMAP_THRESHOLD 64 MB).
+// --iterations N: the warm-started planner also stops after N iterations (0: after its
+// first local search), so that its quality can be compared without the clock's noise
+// (pair it with a large --limit).
 
 #include <fmt/format.h>
 
@@ -30,6 +33,7 @@
 #include <ctime>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -107,6 +111,7 @@ int main(int argc, char** argv) {
   double reference = 1.0;
   std::uint64_t seed = 1;
   std::int64_t plan_iterations = 0;
+  std::int64_t warm_iterations = -1;
   std::string ref_cache;
   std::string csv;
   bool malloc_default = false;
@@ -129,6 +134,8 @@ int main(int argc, char** argv) {
       seed = std::strtoull(v, nullptr, 10);
     else if (k == "--plan-iterations")
       plan_iterations = std::atoll(v);
+    else if (k == "--iterations")
+      warm_iterations = std::atoll(v);
     else if (k == "--ref-cache")
       ref_cache = v;
     else if (k == "--csv")
@@ -162,8 +169,12 @@ int main(int argc, char** argv) {
     long long left = 0;
     double w = 0.0;
     int found = 0;
-    while (in >> mi >> si >> edges >> left >> w >> found)
-      cached[{mi, si, edges, left}] = {w, found};
+    // A line that does not parse (a truncated write, stray text) is skipped, not the end.
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream fields(line);
+      if (fields >> mi >> si >> edges >> left >> w >> found)
+        cached[{mi, si, edges, left}] = {w, found != 0};
+    }
   }
   std::ofstream rows;
   if (!csv.empty()) {
@@ -220,6 +231,7 @@ int main(int argc, char** argv) {
         ro.solve.threads = use_planner ? threads : 1;
         StopCondition stop;
         stop.with_time_limit(limit);
+        if (use_planner && warm_iterations >= 0) stop.with_max_iterations(warm_iterations);
         const double cpu0 = thread_cpu_seconds();
         const ReplanResult r = replan(mission, state, plan, stop, ro);
         Sample s;

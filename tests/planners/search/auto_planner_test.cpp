@@ -200,6 +200,30 @@ TEST(AutoPlanner, WarmStartIsRepairedAndNeverWorsened) {
   }
 }
 
+TEST(AutoPlanner, WarmStartedPoolGrowsFromASingleRoute) {
+  // Warm-started, the pool holds the warm route alone for `warm_grow` iterations: a run
+  // shorter than that is plain ILS (pool 1), and a pool filled at once is another search.
+  RandomMissionOptions o;
+  o.waypoints = 30;
+  o.budget_share = 0.3;
+  const Mission m = random_mission(4343, o);
+  const SolveResult first = solve(m, 20);
+  ASSERT_TRUE(first.found_feasible);
+  const SolveResult slow = solve(m, 60, 5, 1, first.route, {{"warm_grow", "1000"}});
+  const SolveResult ils = solve(m, 60, 5, 1, first.route, {{"pool", "1"}});
+  EXPECT_EQ(slow.route, ils.route);
+  EXPECT_EQ(slow.convergence, ils.convergence);
+  const SolveResult grown = solve(m, 60, 5, 1, first.route, {{"warm_grow", "5"}});
+  const SolveResult filled = solve(m, 60, 5, 1, first.route, {{"warm_grow", "0"}});
+  EXPECT_NE(grown.convergence, ils.convergence);
+  EXPECT_NE(grown.convergence, filled.convergence);
+  for (const SolveResult* r : {&slow, &grown, &filled}) {
+    ASSERT_TRUE(validate(m, r->route).ok()) << validate(m, r->route).summary();
+    EXPECT_GE(validate(m, r->route).weight, validate(m, first.route).weight - 1e-9);
+  }
+  EXPECT_THROW(make_auto_planner({{"warm_grow", "-1"}}), InputError);
+}
+
 TEST(AutoPlanner, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
   // The set-up and the first local search check the clock: a run whose cancel flag is
   // already set does no iteration and returns the repaired warm start (or the start route).

@@ -23,9 +23,12 @@ struct AutoParams {
   /// "fresh_noise" [-1, 10]: noise of the fresh pool routes (0: none; -1: 1 without edge
   /// profits, else none)
   double fresh_noise = -1.0;
-  double accept = 0.01;        ///< "accept" [0, 1]: keep a worse route within this share
-  std::int64_t pool = 8;       ///< "pool" [1, 1000]: elite routes each thread keeps
-  double crossover = 0.3;      ///< "crossover" [0, 1]: share of iterations that recombine
+  double accept = 0.01;    ///< "accept" [0, 1]: keep a worse route within this share
+  std::int64_t pool = 8;   ///< "pool" [1, 1000]: elite routes each thread keeps
+  double crossover = 0.3;  ///< "crossover" [0, 1]: share of iterations that recombine
+  /// "warm_grow" [0, 2^40]: warm-started, the pool starts with the warm route alone and
+  /// gains a member every this many iterations (0: filled at once, as cold)
+  std::int64_t warm_grow = 20;
   std::int64_t restart = 150;  ///< "restart": idle iterations before the best re-enters the pool
   std::int64_t stall = 4000;   ///< "stall": idle iterations per thread that end a default run
   double default_time = 1.0;   ///< "default_time": seconds cap of a run given no limit
