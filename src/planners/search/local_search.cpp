@@ -342,7 +342,7 @@ void LocalSearch::collect_free(const SearchRoute& r) {
   free_.clear();
   const auto n = static_cast<NodeIndex>(t_.size());
   for (NodeIndex k = 0; k < n; ++k) {
-    if (!r.visited(k) && !tabu(k)) free_.push_back(k);
+    if (!r.visited(k) && !tabu(k) && t_.reachable(k)) free_.push_back(k);
   }
 }
 
@@ -1004,7 +1004,7 @@ bool LocalSearch::force_random(SearchRoute& r, Rng& rng) {
   const auto n = static_cast<std::uint64_t>(t_.size());
   for (int attempt = 0; attempt < 8; ++attempt) {
     const auto k = static_cast<NodeIndex>(rng.below(n));
-    if (r.visited(k)) continue;
+    if (r.visited(k) || !t_.reachable(k)) continue;
     int best_p = -1;
     Delta best;
     for (int p = 0; p < r.legs(); ++p) {

@@ -52,6 +52,12 @@ class LegTable {
     return node_weight_[static_cast<std::size_t>(i)];
   }
   double node_time(NodeIndex i) const noexcept { return node_time_[static_cast<std::size_t>(i)]; }
+  /// Some route through i might fit: the quickest way from the start to i, i's own time and
+  /// the quickest way on to the destination fit the budget. A waypoint that fails (cut off
+  /// by closed edges, already flown in a re-plan, too far) is never a candidate.
+  bool reachable(NodeIndex i) const noexcept {
+    return reachable_[static_cast<std::size_t>(i)] != 0;
+  }
 
  private:
   std::size_t at(NodeIndex a, NodeIndex b) const noexcept {
@@ -68,6 +74,7 @@ class LegTable {
   const double* weight_ = nullptr;
   std::vector<double> node_weight_;
   std::vector<double> node_time_;
+  std::vector<char> reachable_;
 };
 
 }  // namespace auvplan::search
