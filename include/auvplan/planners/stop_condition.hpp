@@ -42,13 +42,10 @@ class StopCondition {
   /// Restart the clock (when a planner's own set-up must not count).
   void restart_clock() { started_ = Clock::now(); }
 
-  double elapsed() const {
-    return std::chrono::duration<double>(Clock::now() - started_).count();
-  }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
   /// Seconds left before the time limit (+infinity without one).
   double remaining() const {
-    return time_limit_ == kNone ? std::numeric_limits<double>::infinity()
-                                : time_limit_ - elapsed();
+    return time_limit_ == kNone ? std::numeric_limits<double>::infinity() : time_limit_ - elapsed();
   }
 
   /// The question every planner asks once per iteration.
@@ -61,8 +58,14 @@ class StopCondition {
     return time_limit_ != kNone && elapsed() >= time_limit_;
   }
   bool time_is_up() const { return time_limit_ != kNone && elapsed() >= time_limit_; }
+  /// Within an iteration: cancelled or out of time (the iteration and stall limits and the
+  /// target are judged between iterations, so that a limit of 0 still gets the first
+  /// local search of a route).
+  bool interrupted() const {
+    return (cancel_ != nullptr && cancel_->load(std::memory_order_relaxed)) || time_is_up();
+  }
 
-  double time_limit() const noexcept { return time_limit_; }  ///< negative: none
+  double time_limit() const noexcept { return time_limit_; }                ///< negative: none
   std::int64_t max_iterations() const noexcept { return max_iterations_; }  ///< -1: none
   std::int64_t stall_limit() const noexcept { return stall_limit_; }        ///< -1: none
   bool has_time_limit() const noexcept { return time_limit_ != kNone; }

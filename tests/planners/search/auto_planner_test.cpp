@@ -248,6 +248,36 @@ TEST(AutoPlanner, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
   }
 }
 
+TEST(AutoPlanner, AnIterationLimitOfZeroStillSearchesTheStartRoute) {
+  // Limits on iterations are judged between iterations: with 0 the planner still returns
+  // the locally optimal start (the same as the first entry of a longer run), and only a
+  // cancel flag or the clock interrupts a local search.
+  RandomMissionOptions o;
+  o.waypoints = 30;
+  o.budget_share = 0.3;
+  const Mission m = random_mission(4545, o);
+  // Warm-started from the bare start -> destination leg, which the search fills.
+  Route bare;
+  bare.nodes = {m.start(), m.destination()};
+  ASSERT_TRUE(validate(m, bare).ok());
+  const SolveResult zero = solve(m, 0, 1, 1, bare);
+  ASSERT_TRUE(zero.found_feasible);
+  EXPECT_EQ(zero.iterations, 0);
+  ASSERT_TRUE(validate(m, zero.route).ok());
+  EXPECT_GT(zero.route.nodes.size(), 4U);
+  EXPECT_GT(validate(m, zero.route).weight, 2.0 * validate(m, bare).weight);
+  StopCondition none;
+  none.with_max_iterations(0).with_stall_limit(0);
+  EXPECT_TRUE(none.should_stop(0));
+  EXPECT_FALSE(none.interrupted());
+  std::atomic<bool> cancel{true};
+  none.with_cancel_flag(&cancel);
+  EXPECT_TRUE(none.interrupted());
+  StopCondition late;
+  late.with_time_limit(0.0);
+  EXPECT_TRUE(late.interrupted());
+}
+
 TEST(AutoPlanner, SameSeedAndThreadsGiveTheSameRoute) {
   RandomMissionOptions o;
   o.waypoints = 30;

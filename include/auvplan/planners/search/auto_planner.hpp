@@ -23,7 +23,9 @@ struct AutoParams {
   /// "fresh_noise" [-1, 10]: noise of the fresh pool routes (0: none; -1: 1 without edge
   /// profits, else none)
   double fresh_noise = -1.0;
-  double accept = 0.01;    ///< "accept" [0, 1]: keep a worse route within this share
+  /// "accept" [-1, 1]: keep a worse route within this share; -1 = 0.01 with edge profits,
+  /// else 0.1
+  double accept = -1.0;
   std::int64_t pool = 8;   ///< "pool" [1, 1000]: elite routes each thread keeps
   double crossover = 0.3;  ///< "crossover" [0, 1]: share of iterations that recombine
   /// "warm_grow" [0, 2^40]: warm-started, the pool starts with the warm route alone and

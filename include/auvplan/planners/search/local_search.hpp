@@ -150,7 +150,7 @@ class LocalSearch {
 
   /// Checks the clock (every call: callers ration it); remembers a stop.
   bool time_up() noexcept {
-    if (clock_ != nullptr && !timed_out_ && clock_->should_stop(0)) timed_out_ = true;
+    if (clock_ != nullptr && !timed_out_ && clock_->interrupted()) timed_out_ = true;
     return timed_out_;
   }
   SearchRoute scratch_route_;
