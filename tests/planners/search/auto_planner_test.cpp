@@ -32,6 +32,14 @@ SolveResult solve(const Mission& m, std::int64_t iterations, std::uint64_t seed 
   return planner->solve(m, stop, o);
 }
 
+/// A random 30-waypoint mission whose budget fits about a third of its legs.
+Mission thirty_waypoints(std::uint64_t seed) {
+  RandomMissionOptions o;
+  o.waypoints = 30;
+  o.budget_share = 0.3;
+  return random_mission(seed, o);
+}
+
 /// Solves `count` random missions and compares with brute force: never above the optimum,
 /// equal to it on all but `misses` of them.
 void expect_optimal(const RandomMissionOptions& o, int count, std::uint64_t salt, int misses = 0,
@@ -203,10 +211,7 @@ TEST(AutoPlanner, WarmStartIsRepairedAndNeverWorsened) {
 TEST(AutoPlanner, WarmStartedPoolGrowsFromASingleRoute) {
   // Warm-started, the pool holds the warm route alone for `warm_grow` iterations: a run
   // shorter than that is plain ILS (pool 1), and a pool filled at once is another search.
-  RandomMissionOptions o;
-  o.waypoints = 30;
-  o.budget_share = 0.3;
-  const Mission m = random_mission(4343, o);
+  const Mission m = thirty_waypoints(4343);
   const SolveResult first = solve(m, 20);
   ASSERT_TRUE(first.found_feasible);
   const SolveResult slow = solve(m, 60, 5, 1, first.route, {{"warm_grow", "1000"}});
@@ -227,10 +232,7 @@ TEST(AutoPlanner, WarmStartedPoolGrowsFromASingleRoute) {
 TEST(AutoPlanner, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
   // The set-up and the first local search check the clock: a run whose cancel flag is
   // already set does no iteration and returns the repaired warm start (or the start route).
-  RandomMissionOptions o;
-  o.waypoints = 30;
-  o.budget_share = 0.3;
-  const Mission m = random_mission(4242, o);
+  const Mission m = thirty_waypoints(4242);
   Route all;
   for (NodeIndex v = 0; v < static_cast<NodeIndex>(m.size()); ++v) all.nodes.push_back(v);
   all.nodes.push_back(m.destination());
@@ -250,12 +252,8 @@ TEST(AutoPlanner, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
 
 TEST(AutoPlanner, AnIterationLimitOfZeroStillSearchesTheStartRoute) {
   // Limits on iterations are judged between iterations: with 0 the planner still returns
-  // the locally optimal start (the same as the first entry of a longer run), and only a
-  // cancel flag or the clock interrupts a local search.
-  RandomMissionOptions o;
-  o.waypoints = 30;
-  o.budget_share = 0.3;
-  const Mission m = random_mission(4545, o);
+  // its start after a full local search; only a cancel flag or the clock interrupts one.
+  const Mission m = thirty_waypoints(4545);
   // Warm-started from the bare start -> destination leg, which the search fills.
   Route bare;
   bare.nodes = {m.start(), m.destination()};
