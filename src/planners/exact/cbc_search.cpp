@@ -33,7 +33,9 @@ namespace auvplan::exact {
 namespace {
 
 constexpr double kStepTolerance = 1e-4;
-constexpr double kProbeGap = 0.005;
+constexpr double kProbeGap = 0.005;       // a "wide" relative root gap (probing, branching)
+constexpr std::int64_t kHardStrong = 10;  // strong-branching candidates after escalation
+constexpr double kZeroDual = 1e-9;        // a root cut with a smaller dual value leaves the LP
 
 // Whether every weight is an integer (then so is every route's weight).
 bool integral_objective(const OpModel& model) {
@@ -53,11 +55,12 @@ struct Shared {
   double best_weight = -kInfinity;
   std::int64_t cuts = 0;
   std::int64_t rejected = 0;
+  std::int64_t node_offset = 0;  // nodes of earlier searches (the iteration limit counts all)
   // LP heuristic throttle: after many calls without a better route it runs at fewer nodes
   // (on the OPLib gen4 set it took 40 % of the time once the warm start was optimal).
   std::int64_t heuristic_ticks = 0;
   std::int64_t heuristic_fails = 0;
-  bool exact_in_tree = false;  // exact blossom separation also in the tree
+  int exact_tree_passes = 0;  // exact blossom separation in a tree node's first passes
   // CBC's LP holds only the core columns (those not fixed at the root): core[k] is the
   // model column of LP column k, to_core the inverse (-1 outside the core).
   std::vector<int> core;
@@ -82,12 +85,14 @@ class LazyCuts final : public CglCutGenerator {
   explicit LazyCuts(std::shared_ptr<Shared> shared) : shared_(std::move(shared)) {}
   CglCutGenerator* clone() const override { return new LazyCuts(*this); }
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs,
-                    const CglTreeInfo /*info*/ = CglTreeInfo()) override {
+                    const CglTreeInfo info = CglTreeInfo()) override {
     // A heuristic's sub-model has other columns: our cuts are written for the main one.
     if (si.getNumCols() != shared_->lp_columns()) return;
     auto& buf = shared_->buffer;
     buf.clear();
-    shared_->separator.set_exact_blossoms(shared_->exact_in_tree);
+    // Exact blossoms in the tree only in a node's first passes (blossom_exact_tree): they
+    // cost a Gomory-Hu tree a call, and the later passes mostly find GSECs again.
+    shared_->separator.set_exact_blossoms(info.pass < shared_->exact_tree_passes);
     shared_->separator.separate(shared_->expand(si.getColSolution(), shared_->full), buf);
     for (SparseRow& r : buf) {
       // Columns outside the core are zero for the rest of the search: dropped.
@@ -146,7 +151,10 @@ class Guard final : public CbcEventHandler {
     if (which == node || which == treeStatus) {
       // Iterations are branch-and-bound nodes; a target weight stops at the first route
       // that reaches it.
-      if (shared_->stop->should_stop(model_->getNodeCount(), 0, shared_->best_weight)) return stop;
+      if (shared_->stop->should_stop(shared_->node_offset + model_->getNodeCount(), 0,
+                                     shared_->best_weight)) {
+        return stop;
+      }
     }
     return noAction;
   }
@@ -170,7 +178,7 @@ class LpRouteHeuristic final : public CbcHeuristic {
   bool shouldHeurRun(int /*whereFrom*/) override { return true; }
 
   int solution(double& objective, double* new_solution) override {
-    const std::int64_t interval = 1 + std::min<std::int64_t>(49, shared_->heuristic_fails / 10);
+    const std::int64_t interval = 1 + std::min<std::int64_t>(199, shared_->heuristic_fails / 10);
     if (++shared_->heuristic_ticks % interval != 0) return 0;
     const int found = round_lp(objective, new_solution);
     shared_->heuristic_fails = found != 0 ? 0 : shared_->heuristic_fails + 1;
@@ -287,6 +295,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   shared->stop = &stop;
   shared->separator.set_blossoms(params.blossom);
   shared->separator.set_exact_blossoms(params.blossom_exact);
+  shared->separator.set_recording(true);
   solver.initialSolve();
   out.lp_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   std::vector<SparseRow> root_cuts;
@@ -399,17 +408,23 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     solver.resolve();
     out.probe_seconds = stop.elapsed() - probe_start;
   }
-  // Only the root cuts binding at the root LP stay (the others are separated again when
-  // violated), and the fixed columns, zero in every route still searched, leave them and
-  // every later cut: the dense blossom rows shrink to the few free columns.
+  // Only the root cuts with a non-zero dual value at the root LP stay (the others, also the
+  // degenerate binding ones, are separated again when violated; the root bound is the
+  // same), rewritten in their sparsest form on the columns left: the fixed columns, zero in
+  // every route still searched, leave them and every later cut. On pr76-gen4-70 with exact
+  // blossoms this keeps 86 rows of 3620 non-zeros instead of 276 of 23187, and CBC's nodes
+  // run ~4x faster.
   shared->separator.set_fixed(fixed);
+  shared->separator.set_recording(false);
   if (solver.isProvenOptimal() && !all_root_cuts.empty()) {
     const int first_cut = static_cast<int>(model.rows().size());
     const double* activity = solver.getRowActivity();
+    const double* dual = solver.getRowPrice();
     std::vector<SparseRow> binding;
     for (std::size_t k = 0; k < all_root_cuts.size(); ++k) {
       const SparseRow& r = all_root_cuts[k];
       const double a = activity[first_cut + static_cast<int>(k)];
+      if (std::abs(dual[first_cut + static_cast<int>(k)]) < kZeroDual) continue;
       if (a >= r.hi - 1e-6 || a <= r.lo + 1e-6) binding.push_back(std::move(all_root_cuts[k]));
     }
     out.root_cuts_kept = static_cast<std::int64_t>(binding.size());
@@ -417,11 +432,13 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     for (std::size_t k = 0; k < del.size(); ++k) del[k] = first_cut + static_cast<int>(k);
     solver.deleteRows(static_cast<int>(del.size()), del.data());
     for (SparseRow& r : binding) {
-      shared->separator.strip_fixed(r);
+      shared->separator.reform(r);
       solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
                     std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
                     std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
     }
+    for (const SparseRow& r : binding)
+      out.root_cut_elements += static_cast<std::int64_t>(r.idx.size());
   }
   if (!fixed.empty()) {
     for (int c = 0; c < ncols; ++c) {
@@ -465,114 +482,153 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   }
   const int lp_cols = shared->lp_columns();
 
-  CbcModel cbc(solver);
-  const int log = static_cast<int>(params.log > 0 ? params.log : (verbose ? 1 : 0));
-  cbc.setLogLevel(log);
-  cbc.messageHandler()->setLogLevel(log);
-  cbc.solver()->messageHandler()->setLogLevel(0);
-  cbc.setNumberThreads(0);
-  cbc.setUseElapsedTime(true);
-  if (stop.has_time_limit()) cbc.setMaximumSeconds(std::max(0.0, stop.remaining()));
-  if (params.gap > 0.0) cbc.setAllowableFractionGap(params.gap);
-  cbc.setNumberStrong(static_cast<int>(params.strong));
-  if (step > 0.0) cbc.setCutoffIncrement(step);
-  cbc.setMaximumCutPassesAtRoot(-200);  // negative: keep going while cuts are found
-  cbc.setMaximumCutPasses(static_cast<int>(params.passes));
-  cbc.setNumberBeforeTrust(static_cast<int>(params.trust));
-
-  LazyCuts generator(shared);
-  cbc.addCutGenerator(&generator, 1, "gsec", true, true, false, 1);
-  CbcCutGenerator* g = cbc.cutGenerator(cbc.numberCutGenerators() - 1);
-  g->setMustCallAgain(true);
-  g->setGlobalCuts(true);
-  CglKnapsackCover cover;
-  if (params.cover) cbc.addCutGenerator(&cover, 1, "cover");
-  CglZeroHalf zerohalf;
-  if (params.zerohalf) cbc.addCutGenerator(&zerohalf, 1, "zerohalf");
-  CglGomory gomory;
-  if (params.gomory) cbc.addCutGenerator(&gomory, 1, "gomory");
-  CbcCompareObjective best_first;
-  if (params.best_first) cbc.setNodeComparison(best_first);
-  Guard guard(shared);
-  cbc.passInEventHandler(&guard);
-
-  LpRouteHeuristic lp_route(cbc, shared);
-  cbc.addHeuristic(&lp_route);
-  if (params.heuristics) {
-    CbcRounding rounding(cbc);
-    cbc.addHeuristic(&rounding);
-    CbcHeuristicFPump pump(cbc);
-    cbc.addHeuristic(&pump);
-    CbcHeuristicDiveCoefficient dive(cbc);
-    cbc.addHeuristic(&dive);
-    CbcHeuristicRINS rins(cbc);
-    cbc.addHeuristic(&rins);
-    CbcHeuristicLocal local(cbc);
-    cbc.addHeuristic(&local);
-  }
-
-  // Branch on nodes first: fixing y_i settles far more than fixing one edge.
-  cbc.findIntegers(true);
-  for (int k = 0; k < cbc.numberObjects(); ++k) {
-    OsiObject* object = cbc.modifiableObject(k);
-    const auto* simple = dynamic_cast<const CbcSimpleInteger*>(object);
-    if (simple == nullptr) continue;
-    const Column& c = cols[static_cast<std::size_t>(
-        shared->core[static_cast<std::size_t>(simple->columnNumber())])];
-    object->setPriority(c.kind == ColumnKind::Node ? 1 : (c.kind == ColumnKind::Travel ? 2 : 3));
-  }
-
   if (!warm.empty()) {
-    bool in_core = true;
-    std::vector<double> lp_warm(static_cast<std::size_t>(lp_cols), 0.0);
-    for (std::size_t c = 0; c < warm.size(); ++c) {
-      const int k = shared->to_core[c];
-      if (k >= 0) {
-        lp_warm[static_cast<std::size_t>(k)] = warm[c];
-      } else if (warm[c] != 0.0) {
-        in_core = false;
-      }
-    }
-    for (const int c : fixed_one) {
-      if (warm[static_cast<std::size_t>(c)] == 0.0) in_core = false;
-    }
-    if (in_core && params.warm_incumbent) {
-      cbc.setBestSolution(lp_warm.data(), lp_cols, -warm_weight, false);
-    } else {
-      cbc.setCutoff(-warm_weight - step);  // the warm route is kept here, outside CBC
-    }
     shared->best = model.extract_route(warm.data());
     shared->best_weight = warm_weight;
   }
+  // One CBC search from the root LP. `hard`: strong branching on 10 candidates and no
+  // y-first priorities. Returns whether it ended by itself (not by a limit) and CBC's bound.
+  struct Pass {
+    bool finished = false;
+    bool node_limit = false;
+    double bound = kInfinity;
+  };
+  auto search = [&](bool hard, std::int64_t node_limit) {
+    Pass pass;
+    CbcModel cbc(solver);
+    const int log = static_cast<int>(params.log > 0 ? params.log : (verbose ? 1 : 0));
+    cbc.setLogLevel(log);
+    cbc.messageHandler()->setLogLevel(log);
+    cbc.solver()->messageHandler()->setLogLevel(0);
+    cbc.setNumberThreads(0);
+    cbc.setUseElapsedTime(true);
+    if (stop.has_time_limit()) cbc.setMaximumSeconds(std::max(0.0, stop.remaining()));
+    if (node_limit >= 0) cbc.setMaximumNodes(static_cast<int>(node_limit));
+    if (params.gap > 0.0) cbc.setAllowableFractionGap(params.gap);
+    const std::int64_t strong = params.strong >= 0 ? params.strong : (hard ? kHardStrong : 0);
+    const bool y_first = params.y_first >= 0 ? params.y_first != 0 : !hard;
+    cbc.setNumberStrong(static_cast<int>(strong));
+    if (step > 0.0) cbc.setCutoffIncrement(step);
+    cbc.setMaximumCutPassesAtRoot(-200);  // negative: keep going while cuts are found
+    cbc.setMaximumCutPasses(static_cast<int>(params.passes));
+    cbc.setNumberBeforeTrust(static_cast<int>(params.trust));
 
-  cbc.branchAndBound();
+    LazyCuts generator(shared);
+    cbc.addCutGenerator(&generator, 1, "gsec", true, true, false, 1);
+    CbcCutGenerator* g = cbc.cutGenerator(cbc.numberCutGenerators() - 1);
+    g->setMustCallAgain(true);
+    g->setGlobalCuts(true);
+    CglKnapsackCover cover;
+    if (params.cover) cbc.addCutGenerator(&cover, 1, "cover");
+    CglZeroHalf zerohalf;
+    if (params.zerohalf) cbc.addCutGenerator(&zerohalf, 1, "zerohalf");
+    CglGomory gomory;
+    if (params.gomory) cbc.addCutGenerator(&gomory, 1, "gomory");
+    CbcCompareObjective best_first;
+    if (params.best_first) cbc.setNodeComparison(best_first);
+    Guard guard(shared);
+    cbc.passInEventHandler(&guard);
 
-  out.nodes = cbc.getNodeCount();
+    LpRouteHeuristic lp_route(cbc, shared);
+    cbc.addHeuristic(&lp_route);
+    CbcRounding rounding(cbc);
+    CbcHeuristicFPump pump(cbc);
+    CbcHeuristicDiveCoefficient dive(cbc);
+    CbcHeuristicRINS rins(cbc);
+    CbcHeuristicLocal local(cbc);
+    if (params.heuristics) {
+      cbc.addHeuristic(&rounding);
+      cbc.addHeuristic(&pump);
+      cbc.addHeuristic(&dive);
+      cbc.addHeuristic(&rins);
+      cbc.addHeuristic(&local);
+    }
+
+    // With y_first, branch on nodes first (priorities y, travel, task); otherwise CBC's
+    // pseudo-costs choose among all columns: on pr76-gen4-70 (exact blossoms, no strong
+    // branching) half the nodes (17438 against 35564) and 99 s against 111 s to the proof.
+    cbc.findIntegers(true);
+    for (int k = 0; y_first && k < cbc.numberObjects(); ++k) {
+      OsiObject* object = cbc.modifiableObject(k);
+      const auto* simple = dynamic_cast<const CbcSimpleInteger*>(object);
+      if (simple == nullptr) continue;
+      const Column& c = cols[static_cast<std::size_t>(
+          shared->core[static_cast<std::size_t>(simple->columnNumber())])];
+      object->setPriority(c.kind == ColumnKind::Node ? 1 : (c.kind == ColumnKind::Travel ? 2 : 3));
+    }
+
+    // The incumbent: the warm route or a better one from an earlier pass.
+    if (!shared->best.nodes.empty()) {
+      const std::vector<double> inc = model.encode(shared->best);
+      bool in_core = !inc.empty();
+      std::vector<double> lp_inc(static_cast<std::size_t>(lp_cols), 0.0);
+      for (std::size_t c = 0; in_core && c < inc.size(); ++c) {
+        const int k = shared->to_core[c];
+        if (k >= 0) {
+          lp_inc[static_cast<std::size_t>(k)] = inc[c];
+        } else if (inc[c] != 0.0) {
+          in_core = false;
+        }
+      }
+      for (const int c : fixed_one) {
+        if (in_core && inc[static_cast<std::size_t>(c)] == 0.0) in_core = false;
+      }
+      if (in_core && params.warm_incumbent) {
+        cbc.setBestSolution(lp_inc.data(), lp_cols, -shared->best_weight, false);
+      } else {
+        cbc.setCutoff(-shared->best_weight - step);  // the route is kept here, outside CBC
+      }
+    }
+
+    cbc.branchAndBound();
+
+    out.nodes += cbc.getNodeCount();
+    shared->node_offset += cbc.getNodeCount();
+    pass.node_limit = cbc.isNodeLimitReached() && !cbc.isSecondsLimitReached();
+    const bool stopped = cbc.isSecondsLimitReached() || cbc.status() == 1 ||
+                         cbc.isNodeLimitReached() || cbc.isSolutionLimitReached();
+    pass.finished = !stopped && cbc.status() == 0;
+    if (cbc.bestSolution() != nullptr && cbc.getNumCols() == lp_cols) {
+      std::vector<double> full;
+      const double* x = shared->expand(cbc.bestSolution(), full);
+      Route r = model.extract_route(x);
+      const double w = model.weight_of(x);
+      if (!r.nodes.empty() && validate(model.mission(), r).ok() && w > shared->best_weight) {
+        shared->best = std::move(r);
+        shared->best_weight = w;
+      }
+    }
+    pass.bound = -cbc.getBestPossibleObjValue();
+    return pass;
+  };
+  // Escalation: first the search that suits narrow gaps (y-first, no strong branching: the
+  // paper's G1/G2 and most of OPLib close within a few hundred nodes); when it reaches
+  // `escalate` nodes (500), a fresh search with strong branching and without priorities
+  // (pr76-gen4-70: ~22 s to the proof instead of ~100 s; see docs/planner-exact.md).
+  const bool automatic = params.strong < 0 && params.y_first < 0;
+  // Exact blossoms in the tree (blossom_exact_tree passes a node) only in the escalated or
+  // the single explicit search: in the short first one they cost more than they save.
+  const int tree_passes = params.blossom_exact ? static_cast<int>(params.blossom_exact_tree) : 0;
+  shared->exact_tree_passes = automatic ? 0 : tree_passes;
+  Pass pass = search(false, automatic && !stop.should_stop(0) ? params.escalate : -1);
+  if (automatic && pass.node_limit && !stop.should_stop(0)) {
+    out.escalated = true;
+    shared->exact_tree_passes = tree_passes;
+    pass = search(true, -1);
+  }
   out.cuts = shared->cuts;
   out.blossoms = shared->separator.stats().blossom;
   out.rejected = shared->rejected;
-  const bool stopped = cbc.isSecondsLimitReached() || cbc.status() == 1 ||
-                       cbc.isNodeLimitReached() || cbc.isSolutionLimitReached();
-  out.finished = root_complete && !stopped && cbc.status() == 0;
-  out.proven_infeasible = out.finished && cbc.bestSolution() == nullptr && warm.empty();
-  if (cbc.bestSolution() != nullptr && cbc.getNumCols() == lp_cols) {
-    std::vector<double> full;
-    const double* x = shared->expand(cbc.bestSolution(), full);
-    Route r = model.extract_route(x);
-    const double w = model.weight_of(x);
-    if (!r.nodes.empty() && validate(model.mission(), r).ok() && w > shared->best_weight) {
-      shared->best = std::move(r);
-      shared->best_weight = w;
-    }
-  }
+  out.finished = root_complete && pass.finished;
+  out.proven_infeasible = out.finished && shared->best.nodes.empty() && warm.empty();
   out.route = shared->best;
   out.weight = shared->best_weight;
   if (out.route.nodes.empty()) {
-    out.bound = out.finished ? -kInfinity : -cbc.getBestPossibleObjValue();
+    out.bound = out.finished ? -kInfinity : pass.bound;
   } else if (out.finished && params.gap == 0.0) {
     out.bound = out.weight;
   } else {
-    out.bound = std::max(out.weight, -cbc.getBestPossibleObjValue());
+    out.bound = std::max(out.weight, pass.bound);
   }
   return out;
 }

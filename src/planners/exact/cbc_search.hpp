@@ -19,18 +19,22 @@ struct CbcOutcome {
   Route route;                 ///< best route CBC accepted; empty if none
   double weight = -kInfinity;  ///< its weight
   std::int64_t nodes = 0;
-  std::int64_t cuts = 0;            ///< lazy cuts generated
-  std::int64_t blossoms = 0;        ///< of which blossom inequalities
-  std::int64_t rejected = 0;        ///< candidate incumbents killed by the guard
-  std::int64_t root_cuts_kept = 0;  ///< root cuts binding at the root LP (the rest dropped)
-  std::int64_t fixed_one = 0;       ///< columns fixed to 1 by root reduced costs
-  double probe_seconds = 0.0;       ///< time spent probing
-  std::int64_t probed = 0;          ///< node columns fixed by probing
-  std::int64_t fixed = 0;           ///< columns fixed to 0 by root reduced costs
-  double lp_bound = kInfinity;      ///< LP relaxation before any cut
-  double root_bound = kInfinity;    ///< LP bound after the root's cutting-plane loop
-  std::int64_t root_rounds = 0;     ///< LP solves in the root's cutting-plane loop
-  double root_seconds = 0.0;        ///< elapsed (stop condition's clock) when the loop ended
+  std::int64_t cuts = 0;      ///< lazy cuts generated
+  std::int64_t blossoms = 0;  ///< of which blossom inequalities
+  std::int64_t rejected = 0;  ///< candidate incumbents killed by the guard
+  std::int64_t root_cuts_kept =
+      0;  ///< root cuts with a dual value at the root LP (the rest dropped)
+  std::int64_t root_cut_elements = 0;  ///< their non-zeros on the columns left
+  std::int64_t fixed_one = 0;          ///< columns fixed to 1 by root reduced costs
+  double probe_seconds = 0.0;          ///< time spent probing
+  std::int64_t probed = 0;             ///< node columns fixed by probing
+  std::int64_t fixed = 0;              ///< columns fixed to 0 by root reduced costs
+  double lp_bound = kInfinity;         ///< LP relaxation before any cut
+  double root_bound = kInfinity;       ///< LP bound after the root's cutting-plane loop
+  std::int64_t root_rounds = 0;        ///< LP solves in the root's cutting-plane loop
+  double root_seconds = 0.0;
+  bool escalated = false;  ///< the first search hit its node limit; a strong-branching one followed
+                           ///< ///< elapsed (stop condition's clock) when the loop ended
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within

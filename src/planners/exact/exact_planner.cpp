@@ -68,7 +68,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.warm_start = r.get_bool("warm_start", p.warm_start);
   p.warm_start_time = r.get_double("warm_start_time", p.warm_start_time, -1.0, 3600.0);
   p.heuristics = r.get_bool("heuristics", p.heuristics);
-  p.strong = r.get_int("strong", p.strong, 0, 100);
+  p.strong = r.get_int("strong", p.strong, -1, 100);
   p.gap = r.get_double("gap", p.gap, 0.0, 1.0);
   p.log = r.get_int("log", p.log, 0, 3);
   p.best_first = r.get_bool("best_first", p.best_first);
@@ -82,6 +82,9 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.probe = r.get_bool("probe", p.probe);
   p.zerohalf = r.get_bool("zerohalf", p.zerohalf);
   p.gomory = r.get_bool("gomory", p.gomory);
+  p.y_first = r.get_int("y_first", p.y_first, -1, 1);
+  p.escalate = r.get_int("escalate", p.escalate, 1, 1000000000);
+  p.blossom_exact_tree = r.get_int("blossom_exact_tree", p.blossom_exact_tree, 0, 1000);
   r.finish();
   return p;
 }
@@ -138,11 +141,12 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     std::cerr << fmt::format(
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), "
         "{} candidates rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at "
-        "the root ({} waypoints by probing in {:.2f} s), {} root cuts kept, root loop {} rounds "
-        "to {:.2f} s\n",
+        "the root ({} waypoints by probing in {:.2f} s), {} root cuts kept ({} non-zeros), root "
+        "loop {} rounds to {:.2f} s{}\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
         out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.fixed_one,
-        out.probed, out.probe_seconds, out.root_cuts_kept, out.root_rounds, out.root_seconds);
+        out.probed, out.probe_seconds, out.root_cuts_kept, out.root_cut_elements, out.root_rounds,
+        out.root_seconds, out.escalated ? ", escalated to strong branching" : "");
   }
   return result;
 }

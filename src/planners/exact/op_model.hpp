@@ -17,6 +17,7 @@ struct SparseRow {
   std::vector<double> val;
   double lo = 0.0;
   double hi = 0.0;
+  int tag = -1;  ///< the separator's record of the cut (Separator::reform), -1 if none
 };
 
 enum class ColumnKind : std::uint8_t { Node, Travel, Task };

@@ -153,36 +153,71 @@ int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
   stats_.component += components;
   if (components > 0) return static_cast<int>(out.size() - before);
 
-  // 3. Exact GSEC separation: min s-k cut for every visited k, largest y first.
-  flow_.reset(static_cast<int>(n));
-  if (!model_.closed()) flow_.add_edge(s, d, 1.0);
+  // 3. Exact GSEC separation: min s-K cut for every visited super-node K, largest y first.
+  // Edges at 1 not touching the start are contracted first: for S holding u but not v
+  // (v != s) with x_uv = 1, S + v has x(delta(S + v)) <= x(delta(S)) + 2 y_v - 2 x_uv
+  // <= x(delta(S)) (degree rows, y_v <= 1), so some most violated GSEC never splits them.
+  // On tree-node LPs (mostly tours with a few fractional edges) the graph shrinks to a few
+  // super-nodes.
+  for (NodeIndex i = 0; i < n; ++i) parent_[static_cast<std::size_t>(i)] = i;
   for (const Pair& p : model_.pairs()) {
-    const double v = travel_value(p);
-    if (v > kSupport) flow_.add_edge(p.a, p.b, v);
+    if (p.a == s || p.b == s || travel_value(p) < 1.0 - kSupport) continue;
+    const int ra = find(p.a);
+    const int rb = find(p.b);
+    if (ra != rb) parent_[static_cast<std::size_t>(ra)] = rb;
   }
-  std::vector<NodeIndex> order;
+  std::vector<int> super(static_cast<std::size_t>(n), -1);  // node -> super-node
+  std::vector<NodeIndex> rep;                               // super-node -> its largest-y node
   for (NodeIndex i = 0; i < n; ++i) {
-    if (i != s && model_.node_col(i) >= 0 && y_[static_cast<std::size_t>(i)] > kViolation) {
-      order.push_back(i);
+    const auto r = static_cast<std::size_t>(find(i));
+    if (super[r] < 0) {
+      super[r] = static_cast<int>(rep.size());
+      rep.push_back(i);
+    }
+    const int k = super[r];
+    super[static_cast<std::size_t>(i)] = k;
+    NodeIndex& b = rep[static_cast<std::size_t>(k)];
+    if (y_[static_cast<std::size_t>(i)] > y_[static_cast<std::size_t>(b)]) b = i;
+  }
+  const int ns = super[static_cast<std::size_t>(s)];
+  flow_.reset(static_cast<int>(rep.size()));
+  if (!model_.closed()) flow_.add_edge(ns, super[static_cast<std::size_t>(d)], 1.0);
+  for (const Pair& p : model_.pairs()) {
+    const int sa = super[static_cast<std::size_t>(p.a)];
+    const int sb = super[static_cast<std::size_t>(p.b)];
+    if (sa == sb) continue;
+    const double v = travel_value(p);
+    if (v > kSupport) flow_.add_edge(sa, sb, v);
+  }
+  std::vector<int> order;
+  for (int k = 0; k < static_cast<int>(rep.size()); ++k) {
+    const NodeIndex r = rep[static_cast<std::size_t>(k)];
+    if (k != ns && model_.node_col(r) >= 0 && y_[static_cast<std::size_t>(r)] > kViolation) {
+      order.push_back(k);
     }
   }
-  std::stable_sort(order.begin(), order.end(), [&](NodeIndex a, NodeIndex b) {
-    return y_[static_cast<std::size_t>(a)] > y_[static_cast<std::size_t>(b)];
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return y_[static_cast<std::size_t>(rep[static_cast<std::size_t>(a)])] >
+           y_[static_cast<std::size_t>(rep[static_cast<std::size_t>(b)])];
   });
-  std::vector<std::uint8_t> covered(static_cast<std::size_t>(n), 0);
+  std::vector<std::uint8_t> covered(rep.size(), 0);
   int mincuts = 0;
-  for (const NodeIndex k : order) {
+  for (const int k : order) {
     if (covered[static_cast<std::size_t>(k)] != 0) continue;
-    const double need = 2.0 * y_[static_cast<std::size_t>(k)];
-    const double f = flow_.run(s, k, need);
+    const double need = 2.0 * y_[static_cast<std::size_t>(rep[static_cast<std::size_t>(k)])];
+    const double f = flow_.run(ns, k, need);
     if (f >= need - kViolation) continue;
-    // Sink side: nodes not reachable from s in the residual graph.
-    NodeIndex best = k;
+    // Sink side: super-nodes not reachable from s in the residual graph.
+    NodeIndex best = rep[static_cast<std::size_t>(k)];
+    for (int j = 0; j < static_cast<int>(rep.size()); ++j) {
+      if (!flow_.source_side(j)) covered[static_cast<std::size_t>(j)] = 1;
+    }
     for (NodeIndex i = 0; i < n; ++i) {
-      in_s[static_cast<std::size_t>(i)] = flow_.source_side(i) ? 0 : 1;
-      if (in_s[static_cast<std::size_t>(i)] != 0) {
-        covered[static_cast<std::size_t>(i)] = 1;
-        if (y_[static_cast<std::size_t>(i)] > y_[static_cast<std::size_t>(best)]) best = i;
+      in_s[static_cast<std::size_t>(i)] =
+          flow_.source_side(super[static_cast<std::size_t>(i)]) ? 0 : 1;
+      if (in_s[static_cast<std::size_t>(i)] != 0 &&
+          y_[static_cast<std::size_t>(i)] > y_[static_cast<std::size_t>(best)]) {
+        best = i;
       }
     }
     add_gsec(in_s, best, out);
@@ -251,7 +286,8 @@ int Separator::separate_blossoms(std::vector<SparseRow>& out) {
   // Teeth: any subset T of delta(H) gives a valid cut; each tooth adds x_e - 1/2 to the
   // violation, so take the edges above 1/2 and repair the parity by the cheapest flip.
   int found = 0;
-  std::vector<std::uint8_t> is_tooth(pairs.size(), 0);
+  std::vector<int> teeth;
+  std::vector<std::uint8_t> in_h(static_cast<std::size_t>(n), 0);
   for (NodeIndex r = 0; r < n; ++r) {
     const auto ru = static_cast<std::size_t>(r);
     if (root[ru] != r) continue;
@@ -281,32 +317,15 @@ int Separator::separate_blossoms(std::vector<SparseRow>& out) {
     if (odd < 1) continue;
     const double rhs = std::floor(0.5 * odd);
     if (lhs <= rhs + kViolation) continue;
+    teeth.clear();
     for (const int pi : crossing[ru]) {
       const bool above = travel_value(pairs[static_cast<std::size_t>(pi)]) > 0.5;
-      is_tooth[static_cast<std::size_t>(pi)] = above != (flipped && pi == flip) ? 1 : 0;
+      if (above != (flipped && pi == flip)) teeth.push_back(pi);
     }
-    SparseRow row;
-    for (int pi = 0; pi < static_cast<int>(pairs.size()); ++pi) {
-      const Pair& p = pairs[static_cast<std::size_t>(pi)];
-      const bool in_h =
-          root[static_cast<std::size_t>(p.a)] == r && root[static_cast<std::size_t>(p.b)] == r;
-      if (!in_h && is_tooth[static_cast<std::size_t>(pi)] == 0) continue;
-      for (const int c : p.travel) {
-        if (c >= 0) {
-          row.idx.push_back(c);
-          row.val.push_back(1.0);
-        }
-      }
-    }
-    for (const int pi : crossing[ru]) is_tooth[static_cast<std::size_t>(pi)] = 0;
     for (NodeIndex i = 0; i < n; ++i) {
-      if (root[static_cast<std::size_t>(i)] != r) continue;
-      row.idx.push_back(model_.node_col(i));
-      row.val.push_back(-1.0);
+      in_h[static_cast<std::size_t>(i)] = root[static_cast<std::size_t>(i)] == r ? 1 : 0;
     }
-    row.lo = -kInfinity;
-    row.hi = rhs;
-    out.push_back(std::move(row));
+    add_blossom(in_h, teeth, out);
     ++found;
   }
   return found;
@@ -417,52 +436,119 @@ int Separator::separate_blossoms_exact(std::vector<SparseRow>& out) {
             [](const Candidate& a, const Candidate& b) { return a.violation > b.violation; });
   constexpr std::size_t kMaxPerRound = 20;
   if (found.size() > kMaxPerRound) found.resize(kMaxPerRound);
-  std::vector<std::uint8_t> is_tooth(support.size(), 0);
-  for (Candidate& c : found) {
-    // Emit on H or on its complement within the support (same parity, same violation).
-    int h_size = 0;
-    for (const auto b : c.in_h) h_size += b;
-    if (2 * h_size > m) {
-      for (auto& b : c.in_h) b = b != 0 ? 0 : 1;
-    }
-    int ends = 0;
-    if (path) {
-      for (const NodeIndex e : {model_.start(), model_.destination()}) {
-        ends += c.in_h[static_cast<std::size_t>(local[static_cast<std::size_t>(e)])];
-      }
-    }
-    auto in_h = [&](NodeIndex v) {
+  std::vector<std::uint8_t> in_h(static_cast<std::size_t>(n), 0);
+  std::vector<int> teeth;
+  for (const Candidate& c : found) {
+    for (NodeIndex v = 0; v < n; ++v) {
       const int l = local[static_cast<std::size_t>(v)];
-      return l >= 0 && c.in_h[static_cast<std::size_t>(l)] != 0;
-    };
-    for (const int k : c.teeth) is_tooth[static_cast<std::size_t>(k)] = 1;
-    SparseRow row;
-    auto add_pair = [&](const Pair& p) {
-      for (const int col : p.travel) {
-        if (col >= 0) {
-          row.idx.push_back(col);
-          row.val.push_back(1.0);
-        }
-      }
-    };
-    for (const Pair& p : pairs) {
-      if (in_h(p.a) && in_h(p.b)) add_pair(p);
+      in_h[static_cast<std::size_t>(v)] = l >= 0 && c.in_h[static_cast<std::size_t>(l)] != 0;
     }
-    for (const int k : c.teeth) {
-      add_pair(pairs[static_cast<std::size_t>(support[static_cast<std::size_t>(k)])]);
-      is_tooth[static_cast<std::size_t>(k)] = 0;
-    }
-    for (const NodeIndex v : nodes) {
-      if (in_h(v)) {
-        row.idx.push_back(model_.node_col(v));
-        row.val.push_back(-1.0);
-      }
-    }
-    row.lo = -kInfinity;
-    row.hi = std::floor(0.5 * static_cast<double>(static_cast<int>(c.teeth.size()) - ends));
-    out.push_back(std::move(row));
+    teeth.clear();
+    for (const int k : c.teeth) teeth.push_back(support[static_cast<std::size_t>(k)]);
+    add_blossom(in_h, teeth, out);
   }
   return static_cast<int>(found.size());
+}
+
+bool Separator::live(int c) const {
+  return c >= 0 && (fixed_.empty() || fixed_[static_cast<std::size_t>(c)] == 0);
+}
+
+void Separator::reform(SparseRow& row) {
+  if (row.tag < 0 || row.tag >= static_cast<int>(records_.size())) {
+    strip_fixed(row);
+    return;
+  }
+  const Record rec = records_[static_cast<std::size_t>(row.tag)];
+  const bool was = recording_;
+  recording_ = false;
+  std::vector<SparseRow> one;
+  if (rec.blossom) {
+    add_blossom(rec.set, rec.teeth, one);
+  } else {
+    write_gsec(rec.set, rec.k, one);
+  }
+  recording_ = was;
+  row = std::move(one.front());
+  strip_fixed(row);
+}
+
+// A blossom x(E(H)) + x(T) <= y(H) + floor((|T| - c) / 2) (|T| - c odd, c the path ends
+// in H) in the sparsest, on the columns not fixed, of three forms equal on the degree rows'
+// affine hull: on H; on the crossing edges, x(delta(H) \ T) - x(T) >= 1 - |T|; or on the
+// complement V \ H (same teeth, c' = the path ends outside H, same parity).
+void Separator::add_blossom(const std::vector<std::uint8_t>& in_h, const std::vector<int>& teeth,
+                            std::vector<SparseRow>& out) {
+  const auto n = static_cast<NodeIndex>(model_.nodes());
+  const auto& pairs = model_.pairs();
+  tooth_.resize(pairs.size(), 0);
+  for (const int pi : teeth) tooth_[static_cast<std::size_t>(pi)] = 1;
+  int ends_in = 0;
+  if (!model_.closed()) {
+    for (const NodeIndex e : {model_.start(), model_.destination()})
+      ends_in += in_h[static_cast<std::size_t>(e)];
+  }
+  const int ends_out = model_.closed() ? 0 : 2 - ends_in;
+  // Non-zeros: 0 on H, 1 crossing, 2 on V \ H.
+  std::size_t nz[3] = {0, 0, 0};
+  for (std::size_t pi = 0; pi < pairs.size(); ++pi) {
+    const Pair& p = pairs[pi];
+    const bool ha = in_h[static_cast<std::size_t>(p.a)] != 0;
+    const bool hb = in_h[static_cast<std::size_t>(p.b)] != 0;
+    std::size_t cols = 0;
+    for (const int c : p.travel) cols += live(c) ? 1U : 0U;
+    if (ha && hb) nz[0] += cols;
+    if (!ha && !hb) nz[2] += cols;
+    if (ha != hb) {
+      nz[1] += cols;
+      if (tooth_[pi] != 0) {
+        nz[0] += cols;
+        nz[2] += cols;
+      }
+    }
+  }
+  for (NodeIndex i = 0; i < n; ++i) {
+    if (!live(model_.node_col(i))) continue;
+    ++nz[in_h[static_cast<std::size_t>(i)] != 0 ? 0 : 2];
+  }
+  const int form = static_cast<int>(std::min_element(nz, nz + 3) - nz);
+  const auto t = static_cast<int>(teeth.size());
+  SparseRow row;
+  for (std::size_t pi = 0; pi < pairs.size(); ++pi) {
+    const Pair& p = pairs[pi];
+    const bool ha = in_h[static_cast<std::size_t>(p.a)] != 0;
+    const bool hb = in_h[static_cast<std::size_t>(p.b)] != 0;
+    double coef = 0.0;
+    if (form == 0 && ((ha && hb) || tooth_[pi] != 0)) coef = 1.0;
+    if (form == 2 && ((!ha && !hb) || tooth_[pi] != 0)) coef = 1.0;
+    if (form == 1 && ha != hb) coef = tooth_[pi] != 0 ? -1.0 : 1.0;
+    if (coef == 0.0) continue;
+    for (const int c : p.travel) {
+      if (c >= 0) {
+        row.idx.push_back(c);
+        row.val.push_back(coef);
+      }
+    }
+  }
+  for (const int pi : teeth) tooth_[static_cast<std::size_t>(pi)] = 0;
+  if (recording_) {
+    row.tag = static_cast<int>(records_.size());
+    records_.push_back({true, in_h, teeth, -1});
+  }
+  if (form == 1) {
+    row.lo = 1.0 - t;
+    row.hi = kInfinity;
+  } else {
+    for (NodeIndex i = 0; i < n; ++i) {
+      const int c = model_.node_col(i);
+      if (c < 0 || (in_h[static_cast<std::size_t>(i)] != 0) != (form == 0)) continue;
+      row.idx.push_back(c);
+      row.val.push_back(-1.0);
+    }
+    row.lo = -kInfinity;
+    row.hi = std::floor(0.5 * static_cast<double>(t - (form == 0 ? ends_in : ends_out)));
+  }
+  out.push_back(std::move(row));
 }
 
 void Separator::add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k,
@@ -477,30 +563,41 @@ void Separator::add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k,
     if (model_.node_col(v) < 0 || y_[i] <= kSupport) continue;
     side_[i] = in_s[i] != 0 ? 1 : 2;
   }
+  write_gsec(side_, k, out);
+  if (recording_) {
+    out.back().tag = static_cast<int>(records_.size());
+    records_.push_back({false, side_, {}, k});
+  }
+}
+
+void Separator::write_gsec(const std::vector<std::uint8_t>& side, NodeIndex k,
+                           std::vector<SparseRow>& out) const {
+  const std::size_t n = model_.nodes();
   const bool path = !model_.closed();
-  const bool d_in_s = side_[static_cast<std::size_t>(model_.destination())] == 1;
+  const bool d_in_s = side[static_cast<std::size_t>(model_.destination())] == 1;
   // Forms: 0 cut x(delta(S)) with S = side 1; 1 inner on S; 2 inner on the rest; 3 cut
   // with S = everything but side 2 (the same cut on the LP's support).
   std::size_t nz[4] = {1, 0, 1, 1};
   for (const Pair& p : model_.pairs()) {
-    const int sa = side_[static_cast<std::size_t>(p.a)];
-    const int sb = side_[static_cast<std::size_t>(p.b)];
-    const std::size_t cols = (p.travel[0] >= 0 ? 1U : 0U) + (p.travel[1] >= 0 ? 1U : 0U);
+    const int sa = side[static_cast<std::size_t>(p.a)];
+    const int sb = side[static_cast<std::size_t>(p.b)];
+    const std::size_t cols = (live(p.travel[0]) ? 1U : 0U) + (live(p.travel[1]) ? 1U : 0U);
     if ((sa == 1) != (sb == 1)) nz[0] += cols;
     if ((sa == 2) != (sb == 2)) nz[3] += cols;
     if (sa == 1 && sb == 1) nz[1] += cols;
     if (sa == 2 && sb == 2) nz[2] += cols;
   }
   for (std::size_t i = 0; i < n; ++i) {
-    if (side_[i] == 1 && static_cast<NodeIndex>(i) != k) ++nz[1];
-    if (side_[i] == 2) ++nz[2];
+    if (!live(model_.node_col(static_cast<NodeIndex>(i)))) continue;
+    if (side[i] == 1 && static_cast<NodeIndex>(i) != k) ++nz[1];
+    if (side[i] == 2) ++nz[2];
   }
   const int form = static_cast<int>(std::min_element(nz, nz + 4) - nz);
   const bool cut_form = form == 0 || form == 3;
   SparseRow row;
   for (const Pair& p : model_.pairs()) {
-    const int sa = side_[static_cast<std::size_t>(p.a)];
-    const int sb = side_[static_cast<std::size_t>(p.b)];
+    const int sa = side[static_cast<std::size_t>(p.a)];
+    const int sb = side[static_cast<std::size_t>(p.b)];
     bool take = false;
     if (form == 0) take = (sa == 1) != (sb == 1);
     if (form == 3) take = (sa == 2) != (sb == 2);
@@ -523,7 +620,7 @@ void Separator::add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k,
     // S: x(E(S)) <= y(S) - y_k. The rest R (start in R, k not): x(E(R)) <= y(R) - y_k
     // - [path and d in R].
     for (std::size_t i = 0; i < n; ++i) {
-      if (side_[i] != form || static_cast<NodeIndex>(i) == k) continue;
+      if (side[i] != form || static_cast<NodeIndex>(i) == k) continue;
       row.idx.push_back(model_.node_col(static_cast<NodeIndex>(i)));
       row.val.push_back(-1.0);
     }

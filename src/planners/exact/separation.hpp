@@ -36,6 +36,13 @@ class Separator {
   /// Removes the fixed columns from a row (they are zero in every route still searched).
   void strip_fixed(SparseRow& row) const;
 
+  /// While on, every GSEC and blossom row gets a tag (SparseRow::tag) that lets reform()
+  /// write it again later, in its sparsest form on the columns not fixed by then.
+  void set_recording(bool on) noexcept { recording_ = on; }
+  /// Rewrites a tagged row in its sparsest form on the columns not fixed (then strips the
+  /// fixed columns); an untagged row is only stripped.
+  void reform(SparseRow& row);
+
   const SeparationStats& stats() const noexcept { return stats_; }
   /// Whether blossom inequalities are separated (on by default).
   void set_blossoms(bool on) noexcept { blossoms_ = on; }
@@ -46,10 +53,17 @@ class Separator {
  private:
   int separate_all(const double* x, std::vector<SparseRow>& out);
   void add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k, std::vector<SparseRow>& out);
+  // The GSEC of `side` (1 = S with k, 2 = the start's side, 0 = neither) in its sparsest form.
+  void write_gsec(const std::vector<std::uint8_t>& side, NodeIndex k,
+                  std::vector<SparseRow>& out) const;
+  bool live(int c) const;  // a column not fixed
   // Fast 2-matching (blossom) inequalities: handles from the fractional support.
   int separate_blossoms(std::vector<SparseRow>& out);
   // Exact blossom separation: the cuts of a Gomory-Hu tree under min(x_e, 1 - x_e).
   int separate_blossoms_exact(std::vector<SparseRow>& out);
+  // Emits the blossom on handle in_h (per node) with teeth (pair indices) in its sparsest form.
+  void add_blossom(const std::vector<std::uint8_t>& in_h, const std::vector<int>& teeth,
+                   std::vector<SparseRow>& out);
   double travel_value(const Pair& p) const;
   int find(int i);
 
@@ -63,7 +77,16 @@ class Separator {
   std::vector<std::uint8_t> fixed_;
 
   MaxFlow flow_;  ///< the support graph of the GSEC min-cut search
-  std::vector<int> side_;
+  std::vector<std::uint8_t> side_;
+  std::vector<std::uint8_t> tooth_;
+  struct Record {
+    bool blossom = false;
+    std::vector<std::uint8_t> set;  // blossom: the handle; GSEC: the sides
+    std::vector<int> teeth;         // blossom: pair indices
+    NodeIndex k = -1;               // GSEC: its node
+  };
+  bool recording_ = false;
+  std::vector<Record> records_;
 };
 
 }  // namespace auvplan::exact

@@ -118,6 +118,20 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
   check_against_brute_force({.n = 8, .node_tasks = true}, 2200, 15, probe);
   check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 2300,
                             15, probe);
+  // Escalation after one node to the strong-branching search without priorities (two CBC
+  // searches, the second from the first's incumbent), fixed branching choices, no exact
+  // blossoms, exact blossoms at the root only.
+  const PlannerParams escalate = {{"escalate", "1"}};
+  check_against_brute_force({.n = 8, .node_tasks = true}, 2400, 15, escalate);
+  check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 2500,
+                            15, escalate);
+  check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 2550, 10, escalate);
+  const PlannerParams branching = {{"strong", "5"}, {"y_first", "0"}, {"blossom_exact", "false"}};
+  check_against_brute_force({.n = 8, .node_tasks = true}, 2600, 15, branching);
+  check_against_brute_force({.n = 7, .closed = true}, 2650, 15, branching);
+  const PlannerParams root_exact = {{"blossom_exact_tree", "0"}, {"y_first", "1"}, {"strong", "0"}};
+  check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 2700,
+                            15, root_exact);
   // The warm route only as CBC's cutoff (as when root fixing removed one of its columns).
   const PlannerParams cutoff_only = {{"warm_incumbent", "false"}};
   check_against_brute_force({.n = 8, .node_tasks = true}, 1900, 15, cutoff_only);
@@ -229,6 +243,8 @@ TEST(ExactPlanner, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(make_planner("exact", {{"no_such_key", "1"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"gap", "2"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"strong", "x"}}), InputError);
+  EXPECT_THROW(make_planner("exact", {{"y_first", "2"}}), InputError);
+  EXPECT_THROW(make_planner("exact", {{"escalate", "0"}}), InputError);
   EXPECT_NO_THROW(make_planner("exact", {{"gap", "0.01"}, {"log", "0"}}));
 }
 
@@ -238,6 +254,19 @@ TEST(ExactPlannerBench, PaperMissions) {
   const char* env = std::getenv("AUVPLAN_EXACT_BENCH");
   if (env == nullptr) GTEST_SKIP() << "set AUVPLAN_EXACT_BENCH=1 (or =50 / =100) to run";
   const std::string which = env;
+  // AUVPLAN_EXACT_BENCH_PARAMS="key=value,key=value": planner parameters for the run.
+  PlannerParams params;
+  if (const char* extra = std::getenv("AUVPLAN_EXACT_BENCH_PARAMS"); extra != nullptr) {
+    std::string list = extra;
+    std::size_t at = 0;
+    while (at < list.size()) {
+      const std::size_t comma = std::min(list.find(',', at), list.size());
+      const std::string item = list.substr(at, comma - at);
+      const std::size_t eq = item.find('=');
+      if (eq != std::string::npos) params[item.substr(0, eq)] = item.substr(eq + 1);
+      at = comma + 1;
+    }
+  }
   for (const int n : {50, 100}) {
     if (which != "1" && which != std::to_string(n)) continue;
     std::vector<double> times;
@@ -245,7 +274,7 @@ TEST(ExactPlannerBench, PaperMissions) {
       const Mission m(test_exact::paper_spec(n, seed));
       StopCondition stop;
       stop.with_time_limit(n == 50 ? 120.0 : 300.0);
-      const SolveResult r = solve_exact(m, stop);
+      const SolveResult r = solve_exact(m, stop, params);
       ASSERT_TRUE(r.found_feasible);
       const ValidationReport report = validate(m, r.route);
       ASSERT_TRUE(report.ok()) << report.summary();

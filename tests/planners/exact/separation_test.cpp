@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <initializer_list>
+#include <tuple>
 #include <vector>
 
 #include "auvplan/eval/validator.hpp"
@@ -129,6 +131,111 @@ TEST(ExactSeparation, BlossomCutsOffTwoTriangles) {
         lhs += r.val[k] * x[static_cast<std::size_t>(r.idx[k])];
       EXPECT_TRUE(lhs > r.hi + 1e-6 || lhs < r.lo - 1e-6) << "a returned cut is not violated";
     }
+  }
+}
+
+// Root cuts are rewritten after root fixing in their sparsest form on the columns left
+// (Separator::reform): a reformed GSEC or blossom must still cut off the point it was found
+// for, and must not cut off any route that avoids the fixed columns.
+TEST(ExactSeparation, ReformedCutsStayViolatedAndValid) {
+  for (const bool closed : {true, false}) {
+    MissionSpec spec =
+        test_exact::random_spec({.n = 6, .edge_probability = 1.0, .closed = closed}, 5);
+    spec.time_available = 1e9;
+    const Mission m(spec);
+    const exact::OpModel model(m);
+    std::vector<std::vector<double>> routes;
+    for (const Route& r : RouteEnumerator(m).all()) {
+      std::vector<double> x = model.encode(r);
+      if (!x.empty()) routes.push_back(std::move(x));
+    }
+    ASSERT_GT(routes.size(), 10U);
+    // Points: (a) closed: two half-triangles joined by a matching (blossom); path 0 -> 5:
+    // 0-3, 3-4-5 path with the triangle 0..2 at 1/2 ... (b) a subtour on {2, 3, 4} (GSEC).
+    std::vector<std::vector<double>> points;
+    auto point = [&](std::initializer_list<std::tuple<int, int, double>> edges) {
+      std::vector<double> x(model.columns().size(), 0.0);
+      for (const auto& [a, b, v] : edges) {
+        const int pi = model.pair_of(a, b);
+        const exact::Pair& p = model.pairs()[static_cast<std::size_t>(pi)];
+        x[static_cast<std::size_t>(p.travel[0])] = v;
+        for (const NodeIndex e : {p.a, p.b})
+          x[static_cast<std::size_t>(model.node_col(e))] += 0.5 * v;
+      }
+      for (NodeIndex i = 0; i < 6; ++i) {
+        double& y = x[static_cast<std::size_t>(model.node_col(i))];
+        if (!closed && (i == 0 || i == 5)) y = 1.0;  // path ends: degree 1, y = 1
+        if (closed && i == 0) y = 1.0;
+      }
+      points.push_back(std::move(x));
+    };
+    if (closed) {
+      point({{0, 1, 0.5},
+             {1, 2, 0.5},
+             {0, 2, 0.5},
+             {3, 4, 0.5},
+             {4, 5, 0.5},
+             {3, 5, 0.5},
+             {0, 3, 1.0},
+             {1, 4, 1.0},
+             {2, 5, 1.0}});
+      point({{0, 1, 1.0}, {1, 5, 1.0}, {0, 5, 1.0}, {2, 3, 1.0}, {3, 4, 1.0}, {2, 4, 1.0}});
+    } else {
+      // Path 0 -> 5: the ends have degree 1; 1, 2 fractional around a half triangle.
+      point({{0, 1, 0.5},
+             {0, 2, 0.5},
+             {1, 2, 0.5},
+             {1, 3, 1.0},
+             {2, 4, 1.0},
+             {3, 4, 0.5},
+             {3, 5, 0.5},
+             {4, 5, 0.5}});
+      point({{0, 5, 1.0}, {2, 3, 1.0}, {3, 4, 1.0}, {2, 4, 1.0}});
+    }
+    Rng rng(closed ? 17 : 18);
+    int reformed = 0;
+    for (const auto& x : points) {
+      exact::Separator separator(model);
+      separator.set_exact_blossoms(true);
+      separator.set_recording(true);
+      std::vector<exact::SparseRow> cuts;
+      ASSERT_GT(separator.separate(x.data(), cuts), 0);
+      auto lhs = [](const exact::SparseRow& r, const std::vector<double>& v) {
+        double a = 0.0;
+        for (std::size_t k = 0; k < r.idx.size(); ++k)
+          a += r.val[k] * v[static_cast<std::size_t>(r.idx[k])];
+        return a;
+      };
+      for (int trial = 0; trial < 30; ++trial) {
+        // Fix a random set of columns at zero in x (never a node column).
+        std::vector<std::uint8_t> fixed(model.columns().size(), 0);
+        for (std::size_t c = 0; c < fixed.size(); ++c) {
+          if (x[c] == 0.0 && model.columns()[c].kind != exact::ColumnKind::Node && rng.chance(0.5))
+            fixed[c] = 1;
+        }
+        separator.set_fixed(fixed);
+        for (const exact::SparseRow& cut : cuts) {
+          exact::SparseRow r = cut;
+          separator.reform(r);
+          for (const int c : r.idx)
+            EXPECT_EQ(fixed[static_cast<std::size_t>(c)], 0) << "fixed column kept";
+          const double a = lhs(r, x);
+          EXPECT_TRUE(a > r.hi + 1e-6 || a < r.lo - 1e-6)
+              << fmt::format("trial {}: the reformed cut no longer cuts x off", trial);
+          for (const auto& route : routes) {
+            bool avoids = true;
+            for (std::size_t c = 0; c < fixed.size(); ++c)
+              avoids = avoids && (fixed[c] == 0 || route[c] == 0.0);
+            if (!avoids) continue;
+            const double b = lhs(r, route);
+            EXPECT_TRUE(b <= r.hi + 1e-9 && b >= r.lo - 1e-9)
+                << fmt::format("trial {}: a reformed cut removes a route", trial);
+          }
+          ++reformed;
+        }
+      }
+    }
+    EXPECT_GT(reformed, 60);
   }
 }
 

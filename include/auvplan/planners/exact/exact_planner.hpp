@@ -15,21 +15,28 @@ struct ExactParams {
   bool warm_start = true;         ///< warm_start: start from the `auto` heuristic's route
   double warm_start_time = -1.0;  ///< warm_start_time: heuristic's seconds (< 0: automatic)
   bool heuristics = false;        ///< heuristics: also CBC's own primal heuristics (guarded)
-  std::int64_t strong = 0;        ///< strong: strong-branching candidates per node
-  double gap = 0.0;               ///< gap: stop at this relative gap (0: prove optimality)
-  std::int64_t log = 0;           ///< log: CBC log level (0-3), stderr
-  bool best_first = true;         ///< best_first: open nodes by best bound (else CBC's default)
-  bool rc_fixing = true;          ///< rc_fixing: fix columns by root reduced costs
-  bool cover = false;             ///< cover: CGL lifted knapsack covers on the budget row
-  bool blossom = true;            ///< blossom: 2-matching (blossom) inequalities
-  bool blossom_exact = false;     ///< blossom_exact: exact (Gomory-Hu) blossoms at the root
-  std::int64_t trust = 10;        ///< trust: CBC's strong branchings before trusting pseudo-costs
-  std::int64_t passes = 50;       ///< passes: cut passes per tree node
+  std::int64_t strong =
+      -1;                ///< strong: strong-branching candidates (-1: 0, then 10 after escalation)
+  double gap = 0.0;      ///< gap: stop at this relative gap (0: prove optimality)
+  std::int64_t log = 0;  ///< log: CBC log level (0-3), stderr
+  bool best_first = true;     ///< best_first: open nodes by best bound (else CBC's default)
+  bool rc_fixing = true;      ///< rc_fixing: fix columns by root reduced costs
+  bool cover = false;         ///< cover: CGL lifted knapsack covers on the budget row
+  bool blossom = true;        ///< blossom: 2-matching (blossom) inequalities
+  bool blossom_exact = true;  ///< blossom_exact: exact (Gomory-Hu) blossoms at the root
+  std::int64_t trust = 10;    ///< trust: CBC's strong branchings before trusting pseudo-costs
+  std::int64_t passes = 50;   ///< passes: cut passes per tree node
   bool warm_incumbent =
       true;               ///< warm_incumbent: the warm route is CBC's incumbent (else a cutoff)
   bool probe = false;     ///< probe: fix y_i by probing both values at the root
   bool zerohalf = false;  ///< zerohalf: CGL {0,1/2}-Chvatal-Gomory cuts
   bool gomory = false;    ///< gomory: CGL Gomory mixed-integer cuts
+  std::int64_t y_first =
+      -1;  ///< y_first: 1 branch on waypoints before travel, 0 not, -1 until escalation
+  std::int64_t escalate =
+      500;  ///< escalate: nodes before the strong-branching search (strong, y_first -1)
+  std::int64_t blossom_exact_tree =
+      2;  ///< blossom_exact_tree: tree-node passes with exact blossoms
 };
 
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.
