@@ -6,6 +6,7 @@
 #include <queue>
 
 #include "auvplan/eval/validator.hpp"
+#include "auvplan/model/quickest_times.hpp"
 
 namespace auvplan::exact {
 namespace {
@@ -44,41 +45,6 @@ LegMode leg_mode(const Mission& m, const Edge& e, NodeIndex i, NodeIndex j) {
   return mode;
 }
 
-// Shortest times on the cheapest way to travel each leg (transit when allowed). Node times
-// of the nodes entered are included; `forward` runs from `source` along arcs, otherwise
-// against them. `blocked(i, j)` excludes the arc i->j.
-std::vector<double> dijkstra(const Mission& m, NodeIndex source, bool forward,
-                             const std::function<bool(NodeIndex, NodeIndex)>& blocked,
-                             const std::function<double(NodeIndex)>& entry_cost,
-                             std::vector<NodeIndex>* pred) {
-  const std::size_t n = m.size();
-  std::vector<double> dist(n, kInfinity);
-  if (pred != nullptr) pred->assign(n, -1);
-  using Item = std::pair<double, NodeIndex>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
-  dist[static_cast<std::size_t>(source)] = forward ? entry_cost(source) : 0.0;
-  heap.push({dist[static_cast<std::size_t>(source)], source});
-  while (!heap.empty()) {
-    const auto [d, u] = heap.top();
-    heap.pop();
-    if (d > dist[static_cast<std::size_t>(u)]) continue;
-    for (const NodeIndex v : m.neighbours(u)) {
-      const NodeIndex tail = forward ? u : v;
-      const NodeIndex head = forward ? v : u;
-      if (blocked(tail, head)) continue;
-      const double leg = m.allow_transit() ? m.transit_time(tail, head) : m.leg_time(tail, head);
-      if (!std::isfinite(leg)) continue;
-      const double nd = d + leg + (forward ? entry_cost(v) : entry_cost(u));
-      if (nd < dist[static_cast<std::size_t>(v)]) {
-        dist[static_cast<std::size_t>(v)] = nd;
-        if (pred != nullptr) (*pred)[static_cast<std::size_t>(v)] = u;
-        heap.push({nd, v});
-      }
-    }
-  }
-  return dist;
-}
-
 }  // namespace
 
 OpModel::OpModel(const Mission& mission) : mission_(&mission) {
@@ -103,12 +69,12 @@ OpModel::OpModel(const Mission& mission) : mission_(&mission) {
     if (!closed_ && i == dest_) return true;   // a path ends at dest
     return false;
   };
-  auto fwd_blocked = [&](NodeIndex i, NodeIndex j) { return j == start_ || blocked(i, j); };
   auto entry = [&](NodeIndex i) { return (closed_ && i == start_) ? 0.0 : m.node_time(i); };
-  auto entry_fwd = [&](NodeIndex i) { return m.node_time(i); };
-  std::vector<NodeIndex> pred;
-  const std::vector<double> fwd = dijkstra(m, start_, true, fwd_blocked, entry_fwd, &pred);
-  back_ = dijkstra(m, dest_, false, blocked, entry, &toward_dest_);
+  QuickestTimes quickest = quickest_times(m);
+  const std::vector<double> fwd = std::move(quickest.from_start);
+  const std::vector<NodeIndex> pred = std::move(quickest.before);
+  back_ = std::move(quickest.to_destination);
+  toward_dest_ = std::move(quickest.after);
   const std::vector<double>& back = back_;
   const auto at = [](const std::vector<double>& v, NodeIndex i) {
     return v[static_cast<std::size_t>(i)];

@@ -83,9 +83,9 @@ TEST(LegTable, ReachableNeverRulesOutAWaypointOfAFittingRoute) {
 }
 
 TEST(LegTable, ReachableByHand) {
-  // s - a - d in a line 100 m apart at 1 m/s, and b 400 m beyond d: a route through b takes
-  // at least 100 + 100 + 400 + 400 = 1000 s (b -> d and back would repeat d, but the bound
-  // does not need to know). c has no edge at all.
+  // s - a - d in a line 100 m apart at 1 m/s, and b 400 m beyond d, joined to a and d: the
+  // quickest route through b is s -> a -> b -> d, 100 + 500 + 400 = 1000 s (s -> d -> b
+  // would leave the destination). c has no edge at all.
   MissionSpec s;
   s.source = "hand";
   s.name = "line";
@@ -98,7 +98,7 @@ TEST(LegTable, ReachableByHand) {
     s.waypoints.push_back(w);
   }
   for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-           {"s", "a"}, {"a", "d"}, {"d", "b"}, {"s", "d"}}) {
+           {"s", "a"}, {"a", "d"}, {"d", "b"}, {"a", "b"}, {"s", "d"}}) {
     EdgeSpec e;
     e.from = from;
     e.to = to;
