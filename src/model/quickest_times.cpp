@@ -8,21 +8,27 @@
 namespace auvplan {
 namespace {
 
+// A leg no route travels: into a path's start, out of a path's destination.
+bool off_route(const Mission& m, NodeIndex tail, NodeIndex head) {
+  return !m.closed_tour() && (head == m.start() || tail == m.destination());
+}
+
+// The time spent at a waypoint a leg enters (a tour's start, reached again, costs nothing).
+double entry_time(const Mission& m, NodeIndex i) {
+  return (m.closed_tour() && i == m.start()) ? 0.0 : m.node_time(i);
+}
+
 // One Dijkstra: from the start along legs (forward) or from the destination against them.
 void run(const Mission& m, bool forward, std::vector<double>& dist, std::vector<NodeIndex>& via) {
   const NodeIndex start = m.start();
   const NodeIndex dest = m.destination();
-  const bool closed = m.closed_tour();
-  // Forwards nothing re-enters the start; a path leaves its destination never.
+  // Forwards nothing re-enters the start (a tour's return is the backward run's part).
   auto blocked = [&](NodeIndex tail, NodeIndex head) {
-    if (head == start && (forward || !closed)) return true;
-    return !closed && tail == dest;
+    return (forward && head == start) || off_route(m, tail, head);
   };
-  // The time spent at a waypoint entered (backwards: at the one left towards the
-  // destination; a tour's start, reached again, costs nothing more).
-  auto entry = [&](NodeIndex i) {
-    return (!forward && closed && i == start) ? 0.0 : m.node_time(i);
-  };
+  // Forwards the start's own time counts as well; backwards the time of the waypoint left
+  // towards the destination.
+  auto entry = [&](NodeIndex i) { return forward ? m.node_time(i) : entry_time(m, i); };
   const std::size_t n = m.size();
   dist.assign(n, kInfinity);
   via.assign(n, -1);
@@ -52,6 +58,14 @@ void run(const Mission& m, bool forward, std::vector<double>& dist, std::vector<
 }
 
 }  // namespace
+
+bool QuickestTimes::may_travel(const Mission& m, NodeIndex i, NodeIndex j, double time,
+                               double budget) const {
+  if (off_route(m, i, j) || !std::isfinite(time)) return false;
+  return from_start[static_cast<std::size_t>(i)] + time + entry_time(m, j) +
+             to_destination[static_cast<std::size_t>(j)] <=
+         budget;
+}
 
 QuickestTimes quickest_times(const Mission& mission) {
   QuickestTimes q;

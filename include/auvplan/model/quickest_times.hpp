@@ -29,6 +29,9 @@ struct QuickestTimes {
     const auto k = static_cast<std::size_t>(i);
     return from_start[k] + to_destination[k] <= budget;
   }
+  /// Some route might travel i -> j taking `time` on the leg and fit `budget` (a path's
+  /// legs never enter its start or leave its destination).
+  bool may_travel(const Mission& m, NodeIndex i, NodeIndex j, double time, double budget) const;
 };
 
 QuickestTimes quickest_times(const Mission& mission);

@@ -62,20 +62,12 @@ OpModel::OpModel(const Mission& mission) : mission_(&mission) {
     }
   }
 
-  // Reachability: fwd[i] = shortest start -> i (node times included), back[i] = shortest
-  // i -> destination (node times after i; a tour's start is not counted twice).
-  auto blocked = [&](NodeIndex i, NodeIndex j) {
-    if (j == start_ && !closed_) return true;  // only a tour returns to its start
-    if (!closed_ && i == dest_) return true;   // a path ends at dest
-    return false;
-  };
-  auto entry = [&](NodeIndex i) { return (closed_ && i == start_) ? 0.0 : m.node_time(i); };
-  QuickestTimes quickest = quickest_times(m);
-  const std::vector<double> fwd = std::move(quickest.from_start);
-  const std::vector<NodeIndex> pred = std::move(quickest.before);
-  back_ = std::move(quickest.to_destination);
-  toward_dest_ = std::move(quickest.after);
-  const std::vector<double>& back = back_;
+  // Reachability (model/quickest_times.hpp): quickest start -> i and i -> destination.
+  const QuickestTimes quickest = quickest_times(m);
+  const std::vector<double>& fwd = quickest.from_start;
+  const std::vector<NodeIndex>& pred = quickest.before;
+  back_ = quickest.to_destination;
+  toward_dest_ = quickest.after;
   const auto at = [](const std::vector<double>& v, NodeIndex i) {
     return v[static_cast<std::size_t>(i)];
   };
@@ -102,13 +94,9 @@ OpModel::OpModel(const Mission& mission) : mission_(&mission) {
   pairs_at_.assign(n, {});
   if (infeasible_) return;
 
-  auto node_ok = [&](NodeIndex i) {
-    if (i == start_ || i == dest_) return true;
-    return at(fwd, i) + at(back, i) <= budget;
-  };
+  auto node_ok = [&](NodeIndex i) { return quickest.may_visit(m, i, budget); };
   auto arc_ok = [&](NodeIndex i, NodeIndex j, double time) {
-    if (blocked(i, j) || !std::isfinite(time)) return false;
-    return at(fwd, i) + time + entry(j) + at(back, j) <= budget;
+    return quickest.may_travel(m, i, j, time, budget);
   };
 
   for (NodeIndex i = 0; i < static_cast<NodeIndex>(n); ++i) {

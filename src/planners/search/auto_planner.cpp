@@ -105,14 +105,14 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   search_params.run_moves = params_.run_moves >= 0 ? params_.run_moves == 1 : edge_profits;
   // Fresh pool routes: likewise (G1 seed 3 9 -> 7 / 10 and G2 seed 1 233.9 -> 233.1 mean
   // at the targets' budgets with them; G1 seed 2 and G2 seeds 2, 3 a little better).
+  const double fresh_noise =
+      params_.fresh_noise >= 0.0 ? params_.fresh_noise : (edge_profits ? 0.0 : 1.0);
   // Acceptance of a worse route: on the paper's missions a loss of 1 % already leaves the
   // basin (G2 at 0.3 s: 10 / 4 / 2 of 50 hits with 0.01 / 0.03 / 0.05); with waypoint
   // scores, integral and few, 1 % is often less than one score, and 10 % is better (OPLib
   // n 100-400 at 1 s, mean gap with 0.01 / 0.1: gen1 -0.07 / -0.16 %, gen2 -0.33 / -0.46 %,
   // gen4 -0.21 / -0.18 %; kroC100-gen1 optimal in 6 / 10 of 10 seeds).
   const double accept = params_.accept >= 0.0 ? params_.accept : (edge_profits ? 0.01 : 0.1);
-  const double fresh_noise =
-      params_.fresh_noise >= 0.0 ? params_.fresh_noise : (edge_profits ? 0.0 : 1.0);
   LocalSearch ls(table, neighbours, reorder, search_params);
   // Without any limit a run stops when every thread has stalled, or at the time cap.
   StopCondition limits = stop;
