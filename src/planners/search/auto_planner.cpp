@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <thread>
 #include <vector>
 
@@ -39,17 +40,14 @@ struct Worker {
 
 int automatic_neighbours(std::size_t n) { return n <= 150 ? 0 : 24; }
 
-// With profits on edges the order of the waypoints decides the weight, and moving segments
-// of three waypoints costs a third of the search time for little gain: on the paper's G1
-// missions Or-opt up to 2 finds the optimum about twice as often in the same time. Node
-// profit instances (Tsiligirides, OPLib) keep segments of 3.
-int automatic_or_opt(const Mission& mission) {
+// Whether any edge carries a profit (the paper's missions), which sets several defaults.
+bool has_edge_profits(const Mission& mission) {
   for (NodeIndex i = 0; i < static_cast<NodeIndex>(mission.size()); ++i) {
     for (NodeIndex j = 0; j < static_cast<NodeIndex>(mission.size()); ++j) {
-      if (mission.edge_weight(i, j) > 0.0) return 2;
+      if (mission.edge_weight(i, j) > 0.0) return true;
     }
   }
-  return 3;
+  return false;
 }
 
 }  // namespace
@@ -59,7 +57,7 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
   AutoParams p;
   p.neighbours = static_cast<int>(in.get_int("neighbours", p.neighbours, 0, 100000));
   p.reorder_neighbours =
-      static_cast<int>(in.get_int("reorder_neighbours", p.reorder_neighbours, 0, 100000));
+      static_cast<int>(in.get_int("reorder_neighbours", p.reorder_neighbours, -1, 100000));
   p.or_opt = static_cast<int>(in.get_int("or_opt", p.or_opt, -1, 8));
   p.search.perturb_fraction = in.get_double("perturb", p.search.perturb_fraction, 1e-6, 1.0);
   p.search.perturb_max =
@@ -77,6 +75,7 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
   p.restart = in.get_int("restart", p.restart, 1, std::int64_t{1} << 40);
   p.stall = in.get_int("stall", p.stall, 1, std::int64_t{1} << 40);
   p.default_time = in.get_double("default_time", p.default_time, 1e-3, 1e6);
+  p.rank = static_cast<int>(in.get_int("rank", p.rank, -1, 1));
   in.finish();
   return p;
 }
@@ -89,14 +88,21 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   // One ranking of the legs for both candidate lists (the longer one, cut for the other).
   const int insert_k =
       params_.neighbours > 0 ? params_.neighbours : automatic_neighbours(mission.size());
-  const int reorder_k = params_.reorder_neighbours;
+  const bool edge_profits = has_edge_profits(mission);
+  const int reorder_k = params_.reorder_neighbours >= 0 ? params_.reorder_neighbours
+                        : edge_profits                  ? 5
+                                                        : 16;
+  const bool by_profit = params_.rank >= 0 ? params_.rank == 1 : edge_profits;
   const bool insert_wider = insert_k <= 0 || (reorder_k > 0 && insert_k >= reorder_k);
   const NeighbourLists wider(mission, insert_wider ? insert_k : reorder_k);
   const NeighbourLists narrower(mission, wider, insert_wider ? reorder_k : insert_k);
   const NeighbourLists& neighbours = insert_wider ? wider : narrower;
   const NeighbourLists& reorder = insert_wider ? narrower : wider;
   LocalSearchParams search_params = params_.search;
-  const bool edge_profits = automatic_or_opt(mission) == 2;
+  // With profits on edges the order of the waypoints decides the weight, and moving segments
+  // of three waypoints costs a third of the search time for little gain: on the paper's G1
+  // missions Or-opt up to 2 finds the optimum about twice as often in the same time. Node
+  // profit instances (Tsiligirides, OPLib) keep segments of 3.
   search_params.or_opt_max = params_.or_opt >= 0 ? params_.or_opt : (edge_profits ? 2 : 3);
   // Spatial ruin: a clear gain on node-profit instances (OPLib pr226-gen1: 115 -> 124 of
   // 126 at 1 s), mixed on the paper's edge-profit missions (G2 better, G1 worse).
@@ -149,6 +155,15 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   ls.mark_all(start);
   ls.optimise(start);
 
+  // With profits on edges the reordering moves look at each waypoint's few most profitable
+  // legs (weight minus time at the start route's weight per second), not its nearest: G1
+  // at 0.1 s of CPU, planner seeds 1-20 on 10 missions, 67 / 200 optima with the 16
+  // nearest, 110 / 200 with the 5 most profitable (fewer moves tried, and the right ones).
+  std::optional<NeighbourLists> profitable;
+  if (by_profit) {
+    profitable.emplace(mission, table, reorder_k, start.weight() / table.budget());
+  }
+  const NeighbourLists& reorder_lists = profitable ? *profitable : reorder;
   const int threads = std::max(1, options.threads);
   std::vector<Worker> workers(static_cast<std::size_t>(threads));
   std::atomic<bool> target_reached{false};
@@ -156,7 +171,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   auto run = [&](int index) {
     Worker& w = workers[static_cast<std::size_t>(index)];
     try {
-      LocalSearch search(table, neighbours, reorder, search_params);
+      LocalSearch search(table, neighbours, reorder_lists, search_params);
       search.set_clock(&limits);
       Rng rng = Rng::stream(options.seed, static_cast<std::uint64_t>(index));
       const auto pool_size = static_cast<std::size_t>(params_.pool);

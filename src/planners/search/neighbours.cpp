@@ -53,4 +53,34 @@ NeighbourLists::NeighbourLists(const Mission& mission, const NeighbourLists& wid
   }
 }
 
+NeighbourLists::NeighbourLists(const Mission& mission, const LegTable& table, int k, double rate) {
+  const std::size_t n = mission.size();
+  const std::size_t keep = start(mission, k);
+  std::vector<std::pair<double, NodeIndex>> ranked;
+  // A leg's value in its better mode (with transit allowed, passing through may be worth
+  // more than a slow task), its far end's task included.
+  auto value = [&](NodeIndex a, NodeIndex b) {
+    if (!table.usable(a, b)) return -kInfinity;
+    double best = table.weight(a, b, kTask) - rate * table.time(a, b, kTask);
+    if (table.allow_transit()) best = std::max(best, -rate * table.time(a, b, kTransit));
+    return best + table.node_weight(b) - rate * table.node_time(b);
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto u = static_cast<NodeIndex>(i);
+    ranked.clear();
+    for (const NodeIndex v : mission.neighbours(u)) {
+      const double there = value(u, v);
+      const double back = value(v, u);
+      const double key = back > -kInfinity ? 0.5 * (there + back) : there;
+      ranked.emplace_back(-key, v);
+    }
+    const std::size_t take = std::min(keep, ranked.size());
+    const auto mid = ranked.begin() + static_cast<std::ptrdiff_t>(take);
+    if (take < ranked.size()) std::nth_element(ranked.begin(), mid, ranked.end());
+    std::sort(ranked.begin(), mid);
+    for (std::size_t q = 0; q < take; ++q) list_.push_back(ranked[q].second);
+    offset_[i + 1] = static_cast<std::int64_t>(list_.size());
+  }
+}
+
 }  // namespace auvplan::search

@@ -212,7 +212,7 @@ TEST(AutoPlanner, WarmStartedPoolGrowsFromASingleRoute) {
   // Warm-started, the pool holds the warm route alone for `warm_grow` iterations: a run
   // shorter than that is plain ILS (pool 1), and a pool filled at once is another search.
   const Mission m = thirty_waypoints(4343);
-  const SolveResult first = solve(m, 20);
+  const SolveResult first = solve(m, 1);
   ASSERT_TRUE(first.found_feasible);
   const SolveResult slow = solve(m, 60, 5, 1, first.route, {{"warm_grow", "1000"}});
   const SolveResult ils = solve(m, 60, 5, 1, first.route, {{"pool", "1"}});

@@ -12,9 +12,11 @@ namespace auvplan::search {
 
 /// The planner's parameters (--param key=value), with their defaults and bounds.
 struct AutoParams {
-  int neighbours = 0;           ///< "neighbours" [0, 100000]: candidate list length, 0 = automatic
-  int reorder_neighbours = 16;  ///< "reorder_neighbours": list length of 2-opt/Or-opt/swap, 0 = all
-  LocalSearchParams search;     ///< "perturb", "rate" (see LocalSearchParams)
+  int neighbours = 0;  ///< "neighbours" [0, 100000]: candidate list length, 0 = automatic
+  /// "reorder_neighbours" [-1, 100000]: list length of 2-opt/Or-opt/swap, 0 = all,
+  /// -1 = 5 with edge profits, else 16
+  int reorder_neighbours = -1;
+  LocalSearchParams search;  ///< "perturb", "rate" (see LocalSearchParams)
   int or_opt = -1;  ///< "or_opt" [-1, 8]: longest Or-opt segment, -1 = 2 with edge profits, else 3
   double noise = 0.2;     ///< "noise" [0, 10]: randomised ratio insertion after a perturbation
   double anchor = 1.0;    ///< "anchor" [0, 1]: share of fresh routes grown from a random waypoint
@@ -34,6 +36,9 @@ struct AutoParams {
   std::int64_t restart = 150;  ///< "restart": idle iterations before the best re-enters the pool
   std::int64_t stall = 4000;   ///< "stall": idle iterations per thread that end a default run
   double default_time = 1.0;   ///< "default_time": seconds cap of a run given no limit
+  /// "rank" [-1, 1]: reordering lists of the nearest legs (0) or of the most profitable
+  /// (1: weight - time x the start route's weight per second); -1 = 1 with edge profits
+  int rank = -1;
 
   static AutoParams parse(const PlannerParams& params);
 };

@@ -1,12 +1,14 @@
 #pragma once
 // Candidate lists: for every waypoint its k nearest neighbours by leg time, so that moves
-// on large graphs only look at legs that could be short.
+// on large graphs only look at legs that could be short, or its k most profitable legs
+// (weight minus time at a rate), for missions whose profits are on the edges.
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "auvplan/model/mission.hpp"
+#include "auvplan/planners/search/leg_table.hpp"
 
 namespace auvplan::search {
 
@@ -17,6 +19,10 @@ class NeighbourLists {
   /// The first k entries of every list of `wider` (which must list at least as many):
   /// one ranking of the legs serves both the insertion and the reordering lists.
   NeighbourLists(const Mission& mission, const NeighbourLists& wider, int k);
+  /// For every waypoint its k most profitable legs: ranked by weight minus `rate` times
+  /// time, of the leg in its better mode and of its far end's task, the two directions
+  /// averaged (as the nearest lists are symmetrised).
+  NeighbourLists(const Mission& mission, const LegTable& table, int k, double rate);
 
   std::span<const NodeIndex> of(NodeIndex i) const noexcept {
     const auto b = static_cast<std::size_t>(offset_[static_cast<std::size_t>(i)]);
