@@ -19,20 +19,15 @@ std::size_t NeighbourLists::start(const Mission& mission, int k) {
   return keep;
 }
 
-NeighbourLists::NeighbourLists(const Mission& mission, int k) {
+template <typename Cost>
+void NeighbourLists::keep_cheapest(const Mission& mission, int k, Cost cost) {
   const std::size_t n = mission.size();
   const std::size_t keep = start(mission, k);
   std::vector<std::pair<double, NodeIndex>> ranked;
   for (std::size_t i = 0; i < n; ++i) {
     const auto u = static_cast<NodeIndex>(i);
     ranked.clear();
-    for (const NodeIndex v : mission.neighbours(u)) {
-      // Symmetrised so that a leg that is quick one way still counts as close.
-      const double there = mission.transit_time(u, v);
-      const double back = mission.transit_time(v, u);
-      const double key = std::isfinite(back) ? 0.5 * (there + back) : there;
-      ranked.emplace_back(key, v);
-    }
+    for (const NodeIndex v : mission.neighbours(u)) ranked.emplace_back(cost(u, v), v);
     const std::size_t take = std::min(keep, ranked.size());
     const auto mid = ranked.begin() + static_cast<std::ptrdiff_t>(take);
     if (take < ranked.size()) std::nth_element(ranked.begin(), mid, ranked.end());
@@ -40,6 +35,15 @@ NeighbourLists::NeighbourLists(const Mission& mission, int k) {
     for (std::size_t q = 0; q < take; ++q) list_.push_back(ranked[q].second);
     offset_[i + 1] = static_cast<std::int64_t>(list_.size());
   }
+}
+
+NeighbourLists::NeighbourLists(const Mission& mission, int k) {
+  keep_cheapest(mission, k, [&](NodeIndex u, NodeIndex v) {
+    // Symmetrised so that a leg that is quick one way still counts as close.
+    const double there = mission.transit_time(u, v);
+    const double back = mission.transit_time(v, u);
+    return std::isfinite(back) ? 0.5 * (there + back) : there;
+  });
 }
 
 NeighbourLists::NeighbourLists(const Mission& mission, const NeighbourLists& wider, int k) {
@@ -54,9 +58,6 @@ NeighbourLists::NeighbourLists(const Mission& mission, const NeighbourLists& wid
 }
 
 NeighbourLists::NeighbourLists(const Mission& mission, const LegTable& table, int k, double rate) {
-  const std::size_t n = mission.size();
-  const std::size_t keep = start(mission, k);
-  std::vector<std::pair<double, NodeIndex>> ranked;
   // A leg's value in its better mode (with transit allowed, passing through may be worth
   // more than a slow task), its far end's task included.
   auto value = [&](NodeIndex a, NodeIndex b) {
@@ -65,22 +66,11 @@ NeighbourLists::NeighbourLists(const Mission& mission, const LegTable& table, in
     if (table.allow_transit()) best = std::max(best, -rate * table.time(a, b, kTransit));
     return best + table.node_weight(b) - rate * table.node_time(b);
   };
-  for (std::size_t i = 0; i < n; ++i) {
-    const auto u = static_cast<NodeIndex>(i);
-    ranked.clear();
-    for (const NodeIndex v : mission.neighbours(u)) {
-      const double there = value(u, v);
-      const double back = value(v, u);
-      const double key = back > -kInfinity ? 0.5 * (there + back) : there;
-      ranked.emplace_back(-key, v);
-    }
-    const std::size_t take = std::min(keep, ranked.size());
-    const auto mid = ranked.begin() + static_cast<std::ptrdiff_t>(take);
-    if (take < ranked.size()) std::nth_element(ranked.begin(), mid, ranked.end());
-    std::sort(ranked.begin(), mid);
-    for (std::size_t q = 0; q < take; ++q) list_.push_back(ranked[q].second);
-    offset_[i + 1] = static_cast<std::int64_t>(list_.size());
-  }
+  keep_cheapest(mission, k, [&](NodeIndex u, NodeIndex v) {
+    const double there = value(u, v);
+    const double back = value(v, u);
+    return -(back > -kInfinity ? 0.5 * (there + back) : there);
+  });
 }
 
 }  // namespace auvplan::search

@@ -37,6 +37,9 @@ class NeighbourLists {
   std::vector<std::int64_t> offset_;
   /// Sets full_, sizes offset_ and list_ for k per node; returns how many each list keeps.
   std::size_t start(const Mission& mission, int k);
+  /// Fills the lists with every waypoint's k neighbours of least cost(u, v), in that order.
+  template <typename Cost>
+  void keep_cheapest(const Mission& mission, int k, Cost cost);
 
   bool full_ = true;
 };
