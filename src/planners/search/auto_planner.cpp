@@ -158,10 +158,13 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   // With profits on edges the reordering moves look at each waypoint's few most profitable
   // legs (weight minus time at the start route's weight per second), not its nearest: G1
   // at 0.1 s of CPU, planner seeds 1-20 on 10 missions, 67 / 200 optima with the 16
-  // nearest, 110 / 200 with the 5 most profitable (fewer moves tried, and the right ones).
+  // nearest, 109 / 200 with the 5 most profitable (fewer moves tried, and the right ones).
+  // On large graphs only the insertion lists' nearest legs are ranked (the most profitable
+  // legs are short there), and not at all when the first local search used up the time.
   std::optional<NeighbourLists> profitable;
-  if (by_profit) {
-    profitable.emplace(mission, table, reorder_k, start.weight() / table.budget());
+  if (by_profit && !limits.interrupted()) {
+    profitable.emplace(mission, table, reorder_k, start.weight() / table.budget(),
+                       neighbours.full() ? nullptr : &neighbours);
   }
   const NeighbourLists& reorder_lists = profitable ? *profitable : reorder;
   const int threads = std::max(1, options.threads);

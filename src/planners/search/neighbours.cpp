@@ -20,14 +20,17 @@ std::size_t NeighbourLists::start(const Mission& mission, int k) {
 }
 
 template <typename Cost>
-void NeighbourLists::keep_cheapest(const Mission& mission, int k, Cost cost) {
+void NeighbourLists::keep_cheapest(const Mission& mission, int k, const NeighbourLists* among,
+                                   Cost cost) {
   const std::size_t n = mission.size();
   const std::size_t keep = start(mission, k);
+  if (among != nullptr) full_ = full_ && among->full();
   std::vector<std::pair<double, NodeIndex>> ranked;
   for (std::size_t i = 0; i < n; ++i) {
     const auto u = static_cast<NodeIndex>(i);
     ranked.clear();
-    for (const NodeIndex v : mission.neighbours(u)) ranked.emplace_back(cost(u, v), v);
+    const auto candidates = among != nullptr ? among->of(u) : mission.neighbours(u);
+    for (const NodeIndex v : candidates) ranked.emplace_back(cost(u, v), v);
     const std::size_t take = std::min(keep, ranked.size());
     const auto mid = ranked.begin() + static_cast<std::ptrdiff_t>(take);
     if (take < ranked.size()) std::nth_element(ranked.begin(), mid, ranked.end());
@@ -38,7 +41,7 @@ void NeighbourLists::keep_cheapest(const Mission& mission, int k, Cost cost) {
 }
 
 NeighbourLists::NeighbourLists(const Mission& mission, int k) {
-  keep_cheapest(mission, k, [&](NodeIndex u, NodeIndex v) {
+  keep_cheapest(mission, k, nullptr, [&](NodeIndex u, NodeIndex v) {
     // Symmetrised so that a leg that is quick one way still counts as close.
     const double there = mission.transit_time(u, v);
     const double back = mission.transit_time(v, u);
@@ -57,7 +60,8 @@ NeighbourLists::NeighbourLists(const Mission& mission, const NeighbourLists& wid
   }
 }
 
-NeighbourLists::NeighbourLists(const Mission& mission, const LegTable& table, int k, double rate) {
+NeighbourLists::NeighbourLists(const Mission& mission, const LegTable& table, int k, double rate,
+                               const NeighbourLists* among) {
   // A leg's value in its better mode (with transit allowed, passing through may be worth
   // more than a slow task), its far end's task included.
   auto value = [&](NodeIndex a, NodeIndex b) {
@@ -66,7 +70,7 @@ NeighbourLists::NeighbourLists(const Mission& mission, const LegTable& table, in
     if (table.allow_transit()) best = std::max(best, -rate * table.time(a, b, kTransit));
     return best + table.node_weight(b) - rate * table.node_time(b);
   };
-  keep_cheapest(mission, k, [&](NodeIndex u, NodeIndex v) {
+  keep_cheapest(mission, k, among, [&](NodeIndex u, NodeIndex v) {
     const double there = value(u, v);
     const double back = value(v, u);
     return -(back > -kInfinity ? 0.5 * (there + back) : there);

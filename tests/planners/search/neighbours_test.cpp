@@ -94,16 +94,22 @@ TEST(NeighbourLists, MostProfitableLegsAgreeWithARankingFromTheMission) {
       };
       const NeighbourLists lists(m, t, 4, rate);
       EXPECT_FALSE(lists.full());
+      // Ranked among the 6 nearest only (as on large graphs).
+      const NeighbourLists nearest(m, 6);
+      const NeighbourLists among(m, t, 4, rate, &nearest);
       for (NodeIndex u = 0; u < static_cast<NodeIndex>(m.size()); ++u) {
-        std::vector<std::pair<double, NodeIndex>> ranked;
-        for (const NodeIndex v : m.neighbours(u)) {
-          ranked.emplace_back(-0.5 * (value(u, v) + value(v, u)), v);
-        }
-        std::sort(ranked.begin(), ranked.end());
-        const std::vector<NodeIndex> got = list_of(lists, u);
-        ASSERT_EQ(got.size(), std::min<std::size_t>(4, ranked.size()));
-        for (std::size_t q = 0; q < got.size(); ++q) {
-          EXPECT_EQ(got[q], ranked[q].second) << "variant " << variant << " seed " << seed;
+        for (const bool all : {true, false}) {
+          std::vector<std::pair<double, NodeIndex>> ranked;
+          for (const NodeIndex v : all ? m.neighbours(u) : nearest.of(u)) {
+            ranked.emplace_back(-0.5 * (value(u, v) + value(v, u)), v);
+          }
+          std::sort(ranked.begin(), ranked.end());
+          const std::vector<NodeIndex> got = list_of(all ? lists : among, u);
+          ASSERT_EQ(got.size(), std::min<std::size_t>(4, ranked.size()));
+          for (std::size_t q = 0; q < got.size(); ++q) {
+            EXPECT_EQ(got[q], ranked[q].second)
+                << "variant " << variant << " seed " << seed << (all ? "" : " among");
+          }
         }
       }
     }

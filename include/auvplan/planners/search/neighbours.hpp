@@ -21,8 +21,10 @@ class NeighbourLists {
   NeighbourLists(const Mission& mission, const NeighbourLists& wider, int k);
   /// For every waypoint its k most profitable legs: ranked by weight minus `rate` times
   /// time, of the leg in its better mode and of its far end's task, the two directions
-  /// averaged (as the nearest lists are symmetrised).
-  NeighbourLists(const Mission& mission, const LegTable& table, int k, double rate);
+  /// averaged (as the nearest lists are symmetrised). With `among`, only the legs it lists
+  /// are ranked (a large graph's nearest legs instead of all of them).
+  NeighbourLists(const Mission& mission, const LegTable& table, int k, double rate,
+                 const NeighbourLists* among = nullptr);
 
   std::span<const NodeIndex> of(NodeIndex i) const noexcept {
     const auto b = static_cast<std::size_t>(offset_[static_cast<std::size_t>(i)]);
@@ -37,9 +39,10 @@ class NeighbourLists {
   std::vector<std::int64_t> offset_;
   /// Sets full_, sizes offset_ and list_ for k per node; returns how many each list keeps.
   std::size_t start(const Mission& mission, int k);
-  /// Fills the lists with every waypoint's k neighbours of least cost(u, v), in that order.
+  /// Fills the lists with every waypoint's k neighbours of least cost(u, v), in that order,
+  /// from all its neighbours or from those `among` lists (nullptr: all).
   template <typename Cost>
-  void keep_cheapest(const Mission& mission, int k, Cost cost);
+  void keep_cheapest(const Mission& mission, int k, const NeighbourLists* among, Cost cost);
 
   bool full_ = true;
 };
