@@ -163,8 +163,8 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
   // legs are short there), and not at all when the first local search used up the time.
   std::optional<NeighbourLists> profitable;
   if (by_profit && !limits.interrupted()) {
-    profitable.emplace(mission, table, reorder_k, start.weight() / table.budget(),
-                       neighbours.full() ? nullptr : &neighbours);
+    const double rate = table.budget() > 0.0 ? start.weight() / table.budget() : 0.0;
+    profitable.emplace(mission, table, reorder_k, rate, neighbours.full() ? nullptr : &neighbours);
   }
   const NeighbourLists& reorder_lists = profitable ? *profitable : reorder;
   const int threads = std::max(1, options.threads);
