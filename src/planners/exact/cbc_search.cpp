@@ -436,9 +436,8 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
       solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
                     std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
                     std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
-    }
-    for (const SparseRow& r : binding)
       out.root_cut_elements += static_cast<std::int64_t>(r.idx.size());
+    }
   }
   if (!fixed.empty()) {
     for (int c = 0; c < ncols; ++c) {

@@ -32,9 +32,9 @@ struct CbcOutcome {
   double lp_bound = kInfinity;         ///< LP relaxation before any cut
   double root_bound = kInfinity;       ///< LP bound after the root's cutting-plane loop
   std::int64_t root_rounds = 0;        ///< LP solves in the root's cutting-plane loop
-  double root_seconds = 0.0;
-  bool escalated = false;  ///< the first search hit its node limit; a strong-branching one followed
-                           ///< ///< elapsed (stop condition's clock) when the loop ended
+  double root_seconds = 0.0;           ///< elapsed (stop condition's clock) when the loop ended
+  /// The first search hit its node limit; a strong-branching one followed.
+  bool escalated = false;
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
-#include <queue>
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/quickest_times.hpp"
