@@ -36,6 +36,7 @@ constexpr double kStepTolerance = 1e-4;
 constexpr double kProbeGap = 0.005;       // a "wide" relative root gap (probing, branching)
 constexpr std::int64_t kHardStrong = 10;  // strong-branching candidates after escalation
 constexpr double kZeroDual = 1e-9;        // a root cut with a smaller dual value leaves the LP
+constexpr std::int64_t kPurgeEvery = 10;  // root rounds between purges of slack cuts
 
 // Whether every weight is an integer (then so is every route's weight).
 bool integral_objective(const OpModel& model) {
@@ -43,6 +44,28 @@ bool integral_objective(const OpModel& model) {
     if (std::abs(c.weight - std::round(c.weight)) > 1e-9 || std::abs(c.weight) > 1e9) return false;
   }
   return true;
+}
+
+// Appends the rows to the LP in one call: OsiClp's addRow copies the whole matrix each time,
+// which made the root loop of dense graphs quadratic in its cuts (a GSEC on the complete
+// G2 graph holds about a thousand non-zeros).
+void add_rows(OsiClpSolverInterface& solver, const std::vector<SparseRow>& rows) {
+  if (rows.empty()) return;
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> columns;
+  std::vector<double> elements, lo, hi;
+  starts.reserve(rows.size() + 1);
+  lo.reserve(rows.size());
+  hi.reserve(rows.size());
+  for (const SparseRow& r : rows) {
+    columns.insert(columns.end(), r.idx.begin(), r.idx.end());
+    elements.insert(elements.end(), r.val.begin(), r.val.end());
+    starts.push_back(static_cast<CoinBigIndex>(columns.size()));
+    lo.push_back(std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo);
+    hi.push_back(std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
+  }
+  solver.addRows(static_cast<int>(rows.size()), starts.data(), columns.data(), elements.data(),
+                 lo.data(), hi.data());
 }
 
 // State shared by CBC's clones of the generator and the handler.
@@ -300,23 +323,52 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   out.lp_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   std::vector<SparseRow> root_cuts;
   std::vector<SparseRow> all_root_cuts;  // rows added to the LP, in order
+  // Drops the cuts in `kept` (the LP's rows from the model's on, in order) that are slack
+  // with no dual value: a long root loop on a dense graph otherwise drags hundreds of
+  // dense rows through every re-solve (a G2 mission: 880 rows, 136 with a dual at the end).
+  auto purge_slack_cuts = [&](std::vector<SparseRow>& kept) {
+    const int first_cut = static_cast<int>(model.rows().size());
+    const double* activity = solver.getRowActivity();
+    const double* dual = solver.getRowPrice();
+    std::vector<int> del;
+    std::size_t w = 0;
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      const int row = first_cut + static_cast<int>(k);
+      const double a = activity[row];
+      const bool slack = a < kept[k].hi - 1e-6 && a > kept[k].lo + 1e-6;
+      if (slack && std::abs(dual[row]) < kZeroDual) {
+        del.push_back(row);
+      } else {
+        if (w != k) kept[w] = std::move(kept[k]);
+        ++w;
+      }
+    }
+    kept.resize(w);
+    if (!del.empty()) {
+      solver.deleteRows(static_cast<int>(del.size()), del.data());
+      solver.resolve();
+    }
+  };
   // Separates and re-solves until no cut is violated (true) or the clock stops it (false:
   // an interrupted loop may leave an integral non-route LP); `keep` collects the rows.
   auto cut_loop = [&](std::vector<SparseRow>* keep) {
     while (solver.isProvenOptimal() && !stop.should_stop(0)) {
       root_cuts.clear();
       if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) return true;
-      for (const SparseRow& r : root_cuts) {
-        solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
-                      std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
-                      std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
-      }
+      add_rows(solver, root_cuts);
       shared->cuts += static_cast<std::int64_t>(root_cuts.size());
       if (keep != nullptr) {
         for (SparseRow& r : root_cuts) keep->push_back(std::move(r));
       }
       solver.resolve();
       ++out.root_rounds;
+      // A long root loop (params.purge_from rounds) drops its slack cuts now and then. Not
+      // from the start: that changes the trees of the OPLib instances, whose loops end within
+      // about 70 rounds, for the worse (pr76-gen4-70: 27 s -> 43-54 s).
+      const std::int64_t since = out.root_rounds - params.purge_from;
+      if (keep != nullptr && since >= 0 && since % kPurgeEvery == 0 && solver.isProvenOptimal()) {
+        purge_slack_cuts(*keep);
+      }
     }
     return false;
   };
@@ -379,11 +431,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
              round < 8 && solver.isProvenOptimal() && -solver.getObjValue() >= target; ++round) {
           root_cuts.clear();
           if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) break;
-          for (const SparseRow& r : root_cuts) {
-            solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
-                          std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
-                          std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
-          }
+          add_rows(solver, root_cuts);
           shared->cuts += static_cast<std::int64_t>(root_cuts.size());
           solver.resolve();
         }
@@ -433,11 +481,9 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     solver.deleteRows(static_cast<int>(del.size()), del.data());
     for (SparseRow& r : binding) {
       shared->separator.reform(r);
-      solver.addRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data(),
-                    std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo,
-                    std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
       out.root_cut_elements += static_cast<std::int64_t>(r.idx.size());
     }
+    add_rows(solver, binding);
   }
   if (!fixed.empty()) {
     for (int c = 0; c < ncols; ++c) {

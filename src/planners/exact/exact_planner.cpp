@@ -85,6 +85,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.y_first = r.get_int("y_first", p.y_first, -1, 1);
   p.escalate = r.get_int("escalate", p.escalate, 1, 1000000000);
   p.blossom_exact_tree = r.get_int("blossom_exact_tree", p.blossom_exact_tree, 0, 1000);
+  p.purge_from = r.get_int("purge_from", p.purge_from, 1, 1000000000);
   r.finish();
   return p;
 }

@@ -132,6 +132,11 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
   const PlannerParams root_exact = {{"blossom_exact_tree", "0"}, {"y_first", "1"}, {"strong", "0"}};
   check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 2700,
                             15, root_exact);
+  // Slack root cuts purged from the first round on (a long root loop's purge, every 10 rounds).
+  const PlannerParams purge = {{"purge_from", "1"}};
+  check_against_brute_force({.n = 8, .node_tasks = true}, 2800, 15, purge);
+  check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 2850,
+                            15, purge);
   // The warm route only as CBC's cutoff (as when root fixing removed one of its columns).
   const PlannerParams cutoff_only = {{"warm_incumbent", "false"}};
   check_against_brute_force({.n = 8, .node_tasks = true}, 1900, 15, cutoff_only);
@@ -245,6 +250,7 @@ TEST(ExactPlanner, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(make_planner("exact", {{"strong", "x"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"y_first", "2"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"escalate", "0"}}), InputError);
+  EXPECT_THROW(make_planner("exact", {{"purge_from", "0"}}), InputError);
   EXPECT_NO_THROW(make_planner("exact", {{"gap", "0.01"}, {"log", "0"}}));
 }
 

@@ -37,6 +37,8 @@ struct ExactParams {
       500;  ///< escalate: nodes before the strong-branching search (strong, y_first -1)
   std::int64_t blossom_exact_tree =
       2;  ///< blossom_exact_tree: tree-node passes with exact blossoms
+  /// purge_from: root rounds after which the slack cuts leave the LP every 10 rounds
+  std::int64_t purge_from = 100;
 };
 
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.
