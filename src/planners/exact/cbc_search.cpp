@@ -37,6 +37,7 @@ constexpr double kProbeGap = 0.005;       // a "wide" relative root gap (probing
 constexpr std::int64_t kHardStrong = 10;  // strong-branching candidates after escalation
 constexpr double kZeroDual = 1e-9;        // a root cut with a smaller dual value leaves the LP
 constexpr std::int64_t kPurgeEvery = 10;  // root rounds between purges of slack cuts
+constexpr int kLostSearches = 3;  // searches again after one that may have lost a better route
 
 // Whether every weight is an integer (then so is every route's weight).
 bool integral_objective(const OpModel& model) {
@@ -94,7 +95,27 @@ struct Shared {
     for (std::size_t c = 0; c < core.size(); ++c) core[c] = static_cast<int>(c);
     to_core = core;
   }
+  // A candidate the guard kills may be a node's integral LP solution, and CBC then fathoms
+  // that node (it has nothing to branch on) with its subtree: the search is a proof only if
+  // no killed candidate weighs more than the best route (+ step). `killed_bound` is the
+  // heaviest killed, `lost_cuts` the cuts that separate them (for the next search's LP).
+  double killed_bound = -kInfinity;
+  std::vector<SparseRow> lost_cuts;
   int lp_columns() const noexcept { return static_cast<int>(core.size()); }
+  // A row on the model's columns rewritten on the LP's (columns outside the core dropped:
+  // they are zero for the rest of the search).
+  void to_lp(SparseRow& r) const {
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < r.idx.size(); ++j) {
+      const int lp = to_core[static_cast<std::size_t>(r.idx[j])];
+      if (lp < 0) continue;
+      r.idx[k] = lp;
+      r.val[k] = r.val[j];
+      ++k;
+    }
+    r.idx.resize(k);
+    r.val.resize(k);
+  }
   // An LP vector over the core, expanded to the model's columns (zero outside the core).
   const double* expand(const double* x, std::vector<double>& into) const {
     into.assign(to_core.size(), 0.0);
@@ -118,17 +139,7 @@ class LazyCuts final : public CglCutGenerator {
     shared_->separator.set_exact_blossoms(info.pass < shared_->exact_tree_passes);
     shared_->separator.separate(shared_->expand(si.getColSolution(), shared_->full), buf);
     for (SparseRow& r : buf) {
-      // Columns outside the core are zero for the rest of the search: dropped.
-      std::size_t k = 0;
-      for (std::size_t j = 0; j < r.idx.size(); ++j) {
-        const int lp = shared_->to_core[static_cast<std::size_t>(r.idx[j])];
-        if (lp < 0) continue;
-        r.idx[k] = lp;
-        r.val[k] = r.val[j];
-        ++k;
-      }
-      r.idx.resize(k);
-      r.val.resize(k);
+      shared_->to_lp(r);
       OsiRowCut cut;
       cut.setRow(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data());
       cut.setLb(std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo);
@@ -162,6 +173,10 @@ class Guard final : public CbcEventHandler {
       const bool ok = !route.nodes.empty() && validate(shared_->model->mission(), route).ok();
       if (!ok) {
         ++shared_->rejected;
+        shared_->killed_bound = std::max(shared_->killed_bound, shared_->model->weight_of(x));
+        std::vector<SparseRow> cuts;
+        shared_->separator.separate(x, cuts);
+        for (SparseRow& r : cuts) shared_->lost_cuts.push_back(std::move(r));
         return killSolution;
       }
       const double w = shared_->model->weight_of(x);
@@ -660,6 +675,24 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     out.escalated = true;
     shared->exact_tree_passes = tree_passes;
     pass = search(true, -1);
+  }
+  // A finished search that killed a candidate heavier than the best route may have lost the
+  // better route with the killed node (OPLib berlin52-gen4-60 from a warm start of 2085:
+  // "optimal" 2085, the optimum is 2089). Search again with the killed candidates' cuts in
+  // the LP, from the best route so far; a search that still loses one ends without a proof.
+  auto lost_better = [&] { return shared->killed_bound > shared->best_weight + step + 1e-9; };
+  for (int again = 0;
+       again < kLostSearches && pass.finished && lost_better() && !stop.should_stop(0); ++again) {
+    for (SparseRow& r : shared->lost_cuts) shared->to_lp(r);
+    add_rows(solver, shared->lost_cuts);
+    shared->lost_cuts.clear();
+    shared->killed_bound = -kInfinity;
+    ++out.searched_again;
+    pass = search(out.escalated, -1);
+  }
+  if (pass.finished && lost_better()) {
+    pass.finished = false;
+    pass.bound = std::max(pass.bound, shared->killed_bound);
   }
   out.cuts = shared->cuts;
   out.blossoms = shared->separator.stats().blossom;

@@ -35,6 +35,8 @@ struct CbcOutcome {
   double root_seconds = 0.0;           ///< elapsed (stop condition's clock) when the loop ended
   /// The first search hit its node limit; a strong-branching one followed.
   bool escalated = false;
+  /// Searches run again because a killed candidate may have taken a better route with it.
+  std::int64_t searched_again = 0;
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within

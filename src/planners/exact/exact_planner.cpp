@@ -39,11 +39,12 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
     try {
       auto planner = make_auto_planner({});
       StopCondition sub;
-      // Automatic: about 0.1 ms per edge, within [0.02, 0.5] s.
+      // Automatic: 0.05 ms per edge, within [0.02, 0.5] s (0.1 ms made OPLib n <= 100 prove
+      // in a median 0.57 s instead of 0.35 s, and G2 in 1.37 s instead of 1.03 s).
       double limit =
           params.warm_start_time >= 0.0
               ? params.warm_start_time
-              : std::clamp(1e-4 * static_cast<double>(mission.edges().size()), 0.02, 0.5);
+              : std::clamp(5e-5 * static_cast<double>(mission.edges().size()), 0.02, 0.5);
       if (stop.has_time_limit()) limit = std::min(limit, 0.2 * std::max(0.0, stop.remaining()));
       sub.with_time_limit(limit);
       SolveOptions o = options;
@@ -143,11 +144,15 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), "
         "{} candidates rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at "
         "the root ({} waypoints by probing in {:.2f} s), {} root cuts kept ({} non-zeros), root "
-        "loop {} rounds to {:.2f} s{}\n",
+        "loop {} rounds to {:.2f} s{}{}\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
         out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.fixed_one,
         out.probed, out.probe_seconds, out.root_cuts_kept, out.root_cut_elements, out.root_rounds,
-        out.root_seconds, out.escalated ? ", escalated to strong branching" : "");
+        out.root_seconds, out.escalated ? ", escalated to strong branching" : "",
+        out.searched_again > 0
+            ? fmt::format(", searched again {} times (a rejected candidate outweighed the best)",
+                          out.searched_again)
+            : "");
   }
   return result;
 }

@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdlib>
+#include <string>
 #include <vector>
 
 #include "auvplan/eval/validator.hpp"
+#include "auvplan/io/load.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/registry.hpp"
 #include "planners/exact/instances.hpp"
@@ -242,6 +244,27 @@ TEST(ExactPlanner, WithoutWarmStartOrHeuristicsStillOptimal) {
     ASSERT_EQ(r.status, SolveStatus::Optimal) << seed;
     EXPECT_NEAR(validate(m, r.route).weight, optimum, 1e-6) << seed;
   }
+}
+
+// OPLib berlin52-gen4-60 (optimum 2089) from a route of 2085: in CBC's tree an integral LP
+// that is not a route reaches the guard, which kills it, and CBC fathoms that node with the
+// subtree holding the optimum. Reported as "optimal 2085" before the planner learnt to
+// search again when a killed candidate outweighs its best route.
+TEST(ExactPlanner, KilledCandidateDoesNotLoseTheOptimum) {
+  const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
+  Route warm;
+  for (const int id :
+       {1,  22, 18, 3, 17, 21, 30, 23, 20, 50, 16, 44, 34, 35, 36, 39, 40, 37, 38, 48,
+        24, 5,  15, 6, 4,  25, 26, 27, 28, 12, 43, 10, 8,  41, 19, 45, 32, 49, 1}) {
+    warm.nodes.push_back(m.find(std::to_string(id)));
+  }
+  ASSERT_NEAR(validate(m, warm).weight, 2085.0, 1e-9);
+  SolveOptions options;
+  options.warm_start = warm;  // and no `auto` run: the same search every time
+  const SolveResult r = solve_exact(m, StopCondition{}, {{"warm_start", "false"}}, options);
+  EXPECT_EQ(r.status, SolveStatus::Optimal);
+  EXPECT_NEAR(validate(m, r.route).weight, 2089.0, 1e-9);
+  EXPECT_NEAR(r.bound, 2089.0, 1e-9);
 }
 
 TEST(ExactPlanner, RejectsUnknownAndOutOfRangeParameters) {
