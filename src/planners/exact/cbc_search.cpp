@@ -670,27 +670,32 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   // the single explicit search: in the short first one they cost more than they save.
   const int tree_passes = params.blossom_exact ? static_cast<int>(params.blossom_exact_tree) : 0;
   shared->exact_tree_passes = automatic ? 0 : tree_passes;
-  Pass pass = search(false, automatic && !stop.should_stop(0) ? params.escalate : -1);
-  if (automatic && pass.node_limit && !stop.should_stop(0)) {
-    out.escalated = true;
-    shared->exact_tree_passes = tree_passes;
-    pass = search(true, -1);
-  }
-  // A finished search that killed a candidate heavier than the best route may have lost the
-  // better route with the killed node (OPLib berlin52-gen4-60 from a warm start of 2085:
-  // "optimal" 2085, the optimum is 2089). Search again with the killed candidates' cuts in
-  // the LP, from the best route so far; a search that still loses one ends without a proof.
-  auto lost_better = [&] { return shared->killed_bound > shared->best_weight + step + 1e-9; };
-  for (int again = 0;
-       again < kLostSearches && pass.finished && lost_better() && !stop.should_stop(0); ++again) {
+  // The killed candidates' cuts join the LP of the next search, which starts afresh.
+  auto learn_lost = [&] {
     for (SparseRow& r : shared->lost_cuts) shared->to_lp(r);
     add_rows(solver, shared->lost_cuts);
     shared->lost_cuts.clear();
     shared->killed_bound = -kInfinity;
+  };
+  Pass pass = search(false, automatic && !stop.should_stop(0) ? params.escalate : -1);
+  if (automatic && pass.node_limit && !stop.should_stop(0)) {
+    out.escalated = true;
+    shared->exact_tree_passes = tree_passes;
+    learn_lost();
+    pass = search(true, -1);
+  }
+  // A finished search that killed a candidate heavier than the best route may have lost the
+  // better route with the killed node (OPLib berlin52-gen4-60 from a warm start of 2085:
+  // "optimal" 2085, the optimum is 2089): it searches again, from the best route so far. A
+  // search that still loses one, or is stopped, keeps the kill in its bound.
+  auto lost_better = [&] { return shared->killed_bound > shared->best_weight + step + 1e-9; };
+  for (int again = 0;
+       again < kLostSearches && pass.finished && lost_better() && !stop.should_stop(0); ++again) {
+    learn_lost();
     ++out.searched_again;
     pass = search(out.escalated, -1);
   }
-  if (pass.finished && lost_better()) {
+  if (lost_better()) {
     pass.finished = false;
     pass.bound = std::max(pass.bound, shared->killed_bound);
   }
