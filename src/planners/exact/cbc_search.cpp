@@ -338,21 +338,28 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   out.lp_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   std::vector<SparseRow> root_cuts;
   std::vector<SparseRow> all_root_cuts;  // rows added to the LP, in order
-  // Drops the cuts in `kept` (the LP's rows from the model's on, in order) that are slack
-  // with no dual value: a long root loop on a dense graph otherwise drags hundreds of
-  // dense rows through every re-solve (a G2 mission: 880 rows, 136 with a dual at the end).
+  // The LP's rows from the model's on are the root cuts, in order: cut k is row first_cut + k.
+  const int first_cut = static_cast<int>(model.rows().size());
+  struct CutState {
+    bool tight = false;     // at one of its bounds in the current LP solution
+    bool has_dual = false;  // a dual value of at least kZeroDual
+  };
+  auto cut_state = [&](std::size_t k, const SparseRow& r) {
+    const int row = first_cut + static_cast<int>(k);
+    const double a = solver.getRowActivity()[row];
+    return CutState{a >= r.hi - 1e-6 || a <= r.lo + 1e-6,
+                    std::abs(solver.getRowPrice()[row]) >= kZeroDual};
+  };
+  // Drops the cuts in `kept` (the root cuts in the LP) that are slack with no dual value: a
+  // long root loop on a dense graph otherwise drags hundreds of dense rows through every
+  // re-solve (a G2 mission: 880 rows, 136 with a dual at the end).
   auto purge_slack_cuts = [&](std::vector<SparseRow>& kept) {
-    const int first_cut = static_cast<int>(model.rows().size());
-    const double* activity = solver.getRowActivity();
-    const double* dual = solver.getRowPrice();
     std::vector<int> del;
     std::size_t w = 0;
     for (std::size_t k = 0; k < kept.size(); ++k) {
-      const int row = first_cut + static_cast<int>(k);
-      const double a = activity[row];
-      const bool slack = a < kept[k].hi - 1e-6 && a > kept[k].lo + 1e-6;
-      if (slack && std::abs(dual[row]) < kZeroDual) {
-        del.push_back(row);
+      const CutState state = cut_state(k, kept[k]);
+      if (!state.tight && !state.has_dual) {
+        del.push_back(first_cut + static_cast<int>(k));
       } else {
         if (w != k) kept[w] = std::move(kept[k]);
         ++w;
@@ -480,15 +487,10 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   shared->separator.set_fixed(fixed);
   shared->separator.set_recording(false);
   if (solver.isProvenOptimal() && !all_root_cuts.empty()) {
-    const int first_cut = static_cast<int>(model.rows().size());
-    const double* activity = solver.getRowActivity();
-    const double* dual = solver.getRowPrice();
     std::vector<SparseRow> binding;
     for (std::size_t k = 0; k < all_root_cuts.size(); ++k) {
-      const SparseRow& r = all_root_cuts[k];
-      const double a = activity[first_cut + static_cast<int>(k)];
-      if (std::abs(dual[first_cut + static_cast<int>(k)]) < kZeroDual) continue;
-      if (a >= r.hi - 1e-6 || a <= r.lo + 1e-6) binding.push_back(std::move(all_root_cuts[k]));
+      const CutState state = cut_state(k, all_root_cuts[k]);
+      if (state.tight && state.has_dual) binding.push_back(std::move(all_root_cuts[k]));
     }
     out.root_cuts_kept = static_cast<std::int64_t>(binding.size());
     std::vector<int> del(all_root_cuts.size());
