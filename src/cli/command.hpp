@@ -3,11 +3,10 @@
 // registers it with a static CommandRegistration; main() builds CLI11 from the registry.
 // Subcommands stay thin: parse flags, call the library, print.
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 namespace auvplan::cli {
 

@@ -1,11 +1,10 @@
 #pragma once
 // Pieces several subcommands share: planner flags, output of a route, the terminal table.
 
+#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "auvplan/eval/cost.hpp"
 #include "auvplan/eval/metrics.hpp"
@@ -35,8 +34,7 @@ SolveResult run_planner(const Mission& mission, const PlannerFlags& flags,
                         std::optional<Route> warm_start = std::nullopt);
 
 /// One line per metric, aligned, for the terminal.
-std::string metrics_table(const Mission& mission, const SolveResult* result,
-                          const RouteMetrics& m);
+std::string metrics_table(const Mission& mission, const SolveResult* result, const RouteMetrics& m);
 
 /// The route as its waypoint ids, "[1, 17, 36, 50]".
 std::string route_ids(const Mission& mission, const Route& route);

@@ -18,9 +18,10 @@ std::vector<Command>& command_registry() {
 int main(int argc, char** argv) {
   using namespace auvplan;
   using namespace auvplan::cli;
-  CLI::App app{"auvplan: mission planning for autonomous underwater vehicles\n"
-               "(route and task selection under a time budget; see docs/cli.md)",
-               "auvplan"};
+  CLI::App app{
+      "auvplan: mission planning for autonomous underwater vehicles\n"
+      "(route and task selection under a time budget; see docs/cli.md)",
+      "auvplan"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "auvplan 0.1.0");
   app.failure_message(CLI::FailureMessage::simple);

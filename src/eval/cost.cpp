@@ -22,8 +22,8 @@ double route_cost(double travel_time, double time_available, const CostParams& p
   return c;
 }
 
-double total_cost(double risk_sum, double priority_sum, double travel_time,
-                  double time_available, const CostParams& p) noexcept {
+double total_cost(double risk_sum, double priority_sum, double travel_time, double time_available,
+                  const CostParams& p) noexcept {
   return p.phi1 * task_cost(risk_sum, priority_sum, p) +
          p.phi2 * route_cost(travel_time, time_available, p);
 }

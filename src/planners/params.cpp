@@ -1,8 +1,9 @@
 #include "auvplan/planners/params.hpp"
 
+#include <fmt/format.h>
+
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "auvplan/model/errors.hpp"
 
@@ -26,7 +27,8 @@ double ParamReader::get_double(const std::string& key, double fallback, double l
     throw InputError("", where(planner_, key), "expected a number, got \"" + text + "\"");
   }
   if (v < lo || v > hi) {
-    throw InputError("", where(planner_, key), fmt::format("must be in [{}, {}], got {}", lo, hi, v));
+    throw InputError("", where(planner_, key),
+                     fmt::format("must be in [{}, {}], got {}", lo, hi, v));
   }
   return v;
 }
@@ -43,7 +45,8 @@ std::int64_t ParamReader::get_int(const std::string& key, std::int64_t fallback,
     throw InputError("", where(planner_, key), "expected an integer, got \"" + text + "\"");
   }
   if (v < lo || v > hi) {
-    throw InputError("", where(planner_, key), fmt::format("must be in [{}, {}], got {}", lo, hi, v));
+    throw InputError("", where(planner_, key),
+                     fmt::format("must be in [{}, {}], got {}", lo, hi, v));
   }
   return v;
 }

@@ -1,9 +1,9 @@
 #pragma once
 // Shared helpers for the environment tests: a temp folder and small missions as JSON.
 
-#include <filesystem>
-
 #include <unistd.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 

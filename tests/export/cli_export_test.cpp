@@ -1,12 +1,11 @@
 // The export and plot subcommands end to end through the built binary.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <string>
-
-#include <unistd.h>
 
 #include "auvplan/io/files.hpp"
 #include "export/export_fixtures.hpp"

@@ -7,11 +7,11 @@ namespace auvplan {
 /// docs/model.md: Cost_Route is divided by T_available so that both terms of eq. 10 are
 /// dimensionless and comparable across missions.
 struct CostParams {
-  double phi1 = 0.5;    ///< weight of Cost_Task in eq. 10
-  double phi2 = 0.5;    ///< weight of Cost_Route in eq. 10
-  double eta = 1.0;     ///< risk coefficient in eq. 14
-  double beta = 1.0;    ///< priority coefficient in eq. 14
-  double gamma = 100.0; ///< violation impact in eq. 11
+  double phi1 = 0.5;                 ///< weight of Cost_Task in eq. 10
+  double phi2 = 0.5;                 ///< weight of Cost_Route in eq. 10
+  double eta = 1.0;                  ///< risk coefficient in eq. 14
+  double beta = 1.0;                 ///< priority coefficient in eq. 14
+  double gamma = 100.0;              ///< violation impact in eq. 11
   bool normalise_route_cost = true;  ///< divide eq. 11 by T_available
 };
 
@@ -26,7 +26,7 @@ double task_cost(double risk_sum, double priority_sum, const CostParams& p) noex
 double route_cost(double travel_time, double time_available, const CostParams& p) noexcept;
 
 /// eq. 10.
-double total_cost(double risk_sum, double priority_sum, double travel_time,
-                  double time_available, const CostParams& p) noexcept;
+double total_cost(double risk_sum, double priority_sum, double travel_time, double time_available,
+                  const CostParams& p) noexcept;
 
 }  // namespace auvplan

@@ -8,15 +8,15 @@
 namespace auvplan {
 
 struct RouteMetrics {
-  double travel_time = 0.0;  ///< T_route, eq. 3 (legs + waypoint task times), seconds
-  double distance = 0.0;     ///< sum of d_ij over the legs
-  double weight = 0.0;       ///< W_R, eq. 5 (plus node profits)
-  int tasks = 0;             ///< tasks done (edge tasks + waypoint tasks)
-  double priority_sum = 0.0; ///< sum of rho over tasks done
-  double risk_sum = 0.0;     ///< sum of xi over tasks done
-  double violation = 0.0;    ///< eq. 13
-  double cost = 0.0;         ///< eq. 10
-  bool feasible = false;     ///< passes every criterion of Fig. 4 (see validate())
+  double travel_time = 0.0;   ///< T_route, eq. 3 (legs + waypoint task times), seconds
+  double distance = 0.0;      ///< sum of d_ij over the legs
+  double weight = 0.0;        ///< W_R, eq. 5 (plus node profits)
+  int tasks = 0;              ///< tasks done (edge tasks + waypoint tasks)
+  double priority_sum = 0.0;  ///< sum of rho over tasks done
+  double risk_sum = 0.0;      ///< sum of xi over tasks done
+  double violation = 0.0;     ///< eq. 13
+  double cost = 0.0;          ///< eq. 10
+  bool feasible = false;      ///< passes every criterion of Fig. 4 (see validate())
 };
 
 /// Evaluates any route, feasible or not. Legs without an edge count +infinity time.

@@ -12,15 +12,15 @@
 namespace auvplan {
 
 enum class Criterion {
-  Empty,             ///< fewer than two waypoints
-  WrongStart,        ///< does not start at the mission start
-  WrongEnd,          ///< does not end at the mission destination
-  UnknownWaypoint,   ///< an index outside the mission
-  MissingEdge,       ///< consecutive waypoints with no edge (or no usable leg)
-  RepeatedNode,      ///< a waypoint visited twice (start==destination closes once)
-  RepeatedEdge,      ///< an edge traversed twice
-  TransitNotAllowed, ///< a transit leg in a mission without allow_transit
-  OverTime,          ///< travel time exceeds the time available
+  Empty,              ///< fewer than two waypoints
+  WrongStart,         ///< does not start at the mission start
+  WrongEnd,           ///< does not end at the mission destination
+  UnknownWaypoint,    ///< an index outside the mission
+  MissingEdge,        ///< consecutive waypoints with no edge (or no usable leg)
+  RepeatedNode,       ///< a waypoint visited twice (start==destination closes once)
+  RepeatedEdge,       ///< an edge traversed twice
+  TransitNotAllowed,  ///< a transit leg in a mission without allow_transit
+  OverTime,           ///< travel time exceeds the time available
 };
 
 struct Violation {

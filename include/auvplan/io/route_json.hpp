@@ -1,9 +1,8 @@
 #pragma once
 // The auvplan-route/1 JSON format (docs/formats.md).
 
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "auvplan/eval/metrics.hpp"
 #include "auvplan/model/mission.hpp"

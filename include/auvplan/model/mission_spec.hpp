@@ -26,11 +26,11 @@ struct GeoPoint {
 };
 
 struct WaypointSpec {
-  std::string id;           ///< unique; integers in the file are kept as their decimal text
-  bool numeric_id = false;  ///< the file gave the id as an integer (written back as one)
-  double x = 0.0;           ///< metres east
-  double y = 0.0;           ///< metres north
-  double z = 0.0;           ///< metres depth, positive down
+  std::string id;                ///< unique; integers in the file are kept as their decimal text
+  bool numeric_id = false;       ///< the file gave the id as an integer (written back as one)
+  double x = 0.0;                ///< metres east
+  double y = 0.0;                ///< metres north
+  double z = 0.0;                ///< metres depth, positive down
   std::optional<TaskSpec> task;  ///< a task done on visiting the waypoint (node profit)
   /// Given as lat/lon/depth: x, y, z are filled in from it by the environment step
   /// (src/env) in the local east-north-down frame of MissionSpec::origin.

@@ -29,9 +29,9 @@ const char* to_string(SolveStatus s) noexcept;
 struct SolveOptions {
   std::uint64_t seed = 1;
   int threads = 1;
-  CostParams cost;                   ///< for planners that optimise the paper's cost
-  std::optional<Route> warm_start;   ///< a route to start from (re-planning, exact)
-  bool verbose = false;              ///< progress lines on stderr
+  CostParams cost;                  ///< for planners that optimise the paper's cost
+  std::optional<Route> warm_start;  ///< a route to start from (re-planning, exact)
+  bool verbose = false;             ///< progress lines on stderr
 };
 
 struct SolveResult {

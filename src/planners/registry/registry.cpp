@@ -15,8 +15,7 @@ struct Entry {
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> all = {
-      {{"auto", "anytime local search (default): near-optimal in milliseconds"},
-       make_auto_planner},
+      {{"auto", "anytime local search (default): near-optimal in milliseconds"}, make_auto_planner},
       {{"exact", "branch-and-cut on COIN-OR CBC: proves the optimum or reports a gap"},
        make_exact_planner},
       {{"ga", "the paper's genetic algorithm (section V.C)"}, make_ga_planner},
@@ -39,8 +38,8 @@ std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerParams
   }
   std::string known;
   for (const auto& e : entries()) known += (known.empty() ? "" : ", ") + e.info.name;
-  throw InputError("", "--planner", "unknown planner \"" + std::string(name) +
-                                        "\"; expected one of: " + known);
+  throw InputError("", "--planner",
+                   "unknown planner \"" + std::string(name) + "\"; expected one of: " + known);
 }
 
 }  // namespace auvplan
