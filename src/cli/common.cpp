@@ -16,17 +16,57 @@ void PlannerFlags::add_to(CLI::App& app, const std::string& default_planner) {
   app.add_option("--planner", planner, "planner: " + names)->capture_default_str();
   app.add_option("--seed", seed, "random seed (same seed, same route)")->capture_default_str();
   app.add_option("--iterations", iterations, "iteration / generation limit (-1: planner default)");
-  app.add_option("--time-limit", time_limit, "wall-clock limit in seconds (-1: none)");
+  app.add_option("--time-limit", time_limit, "wall-clock limit in seconds (-1: none)")
+      ->check(seconds_or_none());
   app.add_option("--threads", threads, "worker threads (planners that use them)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   app.add_option("--param", params, "planner parameter key=value (repeatable; docs/planners.md)");
-  app.add_option("--phi1", cost.phi1, "eq. 10 weight of Cost_Task")->capture_default_str();
-  app.add_option("--phi2", cost.phi2, "eq. 10 weight of Cost_Route")->capture_default_str();
-  app.add_option("--eta", cost.eta, "eq. 14 risk coefficient")->capture_default_str();
-  app.add_option("--beta", cost.beta, "eq. 14 priority coefficient")->capture_default_str();
-  app.add_option("--gamma", cost.gamma, "eq. 11 violation impact")->capture_default_str();
+  add_cost_flags(app, cost);
   app.add_flag("--verbose,-v", verbose, "progress on stderr");
+}
+
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v))
+          return fmt::format("expected a number, got {}", text);
+        if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+          return fmt::format("{} is not a finite number in [{}, {}]", text, lo, hi);
+        }
+        return {};
+      },
+      "");  // the help line says what the number is; the message says the range
+}
+
+CLI::Validator seconds_or_none() {
+  static constexpr double kMaxSeconds = 1e7;
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v))
+          return fmt::format("expected seconds, got {}", text);
+        if (v == -1.0 || (std::isfinite(v) && v >= 0.0 && v <= kMaxSeconds)) return {};
+        return fmt::format("{} is neither -1 (none) nor a number of seconds in [0, {}]", text,
+                           kMaxSeconds);
+      },
+      "");
+}
+
+void add_cost_flags(CLI::App& app, CostParams& cost) {
+  const struct {
+    const char* flag;
+    double* value;
+    const char* help;
+  } flags[] = {{"--phi1", &cost.phi1, "eq. 10 weight of Cost_Task"},
+               {"--phi2", &cost.phi2, "eq. 10 weight of Cost_Route"},
+               {"--eta", &cost.eta, "eq. 14 risk coefficient"},
+               {"--beta", &cost.beta, "eq. 14 priority coefficient"},
+               {"--gamma", &cost.gamma, "eq. 11 violation impact"}};
+  for (const auto& f : flags) {
+    app.add_option(f.flag, *f.value, f.help)->check(finite_in(0.0, 1e9))->capture_default_str();
+  }
 }
 
 StopCondition PlannerFlags::stop() const {

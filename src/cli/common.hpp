@@ -29,6 +29,13 @@ struct PlannerFlags {
   PlannerParams planner_params() const;
 };
 
+/// A CLI11 check for a number in [lo, hi] that also refuses NaN (CLI::Range lets it through).
+CLI::Validator finite_in(double lo, double hi);
+/// A time limit in seconds: -1 (none) or 0 to 1e7 (not infinity: a run would never end).
+CLI::Validator seconds_or_none();
+/// --phi1, --phi2, --eta, --beta, --gamma (eq. 10-14), each finite and >= 0.
+void add_cost_flags(CLI::App& app, CostParams& cost);
+
 /// Runs `flags.planner` on `mission`; the result's route is what the user gets.
 SolveResult run_planner(const Mission& mission, const PlannerFlags& flags,
                         std::optional<Route> warm_start = std::nullopt);

@@ -15,6 +15,7 @@
 #include "auvplan/scenario/generator.hpp"
 #include "auvplan/scenario/report.hpp"
 #include "cli/command.hpp"
+#include "cli/common.hpp"
 
 namespace auvplan::cli {
 namespace {
@@ -155,7 +156,8 @@ const CommandRegistration registration{Command{
       sub.add_option("--seed", a->seed, "planner seed (the mission itself is fixed)")
           ->capture_default_str();
       sub.add_option("--time-limit", a->time_limit,
-                     "seconds per planner (default: auto 1, exact 15, GA and PSO 6)");
+                     "seconds per planner (default: auto 1, exact 15, GA and PSO 6)")
+          ->check(seconds_or_none());
       sub.add_option("--save-mission", a->save_mission,
                      "also write the embedded mission (auvplan-mission/1 JSON) to this file");
       return [a] { return run_demo(*a); };

@@ -51,14 +51,7 @@ const CommandRegistration registration{Command{
       sub.add_option("route", args->route, "route file (auvplan-route/1)")->required();
       sub.add_option("--mission,-m", args->mission, "the mission it was planned for")->required();
       sub.add_flag("--json", args->json, "print the metrics as JSON");
-      sub.add_option("--phi1", args->cost.phi1, "eq. 10 weight of Cost_Task")
-          ->capture_default_str();
-      sub.add_option("--phi2", args->cost.phi2, "eq. 10 weight of Cost_Route")
-          ->capture_default_str();
-      sub.add_option("--eta", args->cost.eta, "eq. 14 risk coefficient")->capture_default_str();
-      sub.add_option("--beta", args->cost.beta, "eq. 14 priority coefficient")
-          ->capture_default_str();
-      sub.add_option("--gamma", args->cost.gamma, "eq. 11 violation impact")->capture_default_str();
+      add_cost_flags(sub, args->cost);
       return [args] { return run_evaluate(*args); };
     }}};
 

@@ -14,6 +14,7 @@
 #include "auvplan/scenario/experiments.hpp"
 #include "auvplan/scenario/report.hpp"
 #include "cli/command.hpp"
+#include "cli/common.hpp"
 
 namespace auvplan::cli {
 namespace {
@@ -318,10 +319,13 @@ void add_common(CLI::App& app, CommonArgs& a, const std::string& default_planner
                  "GA/PSO generation limit (-1: the planner's own termination rule)")
       ->capture_default_str();
   app.add_option("--time-limit", a.time_limit, "GA/PSO wall-clock cap per run, seconds")
+      ->check(seconds_or_none())
       ->capture_default_str();
   app.add_option("--auto-time-limit", a.auto_time_limit, "auto planner time per run, seconds")
+      ->check(seconds_or_none())
       ->capture_default_str();
   app.add_option("--exact-time-limit", a.exact_time_limit, "exact planner time limit, seconds")
+      ->check(seconds_or_none())
       ->capture_default_str();
   app.add_option("--threads", a.threads,
                  "independent runs in parallel (results do not depend on it; CPU times do)")

@@ -10,6 +10,7 @@
 #include "auvplan/replan/heap.hpp"
 #include "auvplan/service/service.hpp"
 #include "cli/command.hpp"
+#include "cli/common.hpp"
 
 namespace auvplan::cli {
 namespace {
@@ -53,7 +54,7 @@ const CommandRegistration registration{Command{
       sub.add_option("--host", o->host, "address to listen on")->capture_default_str();
       sub.add_option("--plan-time-limit", o->plan_time_limit,
                      "planning time limit per request, seconds")
-          ->check(CLI::PositiveNumber)
+          ->check(finite_in(1e-3, 1e7))
           ->capture_default_str();
       sub.add_option("--max-body", o->max_body, "request body size limit, bytes")
           ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30U))

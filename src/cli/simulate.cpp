@@ -126,6 +126,7 @@ const CommandRegistration registration{Command{
       sub.add_option("--csv", a->csv, "write one line per run here");
       sub.add_option("--initial-time-limit", a->initial_time_limit,
                      "seconds to plan the route flown (without --plan)")
+          ->check(seconds_or_none())
           ->capture_default_str();
       sub.add_flag("--no-baseline", a->no_baseline, "do not also run the no-re-planning baseline");
       a->flags.add_to(sub);

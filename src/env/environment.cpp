@@ -29,9 +29,16 @@ const LocalFrame& need_frame(const Environment& env, const MissionSpec& spec,
   return *env.frame;
 }
 
-double positive(const JsonObject& o, const char* key, double fallback) {
-  const double v = o.number_or(key, fallback);
-  if (!(v > 0.0)) o.fail(o.path(key), fmt::format("must be > 0, got {}", v));
+// The sub-segment length of an integral along each leg. Bounded below so that the number of
+// samples (leg length / step) stays countable: 1e-5 m took minutes, 1e-300 overflowed the count.
+double step_length(const JsonObject& o, const char* key) {
+  constexpr double kMinStep = 1.0;
+  constexpr double kMaxStep = 1e5;
+  const double v = o.number_or(key, 100.0);
+  if (!(v >= kMinStep && v <= kMaxStep)) {
+    o.fail(o.path(key),
+           fmt::format("must be between {} and {} metres, got {}", kMinStep, kMaxStep, v));
+  }
   return v;
 }
 
@@ -43,7 +50,7 @@ void parse_currents(const MissionSpec& spec, Environment& env) {
     o.allow_only({"type", "east", "north", "step"});
     const double east = o.number("east");
     const double north = o.number("north");
-    env.current_step = positive(o, "step", 100.0);
+    env.current_step = step_length(o, "step");
     env.current = CurrentField::uniform(east, north);
     env.current_description = fmt::format("uniform {:.3g} m/s east, {:.3g} m/s north", east, north);
     return;
@@ -77,7 +84,7 @@ void parse_currents(const MissionSpec& spec, Environment& env) {
              fmt::format("expected \"linear\" or \"nearest\", got \"{}\"", m));
     }
   }
-  env.current_step = positive(o, "step", 100.0);
+  env.current_step = step_length(o, "step");
   GeoGrid u = read_netcdf_grid(file, u_name, spec.source, o.path("file"));
   GeoGrid v = read_netcdf_grid(file, v_name, spec.source, o.path("file"));
   if (u.lat != v.lat || u.lon != v.lon || u.depth != v.depth) {
@@ -172,7 +179,7 @@ void parse_bathymetry(const MissionSpec& spec, Environment& env) {
   b.min_altitude = o.number("min_altitude");
   if (b.min_altitude < 0.0)
     o.fail(o.path("min_altitude"), fmt::format("must be >= 0, got {}", b.min_altitude));
-  b.step = positive(o, "step", 100.0);
+  b.step = step_length(o, "step");
   b.grid = read_netcdf_grid(b.file, var, spec.source, o.path("file"));
   if (!b.grid.depth.empty() && b.grid.depth.size() > 1) {
     o.fail(o.path("file"), fmt::format("\"{}\" has depth levels; a bathymetry grid is 2-D", var));

@@ -114,6 +114,13 @@ EnvironmentReport prepare_environment(MissionSpec& spec) {
       }
     }
     report.notes.push_back(fmt::format("edges: {} of {} kept", spec.edges.size(), before));
+    if (spec.edges.empty() && before != 0) {
+      // Otherwise the mission's own check says "needs at least one edge" of a file that has some.
+      throw InputError(spec.source, spec.edges_path,
+                       fmt::format("all {} edges were removed ({} by no-go zones, {} by the "
+                                   "bathymetry); no route is possible",
+                                   before, before - by_seafloor, by_seafloor));
+    }
   }
 
   if (env.current) {

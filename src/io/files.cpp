@@ -19,6 +19,16 @@ namespace {
 // all memory before any parser sees a byte.
 constexpr std::size_t kMaxFileBytes = std::size_t{1} << 30;
 
+// Writes to a target that is not a regular file (/dev/null, /dev/stdout, a FIFO) in place:
+// renaming a temporary over it would replace the device or pipe with a plain file.
+void write_in_place(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  if (!out) throw IoError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+  out << content;
+  out.flush();
+  if (!out) throw IoError(path + ": write failed (" + std::strerror(errno) + ")");
+}
+
 }  // namespace
 
 std::string read_text_file(const std::string& path) {
@@ -49,8 +59,23 @@ std::string read_text_file(const std::string& path) {
 }
 
 void write_file_atomic(const std::string& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  // A symbolic link is followed: the file it names is replaced, the link stays.
+  std::string target = path;
+  if (fs::is_symlink(fs::symlink_status(path, ec))) {
+    const fs::path resolved = fs::weakly_canonical(fs::path(path), ec);
+    if (ec) throw IoError(path + ": cannot resolve the link (" + ec.message() + ")");
+    target = resolved.string();
+  }
+  const fs::file_status st = fs::status(target, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) {
+    if (fs::is_directory(st)) throw IoError(path + ": is a directory");
+    write_in_place(target, content);
+    return;
+  }
   // The temporary lives beside the target so that the rename stays on one filesystem.
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  const std::string tmp = target + ".tmp." + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) {
@@ -64,8 +89,7 @@ void write_file_atomic(const std::string& path, const std::string& content) {
       throw IoError(path + ": write failed");
     }
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
+  fs::rename(tmp, target, ec);
   if (ec) {
     std::remove(tmp.c_str());
     throw IoError(path + ": cannot replace (" + ec.message() + ")");

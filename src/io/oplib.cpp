@@ -27,7 +27,7 @@ using text::split_ws;
 using text::trim;
 
 // Mission's own limit; checked here too, before an n*n matrix is allocated.
-constexpr std::int64_t kMaxDimension = 20000;
+constexpr auto kMaxDimension = static_cast<std::int64_t>(kMaxWaypoints);
 
 double nint(double x) { return std::floor(x + 0.5); }
 

@@ -21,7 +21,7 @@ namespace {
 using text::parse_number;
 using text::split_ws;
 
-constexpr std::size_t kMaxNodes = 20000;  // Mission's limit
+constexpr std::size_t kMaxNodes = kMaxWaypoints;
 
 }  // namespace
 

@@ -13,11 +13,6 @@
 namespace auvplan {
 namespace {
 
-// The dense matrices cost 28 bytes per ordered pair (three doubles and an int32): 112 MB at
-// 2000 waypoints, 700 MB at this limit. Beyond it a mission is refused as input rather than
-// left to fail with an out-of-memory error.
-constexpr std::size_t kMaxWaypoints = 5000;
-
 std::string fmt_number(double v) { return fmt::format("{}", v); }
 
 // Where a value sits in the input. Turned into a string only when a check fails: a mission
@@ -116,6 +111,11 @@ class Checker {
     finite(t.risk, path / ".risk");
     if (!(t.risk > 0.0 && t.risk <= 100.0)) {
       fail(path / ".risk", "must be a percentage in (0, 100], got " + fmt_number(t.risk));
+    }
+    if (const double weight = t.priority / t.risk; !(weight <= kMaxTaskWeight)) {
+      fail(path / ".priority",
+           fmt::format("priority / risk = {} exceeds {} (priority {}, risk {})", fmt_number(weight),
+                       fmt_number(kMaxTaskWeight), fmt_number(t.priority), fmt_number(t.risk)));
     }
     finite(t.duration, path / ".duration");
     if (t.duration < 0.0)

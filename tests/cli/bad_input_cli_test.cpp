@@ -1,9 +1,15 @@
 // `auvplan solve` on every malformed mission: exit code 2, one line on stderr naming the
-// file, and no output file (nor a leftover temporary) written.
+// file, and no output file (nor a leftover temporary) written. Also bad flags, and output
+// paths that are links or pipes.
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "cli/cli_run.hpp"
@@ -115,6 +121,59 @@ TEST(CliBadInput, DeeplyNestedArraysAreRejectedNotOverflowed) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.err_lines(), 1U) << r.err;
   EXPECT_NE(r.err.find("nested deeper"), std::string::npos) << r.err;
+}
+
+TEST(CliBadInput, NonFiniteNumbersInFlagsAreExitCode2) {
+  // CLI::Range lets NaN through; inf as a time limit made the run endless.
+  const std::string mission = std::string(AUVPLAN_TEST_DATA) + "/good/small.json";
+  const std::vector<std::vector<std::string>> cases = {
+      {"solve", mission, "--phi1", "nan"},
+      {"solve", mission, "--gamma", "inf"},
+      {"solve", mission, "--time-limit", "inf"},
+      {"solve", mission, "--time-limit", "1e308"},
+      {"solve", mission, "--time-limit", "-0.5"},
+      {"evaluate", "r.json", "-m", mission, "--beta", "nan"},
+  };
+  for (const auto& args : cases) {
+    SCOPED_TRACE(args[2] + " " + args.back());
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err_lines(), 1U) << r.err;
+    EXPECT_NE(r.err.find(args[args.size() - 2]), std::string::npos) << r.err;
+  }
+}
+
+TEST(CliOutput, ASymbolicLinkIsWrittenThroughAndKept) {
+  const TempDir dir;
+  std::ofstream(dir.file("target.json")) << "old";
+  std::filesystem::create_symlink("target.json", dir.file("link.json"));
+  const auto r = run_cli({"solve", std::string(AUVPLAN_TEST_DATA) + "/good/small.json",
+                          "--iterations", "5", "-q", "--out", dir.file("link.json")});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(std::filesystem::is_symlink(dir.file("link.json")));
+  std::ifstream in(dir.file("target.json"));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("auvplan-route/1"), std::string::npos);
+  EXPECT_EQ(dir.entries().size(), 2U);  // no temporary left beside either
+}
+
+TEST(CliOutput, ANamedPipeIsWrittenIntoNotReplaced) {
+  // The same path as /dev/null or /dev/stdout: renaming a temporary over it would replace
+  // the device with a plain file.
+  const TempDir dir;
+  const std::string fifo = dir.file("pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);  // a reader, so writing won't block
+  ASSERT_GE(fd, 0);
+  const auto r = run_cli({"solve", std::string(AUVPLAN_TEST_DATA) + "/good/small.json",
+                          "--iterations", "5", "-q", "--out", fifo});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(std::filesystem::status(fifo).type(), std::filesystem::file_type::fifo);
+  char buffer[64] = {};
+  const auto got = ::read(fd, buffer, sizeof buffer - 1);
+  ::close(fd);
+  ASSERT_GT(got, 0);
+  EXPECT_EQ(std::string(buffer, static_cast<std::size_t>(got)).rfind("{", 0), 0U);
 }
 
 }  // namespace

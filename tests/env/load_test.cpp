@@ -1,5 +1,5 @@
 // The environment step through load_problem, on files: the shipped example and malformed
-// inputs in tests/data/env.
+// inputs in tests/data/env; and how load_problem tells the formats apart.
 #include "auvplan/io/load.hpp"
 
 #include <gtest/gtest.h>
@@ -47,6 +47,41 @@ TEST(EnvLoad, BadZoneVertexNamesThePath) {
   } catch (const InputError& e) {
     EXPECT_EQ(e.path(), "$.no_go_zones[0].polygon[2].z");
   }
+}
+
+TEST(EnvLoad, TinyIntegrationStepIsRefused) {
+  // 1e-5 m took minutes per leg; 1e-300 overflowed the sample count to zero (no current).
+  try {
+    load_problem(kData + "/env/current_step_tiny.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "$.currents.step");
+    EXPECT_NE(std::string(e.what()).find("between 1 and 100000 metres"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(EnvLoad, ZonesRemovingEveryEdgeSaySo) {
+  try {
+    load_problem(kData + "/env/zone_removes_every_edge.json");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "$.edges");
+    EXPECT_NE(std::string(e.what()).find("all 1 edges were removed (1 by no-go zones"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(DetectFormat, TsplibNamesAndNumbersDecide) {
+  // A damaged or empty *.oplib gets the OPLib reader's message, not "Tmax P: missing".
+  EXPECT_EQ(detect_format("", "a/empty.oplib"), ProblemFormat::Oplib);
+  EXPECT_EQ(detect_format("1NAME: x\n", "x.op"), ProblemFormat::Oplib);
+  EXPECT_EQ(detect_format("NAME : x\n", "x.txt"), ProblemFormat::Oplib);
+  EXPECT_EQ(detect_format("  {\"format\": 1}", "x.txt"), ProblemFormat::MissionJson);
+  // "inf 1" is a Tsiligirides header with a bad budget, not an unknown TSPLIB keyword.
+  EXPECT_EQ(detect_format("inf 1\n0 0 0\n", "x.txt"), ProblemFormat::Tsiligirides);
+  EXPECT_EQ(detect_format("15 1\n0 0 0\n"), ProblemFormat::Tsiligirides);
 }
 
 }  // namespace

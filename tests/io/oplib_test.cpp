@@ -3,6 +3,7 @@
 
 #include "auvplan/io/oplib.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -202,6 +203,8 @@ const std::map<std::string, std::string>& bad_samples() {
   static const std::map<std::string, std::string> m = {
       {"dimension-not-integer", "line 3: DIMENSION: expected a positive integer, got \"abc\""},
       {"dimension-zero", "line 3: DIMENSION: expected a positive integer, got \"0\""},
+      // Refused before the n x n matrix is allocated (20000 nodes took 3 GB, then exit 4).
+      {"dimension-too-large", "line 3: DIMENSION: expected 2 to 5000 nodes, got 5001"},
       {"type-not-op", "line 2: TYPE: expected OP, got \"TSP\""},
       {"type-missing", "TYPE: missing"},
       {"cost-limit-missing", "COST_LIMIT: missing"},
@@ -301,6 +304,14 @@ TEST(Tsiligirides, MalformedFilesNameLineAndField) {
     const std::string message = input_error([&] { tsiligirides_spec_from_text(text, "t.txt"); });
     EXPECT_NE(message.find(expected), std::string::npos) << message;
   }
+}
+
+TEST(Tsiligirides, MoreNodesThanAMissionHoldsAreRefusedWhileReading) {
+  std::string text = "15 1\n";
+  for (std::size_t i = 0; i <= kMaxWaypoints; ++i) text += fmt::format("{} 0 1\n", i);
+  const std::string message = input_error([&] { tsiligirides_spec_from_text(text, "t.txt"); });
+  EXPECT_NE(message.find("t.txt: line 5002: x y score: more than 5000 nodes"), std::string::npos)
+      << message;
 }
 
 // --- the shared benchmark data (../shared/data), when present ---

@@ -10,9 +10,10 @@ namespace auvplan {
 
 enum class ProblemFormat { MissionJson, Oplib, Tsiligirides };
 
-/// Guesses the format from the first non-blank characters ('{' -> JSON; a "KEY :" header
-/// -> OPLib; two numbers -> Tsiligirides).
-ProblemFormat detect_format(const std::string& text);
+/// The format of a file not named *.json: OPLib when `path` ends in .oplib, .op or .tsp,
+/// else guessed from the first non-blank characters ('{', '[' or '"' -> JSON; a word that
+/// is not a number, as a "KEY :" header -> OPLib; anything else -> Tsiligirides).
+ProblemFormat detect_format(const std::string& text, const std::string& path = "");
 
 Mission load_problem(const std::string& path);
 

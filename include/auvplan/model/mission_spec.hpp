@@ -2,6 +2,7 @@
 // The raw, unvalidated description of a mission, as read from a file or built by a
 // generator. A Mission is made from it once, validated in its constructor.
 
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -9,6 +10,14 @@
 #include <vector>
 
 namespace auvplan {
+
+/// Limits a Mission is validated against; readers check the waypoint count before they
+/// allocate for it. The dense matrices cost 28 bytes per ordered pair (three doubles and an
+/// int32): 112 MB at 2000 waypoints, 700 MB at this limit.
+inline constexpr std::size_t kMaxWaypoints = 5000;
+/// A task's weight (priority / risk, or a score) at most: weights enter the exact planner's
+/// LP, whose solver refuses coefficients of 1e25 and more.
+inline constexpr double kMaxTaskWeight = 1e12;
 
 /// A task: what the vehicle does on an edge (the paper's model) or at a waypoint.
 struct TaskSpec {

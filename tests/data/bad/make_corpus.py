@@ -196,6 +196,9 @@ mutate("node_task_risk_zero.json", "$.waypoints[1].task.risk", "must be a percen
 mutate("huge_coordinates.json", "$.edges[0]", 'distance "s"-"a" overflows',
        lambda d: (d["waypoints"][0].update(x=-1e308), d["waypoints"][1].update(x=1e308)))
 mutate("huge_speed_tiny.json", "$.edges[0]", "overflows", setk("vehicle", "speed", 1e-320))
+# priority / risk reaches the exact planner's LP, whose solver aborts on coefficients >= 1e25.
+mutate("weight_too_large.json", "$.edges[0].task.priority",
+       "exceeds 1000000000000 (priority 5, risk 1e-25)", setk("edges", 0, "task", "risk", 1e-25))
 
 # Empty graph.
 mutate("empty_waypoints.json", "$.waypoints", "at least one waypoint", setk("waypoints", []))
