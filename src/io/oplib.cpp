@@ -28,6 +28,7 @@ using text::trim;
 
 // Mission's own limit; checked here too, before an n*n matrix is allocated.
 constexpr auto kMaxDimension = static_cast<std::int64_t>(kMaxWaypoints);
+constexpr double kMaxCoordinate = 1e15;
 
 double nint(double x) { return std::floor(x + 0.5); }
 
@@ -318,6 +319,16 @@ class OplibReader {
     return *v;
   }
 
+  // Bounded so that distances cannot overflow (the Mission would name an edge, not a line).
+  double coordinate(const DataLine& l, std::string_view tok, const std::string& field) const {
+    const double v = value(l, tok, field, "a coordinate");
+    if (!(std::abs(v) <= kMaxCoordinate)) {
+      fail(l.number, field,
+           fmt::format("coordinate {} is out of range (at most {:g} in size)", v, kMaxCoordinate));
+    }
+    return v;
+  }
+
   void check_all_given(const std::string& name, const Section& s,
                        const std::vector<int>& seen) const {
     for (std::size_t i = 0; i < n_; ++i) {
@@ -339,8 +350,8 @@ class OplibReader {
         fail(l.number, name, fmt::format("expected \"node x y\", got {} values", l.tokens.size()));
       }
       const std::size_t i = node_number(l, l.tokens[0], name, seen);
-      xs[i] = value(l, l.tokens[1], name, "a coordinate");
-      ys[i] = value(l, l.tokens[2], name, "a coordinate");
+      xs[i] = coordinate(l, l.tokens[1], name);
+      ys[i] = coordinate(l, l.tokens[2], name);
     }
     check_all_given(name, s, seen);
   }
@@ -358,6 +369,10 @@ class OplibReader {
       const std::size_t i = node_number(l, l.tokens[0], name, seen);
       const double v = value(l, l.tokens[1], name, "a score");
       if (v < 0.0) fail(l.number, name, fmt::format("score of node {} is negative: {}", i + 1, v));
+      if (v > kMaxTaskWeight) {
+        fail(l.number, name,
+             fmt::format("score of node {} is {}, at most {:g}", i + 1, v, kMaxTaskWeight));
+      }
       scores_[i] = v;
     }
     check_all_given(name, s, seen);

@@ -22,6 +22,7 @@ using text::parse_number;
 using text::split_ws;
 
 constexpr std::size_t kMaxNodes = kMaxWaypoints;
+constexpr double kMaxCoordinate = 1e15;
 
 }  // namespace
 
@@ -33,6 +34,15 @@ MissionSpec tsiligirides_spec_from_text(const std::string& text, const std::stri
     const auto v = parse_number(tok);
     if (!v) fail(line, field, fmt::format("expected a number, got \"{}\"", std::string(tok)));
     return *v;
+  };
+  // Bounded so that distances cannot overflow (the Mission would name an edge, not a line).
+  auto coordinate = [&](int line, std::string_view tok, const std::string& field) {
+    const double v = number(line, tok, field);
+    if (!(std::abs(v) <= kMaxCoordinate)) {
+      fail(line, field,
+           fmt::format("coordinate {} is out of range (at most {:g} in size)", v, kMaxCoordinate));
+    }
+    return v;
   };
 
   MissionSpec spec;
@@ -79,10 +89,12 @@ MissionSpec tsiligirides_spec_from_text(const std::string& text, const std::stri
     WaypointSpec w;
     w.id = std::to_string(spec.waypoints.size() + 1);
     w.numeric_id = true;
-    w.x = number(line, tokens[0], "x");
-    w.y = number(line, tokens[1], "y");
+    w.x = coordinate(line, tokens[0], "x");
+    w.y = coordinate(line, tokens[1], "y");
     const double score = number(line, tokens[2], "score");
-    if (score < 0.0) fail(line, "score", fmt::format("must be >= 0, got {}", score));
+    if (!(score >= 0.0 && score <= kMaxTaskWeight)) {
+      fail(line, "score", fmt::format("must be in [0, {:g}], got {}", kMaxTaskWeight, score));
+    }
     if (score > 0.0) w.task = TaskSpec{"", score, 1.0, 0.0};
     spec.waypoints.push_back(std::move(w));
   }

@@ -205,6 +205,8 @@ const std::map<std::string, std::string>& bad_samples() {
       {"dimension-zero", "line 3: DIMENSION: expected a positive integer, got \"0\""},
       // Refused before the n x n matrix is allocated (20000 nodes took 3 GB, then exit 4).
       {"dimension-too-large", "line 3: DIMENSION: expected 2 to 5000 nodes, got 5001"},
+      {"coord-too-large", "line 8: NODE_COORD_SECTION: coordinate -1e+200 is out of range"},
+      {"score-too-large", "line 13: NODE_SCORE_SECTION: score of node 2 is 1e+25, at most 1e+12"},
       {"type-not-op", "line 2: TYPE: expected OP, got \"TSP\""},
       {"type-missing", "TYPE: missing"},
       {"cost-limit-missing", "COST_LIMIT: missing"},
@@ -296,7 +298,9 @@ TEST(Tsiligirides, MalformedFilesNameLineAndField) {
       {"15 2\n0 0 0\n1 1 0\n", "t.txt: line 1: P: only single-path instances"},
       {"15 1\n0 0 0\n1 1\n", "t.txt: line 3: x y score: expected 3 values, got 2"},
       {"15 1\n0 0 0\n\n1 y 0\n", "t.txt: line 4: y: expected a number, got \"y\""},
-      {"15 1\n0 0 0\n1 1 -2\n", "t.txt: line 3: score: must be >= 0"},
+      {"15 1\n0 0 0\n1 1 -2\n", "t.txt: line 3: score: must be in [0, 1e+12], got -2"},
+      {"15 1\n0 0 0\n1 1 1e25\n", "t.txt: line 3: score: must be in [0, 1e+12], got 1e+25"},
+      {"15 1\n0 0 0\n1e200 1 2\n", "t.txt: line 3: x: coordinate 1e+200 is out of range"},
       {"15 1\n0 0 0\n", "t.txt: x y score: expected at least 2 nodes"},
   };
   for (const auto& [text, expected] : cases) {
