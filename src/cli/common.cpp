@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/registry.hpp"
@@ -14,7 +17,9 @@ void PlannerFlags::add_to(CLI::App& app, const std::string& default_planner) {
   std::string names;
   for (const auto& p : planner_catalogue()) names += (names.empty() ? "" : "|") + p.name;
   app.add_option("--planner", planner, "planner: " + names)->capture_default_str();
-  app.add_option("--seed", seed, "random seed (same seed, same route)")->capture_default_str();
+  app.add_option("--seed", seed, "random seed (same seed, same route)")
+      ->check(seed_value())
+      ->capture_default_str();
   app.add_option("--iterations", iterations, "iteration / generation limit (-1: planner default)");
   app.add_option("--time-limit", time_limit, "wall-clock limit in seconds (-1: none)")
       ->check(seconds_or_none());
@@ -50,6 +55,21 @@ CLI::Validator seconds_or_none() {
         if (v == -1.0 || (std::isfinite(v) && v >= 0.0 && v <= kMaxSeconds)) return {};
         return fmt::format("{} is neither -1 (none) nor a number of seconds in [0, {}]", text,
                            kMaxSeconds);
+      },
+      "");
+}
+
+CLI::Validator seed_value() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t v = 0;
+        const char* end = text.data() + text.size();
+        const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+        if (text.empty() || ec != std::errc() || ptr != end) {
+          return fmt::format("expected a whole number from 0 to {}, got {}",
+                             std::numeric_limits<std::uint64_t>::max(), text);
+        }
+        return {};
       },
       "");
 }

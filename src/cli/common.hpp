@@ -33,6 +33,8 @@ struct PlannerFlags {
 CLI::Validator finite_in(double lo, double hi);
 /// A time limit in seconds: -1 (none) or 0 to 1e7 (not infinity: a run would never end).
 CLI::Validator seconds_or_none();
+/// A seed: decimal digits that fit in 64 bits (CLI11 turned "-1" and 2^64 into 2^64 - 1).
+CLI::Validator seed_value();
 /// --phi1, --phi2, --eta, --beta, --gamma (eq. 10-14), each finite and >= 0.
 void add_cost_flags(CLI::App& app, CostParams& cost);
 

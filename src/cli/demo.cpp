@@ -154,6 +154,7 @@ const CommandRegistration registration{Command{
     [](CLI::App& sub) -> std::function<int()> {
       auto a = std::make_shared<DemoArgs>();
       sub.add_option("--seed", a->seed, "planner seed (the mission itself is fixed)")
+          ->check(seed_value())
           ->capture_default_str();
       sub.add_option("--time-limit", a->time_limit,
                      "seconds per planner (default: auto 1, exact 15, GA and PSO 6)")

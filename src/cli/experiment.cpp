@@ -311,6 +311,7 @@ int fig7_command(const Fig7Args& a) {
 
 void add_common(CLI::App& app, CommonArgs& a, const std::string& default_planners) {
   app.add_option("--base-seed", a.base_seed, "base seed; run k uses one derived from it and k")
+      ->check(seed_value())
       ->capture_default_str();
   app.add_option(
       "--planners", a.planners,
@@ -349,6 +350,7 @@ const CommandRegistration registration{Command{
           ->capture_default_str();
       t2->add_option("--scenarios", a->scenarios, "comma-separated presets")->capture_default_str();
       t2->add_option("--scenario-seed", a->scenario_seed, "generator seed of the G1/G2 graphs")
+          ->check(seed_value())
           ->capture_default_str();
       t2->add_flag("--vary-graph", a->vary_graph,
                    "a new graph per seed index k (generator seed scenario-seed + k) instead of "
@@ -366,8 +368,10 @@ const CommandRegistration registration{Command{
           ->check(CLI::IsMember(scenario_preset_names()))
           ->capture_default_str();
       f7->add_option("--scenario-seed", f7args->scenario_seed, "generator seed of the graph")
+          ->check(seed_value())
           ->capture_default_str();
       f7->add_option("--seed", f7args->seed, "planner seed (the same for both)")
+          ->check(seed_value())
           ->capture_default_str();
       f7->add_option("--iterations", f7args->iterations, "iterations / generations")
           ->check(CLI::Range(std::int64_t{1}, std::int64_t{1000000}))

@@ -13,6 +13,7 @@
 #include "auvplan/model/mission.hpp"
 #include "auvplan/scenario/generator.hpp"
 #include "cli/command.hpp"
+#include "cli/common.hpp"
 
 namespace auvplan::cli {
 namespace {
@@ -69,7 +70,15 @@ ScenarioSpec spec_from(const GenerateArgs& a, const CLI::App& sub) {
   s.allow_transit = a.allow_transit;
   s.closed_tour = a.closed_tour;
   if (a.node_tasks) s.placement = TaskPlacement::Waypoints;
-  if (!a.name.empty()) s.name = a.name;
+  if (!a.name.empty()) {
+    // The mission is written as JSON, which holds UTF-8 only (dump() threw: exit 4).
+    try {
+      (void)nlohmann::json(a.name).dump();
+    } catch (const nlohmann::json::type_error&) {
+      throw InputError("", "--name", "is not valid UTF-8 text");
+    }
+    s.name = a.name;
+  }
   s.seed = a.seed;
   return s;
 }
@@ -105,6 +114,7 @@ const CommandRegistration registration{Command{
       sub.add_option("--edges,-m", a->edges,
                      "number of edges, N-1 (a tree) to N(N-1)/2 (complete); kept connected");
       sub.add_option("--seed", a->seed, "random seed (same seed, byte-identical mission)")
+          ->check(seed_value())
           ->capture_default_str();
       sub.add_option("--time-available", a->time_available,
                      "time budget in seconds (default 25200 = 7 h; montecarlo 30600)");

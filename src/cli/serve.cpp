@@ -61,7 +61,9 @@ const CommandRegistration registration{Command{
           ->capture_default_str();
       sub.add_option("--planner", o->planner, "default planner for re-planning")
           ->capture_default_str();
-      sub.add_option("--seed", o->seed, "default planner seed")->capture_default_str();
+      sub.add_option("--seed", o->seed, "default planner seed")
+          ->check(seed_value())
+          ->capture_default_str();
       sub.add_option("--threads", o->threads, "planner threads per request")
           ->check(CLI::Range(1, 64))
           ->capture_default_str();

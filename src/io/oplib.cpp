@@ -509,11 +509,11 @@ class OplibReader {
     MissionSpec spec;
     spec.source = source_;
     if (const HeaderValue* name = header("NAME")) {
-      spec.name = name->value;
+      spec.name = one_line(name->value);  // JSON outputs need valid UTF-8
     } else {
-      spec.name = std::filesystem::path(source_).stem().string();
+      spec.name = one_line(std::filesystem::path(source_).stem().string());
     }
-    spec.description = comment_;
+    spec.description = one_line(comment_);
     spec.speed = 1.0;
     spec.time_available = cost_limit_;
     spec.start = std::to_string(depot_ + 1);

@@ -47,7 +47,8 @@ MissionSpec tsiligirides_spec_from_text(const std::string& text, const std::stri
 
   MissionSpec spec;
   spec.source = source;
-  spec.name = std::filesystem::path(source).stem().string();
+  // one_line: escapes bytes that are not UTF-8 (a file name may hold any), as JSON needs.
+  spec.name = one_line(std::filesystem::path(source).stem().string());
   spec.speed = 1.0;
   spec.waypoints_path = "nodes";
   spec.edges_path = "edges";

@@ -262,8 +262,19 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
       refs.existing_edge(s.edge);
       const auto i = static_cast<std::size_t>(refs.node(s.edge.from, s.edge.path));
       const auto j = static_cast<std::size_t>(refs.node(s.edge.to, s.edge.path));
-      t[i * n + j] *= s.factor;
-      t[j * n + i] *= s.factor;
+      // An overflow to infinity would make an edge already flown unusable (the stitched route
+      // then broke the mission: an internal error, and a service mission answering 500 for good).
+      bool overflow = false;
+      for (const std::size_t at : {i * n + j, j * n + i}) {
+        const bool finite = std::isfinite(t[at]);
+        t[at] *= s.factor;
+        overflow = overflow || (finite && !std::isfinite(t[at]));
+      }
+      if (overflow) {
+        fail(s.edge.path, fmt::format("slowing edge \"{}\"-\"{}\" by a factor of {} makes its "
+                                      "transit time infinite",
+                                      s.edge.from, s.edge.to, s.factor));
+      }
     }
     times = std::move(t);
   }

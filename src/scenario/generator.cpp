@@ -148,6 +148,11 @@ void check_scenario(const ScenarioSpec& s) {
   finite_positive(s.box_y, "--box-y");
   finite_nonnegative(s.box_depth, "--box-depth");
   finite_positive(s.gaussian_sigma, "--sigma");
+  // Positions outside the box are redrawn; at 10 box sides about 4 % of draws land inside,
+  // at 1e308 none did (the generator never finished).
+  if (s.gaussian_sigma > 10.0) {
+    fail("--sigma", fmt::format("must be at most 10 (box sides), got {}", s.gaussian_sigma));
+  }
   const TaskDistribution& d = s.tasks;
   if (d.priority_min < 0 || d.priority_min > d.priority_max) {
     fail("--priority",

@@ -11,6 +11,17 @@
 
 namespace auvplan::service {
 
+namespace {
+
+// Requests may carry any bytes in the method and path; nlohmann's dump() throws on invalid
+// UTF-8 (uncaught in httplib's error handler it aborted the server), so they are replaced.
+std::string error_body(const std::string& message) {
+  return nlohmann::json{{"error", message}}.dump(-1, ' ', false,
+                                                 nlohmann::json::error_handler_t::replace);
+}
+
+}  // namespace
+
 struct HttpServer::Impl {
   explicit Impl(Service& s) : service(s) {}
   Service& service;
@@ -20,8 +31,15 @@ struct HttpServer::Impl {
 HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)) {
   auto& svr = impl_->server;
   svr.set_payload_max_length(service.options().max_body);
-  svr.set_read_timeout(30, 0);
+  // A client that stalls mid-request holds a worker thread: 5 s, not httplib's 30 s.
+  svr.set_read_timeout(5, 0);
   svr.set_write_timeout(30, 0);
+  // httplib sets SO_REUSEPORT, which let a second `serve` share the port (and the clients)
+  // with its own cached live states; SO_REUSEADDR alone still allows a quick restart.
+  svr.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<void*>(&yes), sizeof(yes));
+  });
   const auto handler = [&service](const httplib::Request& req, httplib::Response& res) {
     const Response r = service.handle(req.method, req.path, req.body);
     res.status = r.status;
@@ -43,7 +61,7 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
                       "(8192 bytes); send it as application/json"
                     : fmt::format("request body larger than the limit of {} bytes", max_body);
     }
-    res.set_content(nlohmann::json{{"error", message}}.dump(), "application/json");
+    res.set_content(error_body(message), "application/json");
   });
   svr.set_exception_handler(
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
@@ -55,7 +73,7 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
         } catch (...) {
         }
         res.status = 500;
-        res.set_content(nlohmann::json{{"error", message}}.dump(), "application/json");
+        res.set_content(error_body(message), "application/json");
       });
 }
 

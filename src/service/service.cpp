@@ -12,6 +12,7 @@
 #include "auvplan/io/mission_json.hpp"
 #include "auvplan/io/route_json.hpp"
 #include "auvplan/model/errors.hpp"
+#include "auvplan/planners/registry.hpp"
 #include "auvplan/replan/events.hpp"
 #include "auvplan/replan/replan.hpp"
 
@@ -26,7 +27,10 @@ struct HttpError {
   std::string message;
 };
 
-Response reply(int status, const json& body) { return {status, body.dump()}; }
+// Replaced, not thrown: a request path or id may hold invalid UTF-8, echoed in a 404.
+Response reply(int status, const json& body) {
+  return {status, body.dump(-1, ' ', false, json::error_handler_t::replace)};
+}
 Response error(int status, const std::string& message) {
   return reply(status, json{{"error", message}});
 }
@@ -91,7 +95,19 @@ struct Service::Live {
   std::optional<Route> plan;
 };
 
-Service::Service(ServiceOptions options) : options_(std::move(options)), store_(options_.db) {}
+namespace {
+
+// Checked before the store opens: a bad default planner would only show up as a 400 on
+// every later event, and SQLite opens an empty name as a private temporary database.
+const ServiceOptions& checked(const ServiceOptions& o) {
+  if (o.db.empty()) throw InputError("", "--db", "must name a database file");
+  if (o.planner != "repair") (void)make_planner(o.planner);
+  return o;
+}
+
+}  // namespace
+
+Service::Service(ServiceOptions options) : options_(checked(options)), store_(options_.db) {}
 Service::~Service() = default;
 
 std::shared_ptr<Service::Live> Service::live(std::int64_t id) {

@@ -133,9 +133,12 @@ TEST(CliBadInput, NonFiniteNumbersInFlagsAreExitCode2) {
       {"solve", mission, "--time-limit", "1e308"},
       {"solve", mission, "--time-limit", "-0.5"},
       {"evaluate", "r.json", "-m", mission, "--beta", "nan"},
+      // CLI11 turned these into 2^64 - 1 and ran.
+      {"solve", mission, "--seed", "-1"},
+      {"generate", "-n", "5", "--seed", "18446744073709551616"},
   };
   for (const auto& args : cases) {
-    SCOPED_TRACE(args[2] + " " + args.back());
+    SCOPED_TRACE(args[args.size() - 2] + " " + args.back());
     const auto r = run_cli(args);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_EQ(r.err_lines(), 1U) << r.err;

@@ -110,6 +110,16 @@ TEST(Oplib, DepotNeedNotBeNodeOne) {
   EXPECT_EQ(spec.destination, "3");
 }
 
+TEST(Oplib, NamesThatAreNotUtf8AreEscapedForTheJsonOutputs) {
+  // The route file's "mission" is written as JSON: a raw 0xFF in NAME made solve exit 4.
+  const std::string text =
+      "NAME : b\xff\n"
+      "TYPE : OP\nDIMENSION : 3\nCOST_LIMIT : 30\nEDGE_WEIGHT_TYPE : EUC_2D\n"
+      "NODE_COORD_SECTION\n1 0 0\n2 3 4\n3 6 8\nNODE_SCORE_SECTION\n1 0\n2 10\n3 20\n"
+      "DEPOT_SECTION\n1\n-1\nEOF\n";
+  EXPECT_EQ(oplib_spec_from_text(text, "t.oplib").name, "b\\xff");
+}
+
 TEST(Oplib, NameFallsBackToTheFileStem) {
   std::string text = kTiny;
   text.erase(0, text.find('\n') + 1);

@@ -9,6 +9,7 @@
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/model/errors.hpp"
 #include "fixtures.hpp"
 
 namespace auvplan {
@@ -58,6 +59,23 @@ TEST(Replan, NothingFitsIsReportedNotThrown) {
                                 std::nullopt, StopCondition{}, repair_only());
   EXPECT_FALSE(r.feasible);
   EXPECT_TRUE(r.residual_report.violates(Criterion::OverTime));
+}
+
+TEST(Replan, ASlowDownToInfinityIsBadInputNotABrokenRoute) {
+  // The flown edge A-B made infinitely slow used to break the stitched route (InternalError;
+  // in the service, every later request on the mission answered 500).
+  const Mission m(testing::square_spec());
+  const auto A = m.find("A"), B = m.find("B"), C = m.find("C");
+  try {
+    (void)replan(m, parse(R"({"format": "auvplan-state/1", "visited": ["A", "B"],
+                           "slower": [{"edge": ["A", "B"], "factor": 1e308}]})"),
+                 Route{{A, B, C}, {}}, StopCondition{}, repair_only());
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "$.slower[0].edge");
+    EXPECT_NE(std::string(e.what()).find("makes its transit time infinite"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Replan, FinishedMissionKeepsItsRoute) {

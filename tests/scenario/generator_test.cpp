@@ -295,6 +295,8 @@ TEST(Generator, RejectsSpecsItCannotGenerate) {
   s = ScenarioSpec{};
   s.gaussian_sigma = 0.0;
   expect_bad(s, "--sigma");
+  s.gaussian_sigma = 1e308;  // positions are redrawn until inside the box: never, at this width
+  expect_bad(s, "--sigma");
 }
 
 TEST(Generator, ExtremesTreeAndCompleteAreConnected) {

@@ -3,11 +3,14 @@
 
 #include "auvplan/service/service.hpp"
 
+#include <arpa/inet.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,6 +23,7 @@
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/io/mission_json.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/model/errors.hpp"
 #include "replan/fixtures.hpp"
 
 extern char** environ;
@@ -79,6 +83,30 @@ class Loopback : public ::testing::Test {
     if (!res) return json();
     EXPECT_EQ(res->status, expect) << path << " " << res->body;
     return json::parse(res->body);
+  }
+
+  // Sends one raw request line (any bytes) and checks the status and that the body is JSON.
+  void expect_raw_status(const std::string& request_line, int status) const {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    ASSERT_GE(fd, 0);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(port_));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    ASSERT_EQ(::connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr), 0);
+    const std::string request = request_line + "\r\nHost: x\r\nConnection: close\r\n\r\n";
+    ASSERT_EQ(::send(fd, request.data(), request.size(), 0), static_cast<ssize_t>(request.size()));
+    std::string reply;
+    char buffer[4096];
+    for (ssize_t got; (got = ::recv(fd, buffer, sizeof buffer, 0)) > 0;) {
+      reply.append(buffer, static_cast<std::size_t>(got));
+    }
+    ::close(fd);
+    SCOPED_TRACE(request_line);
+    ASSERT_EQ(reply.rfind(fmt::format("HTTP/1.1 {} ", status), 0), 0U) << reply;
+    const auto body = reply.find("\r\n\r\n");
+    ASSERT_NE(body, std::string::npos) << reply;
+    EXPECT_TRUE(json::parse(reply.substr(body + 4)).contains("error")) << reply;
   }
 
   fs::path dir_;
@@ -179,6 +207,26 @@ TEST_F(Loopback, MalformedRequestsGet4xxWithAReason) {
   expect_error("/missions", std::string(70 * 1024, ' '), 413, "larger than the limit");
   // Only the one good event was stored.
   EXPECT_EQ(get(fmt::format("/missions/{}/history", id), 200)["events"].size(), 1u);
+}
+
+TEST_F(Loopback, BytesThatAreNotUtf8InTheRequestLineGetA4xxNotACrash) {
+  // The JSON error bodies echo the method and path; dump() threw on invalid UTF-8, which
+  // aborted the server (httplib's error handler) or answered 500 (a path to a mission).
+  expect_raw_status("GET /missions/%FF HTTP/1.1", 404);
+  expect_raw_status("OPTIONS /%FF HTTP/1.1", 404);
+  expect_raw_status("G\xffT /health HTTP/1.1", 400);
+  EXPECT_EQ(get("/health", 200)["status"], "ok");  // still serving
+}
+
+TEST(ServiceOptionsCheck, UnknownDefaultPlannerAndEmptyDbAreRefusedAtStart) {
+  ServiceOptions o;
+  o.db = (fs::temp_directory_path() / "auvplan-never-created.db").string();
+  o.planner = "nope";
+  EXPECT_THROW(Service{o}, InputError);
+  o.planner = "auto";
+  o.db = "";
+  EXPECT_THROW(Service{o}, InputError);
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "auvplan-never-created.db"));
 }
 
 TEST_F(Loopback, ConcurrentClientsOnSeveralMissions) {
