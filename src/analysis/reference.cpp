@@ -17,6 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A reference weight at most (1e308 printed as 309 digits in the tables).
+constexpr double kMaxReference = 1e15;
+
 std::string_view trim(std::string_view s) {
   const auto b = s.find_first_not_of(" \t\r");
   if (b == std::string_view::npos) return {};
@@ -106,21 +109,26 @@ ReferenceTable ReferenceTable::parse(const std::string& text, const std::string&
     r.instance = std::string(fields[static_cast<std::size_t>(col_instance)]);
     if (r.instance.empty()) fail(line, "instance", "empty instance path");
     r.value = number(col_value);
-    if (r.value < 0.0) {
+    if (!(r.value >= 0.0 && r.value <= kMaxReference)) {
       fail(line, columns[static_cast<std::size_t>(col_value)],
-           fmt::format("must be >= 0, got {}", r.value));
+           fmt::format("must be in [0, {:g}], got {}", kMaxReference, r.value));
     }
     if (col_status >= 0) r.status = std::string(fields[static_cast<std::size_t>(col_status)]);
     if (r.status.empty()) r.status = optimum_column ? "optimal" : "reference";
     if (col_n >= 0) {
       const double n = number(col_n);
-      if (n < 1.0 || n != std::floor(n)) {
-        fail(line, "n", fmt::format("expected a positive integer, got {}", n));
+      // Bounded before the cast (1e300 to int64 is undefined behaviour).
+      if (!(n >= 1.0 && n <= 1e9) || n != std::floor(n)) {
+        fail(line, "n", fmt::format("expected a positive integer up to 1e9, got {}", n));
       }
       r.n = static_cast<std::int64_t>(n);
     }
     if (col_literature >= 0 && !fields[static_cast<std::size_t>(col_literature)].empty()) {
       r.literature_best = number(col_literature);
+      if (!(*r.literature_best >= 0.0 && *r.literature_best <= kMaxReference)) {
+        fail(line, columns[static_cast<std::size_t>(col_literature)],
+             fmt::format("must be in [0, {:g}], got {}", kMaxReference, *r.literature_best));
+      }
     }
     const std::string key = normalise(r.instance);
     if (const auto it = table.entries_.find(key); it != table.entries_.end()) {
