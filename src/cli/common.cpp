@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/registry.hpp"
@@ -31,13 +32,23 @@ void PlannerFlags::add_to(CLI::App& app, const std::string& default_planner) {
   app.add_flag("--verbose,-v", verbose, "progress on stderr");
 }
 
+namespace {
+
+// The flag's text as CLI11 reads a double (so "1e3" and "inf" parse), else nullopt.
+std::optional<double> as_number(const std::string& text) {
+  double v = 0.0;
+  if (!CLI::detail::lexical_cast(text, v)) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
 CLI::Validator finite_in(double lo, double hi) {
   return CLI::Validator(
       [lo, hi](std::string& text) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(text, v))
-          return fmt::format("expected a number, got {}", text);
-        if (!(std::isfinite(v) && v >= lo && v <= hi)) {
+        const auto v = as_number(text);
+        if (!v) return fmt::format("expected a number, got {}", text);
+        if (!(std::isfinite(*v) && *v >= lo && *v <= hi)) {
           return fmt::format("{} is not a finite number in [{}, {}]", text, lo, hi);
         }
         return {};
@@ -49,10 +60,9 @@ CLI::Validator seconds_or_none() {
   static constexpr double kMaxSeconds = 1e7;
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        double v = 0.0;
-        if (!CLI::detail::lexical_cast(text, v))
-          return fmt::format("expected seconds, got {}", text);
-        if (v == -1.0 || (std::isfinite(v) && v >= 0.0 && v <= kMaxSeconds)) return {};
+        const auto v = as_number(text);
+        if (!v) return fmt::format("expected seconds, got {}", text);
+        if (*v == -1.0 || (std::isfinite(*v) && *v >= 0.0 && *v <= kMaxSeconds)) return {};
         return fmt::format("{} is neither -1 (none) nor a number of seconds in [0, {}]", text,
                            kMaxSeconds);
       },

@@ -28,7 +28,6 @@ using text::trim;
 
 // Mission's own limit; checked here too, before an n*n matrix is allocated.
 constexpr auto kMaxDimension = static_cast<std::int64_t>(kMaxWaypoints);
-constexpr double kMaxCoordinate = 1e15;
 
 double nint(double x) { return std::floor(x + 0.5); }
 
@@ -319,13 +318,9 @@ class OplibReader {
     return *v;
   }
 
-  // Bounded so that distances cannot overflow (the Mission would name an edge, not a line).
   double coordinate(const DataLine& l, std::string_view tok, const std::string& field) const {
     const double v = value(l, tok, field, "a coordinate");
-    if (!(std::abs(v) <= kMaxCoordinate)) {
-      fail(l.number, field,
-           fmt::format("coordinate {} is out of range (at most {:g} in size)", v, kMaxCoordinate));
-    }
+    if (const auto problem = text::coordinate_problem(v)) fail(l.number, field, *problem);
     return v;
   }
 

@@ -1,5 +1,7 @@
 #include "io/text_fields.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -12,6 +14,11 @@ std::optional<double> parse_number(std::string_view s) {
   const auto [p, ec] = std::from_chars(s.data(), end, v);
   if (ec != std::errc() || p != end || !std::isfinite(v)) return std::nullopt;
   return v;
+}
+
+std::optional<std::string> coordinate_problem(double v) {
+  if (std::abs(v) <= kMaxCoordinate) return std::nullopt;
+  return fmt::format("coordinate {} is out of range (at most {:g} in size)", v, kMaxCoordinate);
 }
 
 std::optional<std::int64_t> parse_integer(std::string_view s) {

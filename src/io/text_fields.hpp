@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -13,6 +14,11 @@ namespace auvplan::text {
 std::optional<double> parse_number(std::string_view s);
 /// A whole token as a 64-bit integer, else nullopt.
 std::optional<std::int64_t> parse_integer(std::string_view s);
+/// Coordinates at most this large in size, so that no distance overflows (the Mission would
+/// then name an edge, not the line of the file).
+inline constexpr double kMaxCoordinate = 1e15;
+/// What is wrong with coordinate `v`, or nullopt when it is within kMaxCoordinate.
+std::optional<std::string> coordinate_problem(double v);
 /// `s` without leading/trailing blanks.
 std::string_view trim(std::string_view s);
 /// The whitespace-separated tokens of `s` (views into it).

@@ -22,7 +22,6 @@ using text::parse_number;
 using text::split_ws;
 
 constexpr std::size_t kMaxNodes = kMaxWaypoints;
-constexpr double kMaxCoordinate = 1e15;
 
 }  // namespace
 
@@ -35,13 +34,9 @@ MissionSpec tsiligirides_spec_from_text(const std::string& text, const std::stri
     if (!v) fail(line, field, fmt::format("expected a number, got \"{}\"", std::string(tok)));
     return *v;
   };
-  // Bounded so that distances cannot overflow (the Mission would name an edge, not a line).
   auto coordinate = [&](int line, std::string_view tok, const std::string& field) {
     const double v = number(line, tok, field);
-    if (!(std::abs(v) <= kMaxCoordinate)) {
-      fail(line, field,
-           fmt::format("coordinate {} is out of range (at most {:g} in size)", v, kMaxCoordinate));
-    }
+    if (const auto problem = text::coordinate_problem(v)) fail(line, field, *problem);
     return v;
   };
 

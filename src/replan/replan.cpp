@@ -50,6 +50,10 @@ Route stitch(const Route& prefix, const Route& rest) {
 
 }  // namespace
 
+void check_replan_planner(const std::string& name) {
+  if (name != "repair") (void)make_planner(name);
+}
+
 ReplanResult replan(const Mission& mission, const MissionState& state,
                     const std::optional<Route>& previous, const StopCondition& stop,
                     const ReplanOptions& options) {

@@ -12,7 +12,6 @@
 #include "auvplan/io/mission_json.hpp"
 #include "auvplan/io/route_json.hpp"
 #include "auvplan/model/errors.hpp"
-#include "auvplan/planners/registry.hpp"
 #include "auvplan/replan/events.hpp"
 #include "auvplan/replan/replan.hpp"
 
@@ -101,7 +100,7 @@ namespace {
 // every later event, and SQLite opens an empty name as a private temporary database.
 const ServiceOptions& checked(const ServiceOptions& o) {
   if (o.db.empty()) throw InputError("", "--db", "must name a database file");
-  if (o.planner != "repair") (void)make_planner(o.planner);
+  check_replan_planner(o.planner);
   return o;
 }
 

@@ -30,47 +30,36 @@ TEST(EnvLoad, ExampleMissionLoadsWithEveryEffect) {
   EXPECT_GT(m.transit_time(b, a), m.distance(a, b) / m.speed());
 }
 
-TEST(EnvLoad, MissingNetcdfFileNamesThePath) {
+// load_problem(tests/data/env/<file>) throws one InputError at `path` whose message holds
+// `needle`.
+void expect_input_error(const std::string& file, const std::string& path,
+                        const std::string& needle) {
+  SCOPED_TRACE(file);
   try {
-    load_problem(kData + "/env/missing_current_file.json");
-    FAIL();
+    load_problem(kData + "/env/" + file);
+    ADD_FAILURE() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_EQ(e.path(), "$.currents.file");
-    EXPECT_NE(std::string(e.what()).find("no_such_current.nc"), std::string::npos);
+    EXPECT_EQ(e.path(), path) << e.what();
+    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
   }
 }
 
+TEST(EnvLoad, MissingNetcdfFileNamesThePath) {
+  expect_input_error("missing_current_file.json", "$.currents.file", "no_such_current.nc");
+}
+
 TEST(EnvLoad, BadZoneVertexNamesThePath) {
-  try {
-    load_problem(kData + "/env/zone_bad_vertex.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.path(), "$.no_go_zones[0].polygon[2].z");
-  }
+  expect_input_error("zone_bad_vertex.json", "$.no_go_zones[0].polygon[2].z", "");
 }
 
 TEST(EnvLoad, TinyIntegrationStepIsRefused) {
   // 1e-5 m took minutes per leg; 1e-300 overflowed the sample count to zero (no current).
-  try {
-    load_problem(kData + "/env/current_step_tiny.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.path(), "$.currents.step");
-    EXPECT_NE(std::string(e.what()).find("between 1 and 100000 metres"), std::string::npos)
-        << e.what();
-  }
+  expect_input_error("current_step_tiny.json", "$.currents.step", "between 1 and 100000 metres");
 }
 
 TEST(EnvLoad, ZonesRemovingEveryEdgeSaySo) {
-  try {
-    load_problem(kData + "/env/zone_removes_every_edge.json");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_EQ(e.path(), "$.edges");
-    EXPECT_NE(std::string(e.what()).find("all 1 edges were removed (1 by no-go zones"),
-              std::string::npos)
-        << e.what();
-  }
+  expect_input_error("zone_removes_every_edge.json", "$.edges",
+                     "all 1 edges were removed (1 by no-go zones");
 }
 
 TEST(DetectFormat, TsplibNamesAndNumbersDecide) {
