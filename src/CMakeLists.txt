@@ -13,8 +13,10 @@ auvplan_library(auvplan_paper DIRS planners/paper LINKS auvplan_core)
 auvplan_library(auvplan_search DIRS planners/search LINKS auvplan_core)
 auvplan_library(auvplan_exact DIRS planners/exact
                 LINKS auvplan_core auvplan_search PkgConfig::CBC PkgConfig::CLP)
+# Tour merging: the ILS's elite routes merged by the exact planner ("auto").
+auvplan_library(auvplan_merge DIRS planners/merge LINKS auvplan_search auvplan_exact)
 auvplan_library(auvplan_registry DIRS planners/registry
-                LINKS auvplan_paper auvplan_search auvplan_exact)
+                LINKS auvplan_paper auvplan_search auvplan_exact auvplan_merge)
 # Scenario generator (paper-style missions, Monte Carlo topologies).
 auvplan_library(auvplan_scenario DIRS scenario LINKS auvplan_core auvplan_registry)
 # The real ocean: geodesy, currents, no-go zones, bathymetry, energy.

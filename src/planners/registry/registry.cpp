@@ -15,7 +15,8 @@ struct Entry {
 
 const std::vector<Entry>& entries() {
   static const std::vector<Entry> all = {
-      {{"auto", "anytime local search (default): near-optimal in milliseconds"}, make_auto_planner},
+      {{"auto", "anytime local search with tour merging (default): near-optimal in milliseconds"},
+       make_merging_planner},
       {{"exact", "branch-and-cut on COIN-OR CBC: proves the optimum or reports a gap"},
        make_exact_planner},
       {{"ga", "the paper's genetic algorithm (section V.C)"}, make_ga_planner},

@@ -33,6 +33,7 @@ bool better(const SearchRoute& a, const SearchRoute& b) {
 
 struct Worker {
   SearchRoute best;
+  std::vector<SearchRoute> pool;  // the elite routes at the end (asked for by tour merging)
   std::int64_t iterations = 0;
   std::vector<double> history;
   std::exception_ptr error;
@@ -54,6 +55,12 @@ bool has_edge_profits(const Mission& mission) {
 
 AutoParams AutoParams::parse(const PlannerParams& params) {
   ParamReader in("auto", params);
+  AutoParams p = read(in);
+  in.finish();
+  return p;
+}
+
+AutoParams AutoParams::read(ParamReader& in) {
   AutoParams p;
   p.neighbours = static_cast<int>(in.get_int("neighbours", p.neighbours, 0, 100000));
   p.reorder_neighbours =
@@ -76,12 +83,18 @@ AutoParams AutoParams::parse(const PlannerParams& params) {
   p.stall = in.get_int("stall", p.stall, 1, std::int64_t{1} << 40);
   p.default_time = in.get_double("default_time", p.default_time, 1e-3, 1e6);
   p.rank = static_cast<int>(in.get_int("rank", p.rank, -1, 1));
-  in.finish();
   return p;
 }
 
 SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop,
                                const SolveOptions& options) {
+  return solve(mission, stop, options, nullptr);
+}
+
+SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop,
+                               const SolveOptions& options, std::vector<Route>* elite) {
+  if (elite != nullptr) elite->clear();
+  const bool keep_pools = elite != nullptr;
   SolveResult result;
   result.planner = "auto";
   const LegTable table(mission);
@@ -304,6 +317,7 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
         }
         if (w.history.size() < kMaxHistory) w.history.push_back(w.best.weight());
       }
+      if (keep_pools) w.pool = std::move(pool);
     } catch (...) {
       w.error = std::current_exception();
     }
@@ -329,6 +343,11 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
                                     mission.time_available()));
   }
   result.route = best.to_route();
+  if (elite != nullptr) {
+    for (const Worker& w : workers) {
+      for (const SearchRoute& r : w.pool) elite->push_back(r.to_route());
+    }
+  }
   result.found_feasible = true;
   result.status = SolveStatus::Feasible;
   std::size_t longest = 0;

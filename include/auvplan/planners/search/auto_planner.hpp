@@ -4,7 +4,9 @@
 // route wins, ties going to the lowest thread index. See docs/planner-auto.md.
 
 #include <cstdint>
+#include <vector>
 
+#include "auvplan/planners/params.hpp"
 #include "auvplan/planners/planner.hpp"
 #include "auvplan/planners/search/local_search.hpp"
 
@@ -41,6 +43,8 @@ struct AutoParams {
   int rank = -1;
 
   static AutoParams parse(const PlannerParams& params);
+  /// Reads this planner's keys from `in` (a planner built on this one reads its own too).
+  static AutoParams read(ParamReader& in);
 };
 
 class AutoPlanner final : public Planner {
@@ -49,6 +53,10 @@ class AutoPlanner final : public Planner {
   std::string_view name() const noexcept override { return "auto"; }
   SolveResult solve(const Mission& mission, const StopCondition& stop,
                     const SolveOptions& options) override;
+  /// The same search; `elite` (when not null) receives every thread's elite pool at the end
+  /// (feasible routes, the best among them), for tour merging (planners/merge).
+  SolveResult solve(const Mission& mission, const StopCondition& stop, const SolveOptions& options,
+                    std::vector<Route>* elite);
 
  private:
   AutoParams params_;

@@ -1,0 +1,46 @@
+#pragma once
+// The default planner, "auto": tour merging on top of the iterated local search (ILS).
+// A few short independent ILS runs; the exact planner on the union of the edges their elite
+// routes travel (a small, sparse mission whose optimum often beats every run); then the ILS
+// again from the merged route for the time left. Where merging does not apply (see
+// MergeParams::merge) "auto" is the ILS alone. See docs/planner-auto.md, "Tour merging".
+
+#include <cstdint>
+
+#include "auvplan/planners/planner.hpp"
+#include "auvplan/planners/search/auto_planner.hpp"
+
+namespace auvplan::merge {
+
+/// Missions of more waypoints are never merged automatically: the starts' first local
+/// searches would use up their share of the time.
+inline constexpr std::size_t kMaxAutoMergeWaypoints = 300;
+
+/// Tour merging's keys (--param key=value); every other key is the ILS's (AutoParams).
+struct MergeParams {
+  /// "merge" [-1, 1]: 1 on, 0 off (the ILS alone); -1: on for missions with profits on
+  /// edges (the paper's), at most kMaxAutoMergeWaypoints waypoints, no warm start, a time
+  /// budget (a time limit, or no limit at all: then `default_time`) and no iteration limit.
+  int merge = -1;
+  int starts = 4;             ///< "starts" [2, 64]: independent ILS runs before the merge
+  double start_share = 0.2;   ///< "start_share" [0.01, 0.9]: the share of the budget they take
+  search::AutoParams search;  ///< the ILS's own keys
+
+  static MergeParams parse(const PlannerParams& params);
+};
+
+class MergingPlanner final : public Planner {
+ public:
+  explicit MergingPlanner(MergeParams params) : params_(params), ils_(params.search) {}
+  std::string_view name() const noexcept override { return "auto"; }
+  SolveResult solve(const Mission& mission, const StopCondition& stop,
+                    const SolveOptions& options) override;
+
+ private:
+  bool merges(const Mission& mission, const StopCondition& stop, const SolveOptions& options) const;
+
+  MergeParams params_;
+  search::AutoPlanner ils_;
+};
+
+}  // namespace auvplan::merge

@@ -1,0 +1,20 @@
+#pragma once
+// Tour merging's sub-problem: the mission restricted to the edges some good routes travel.
+
+#include <span>
+
+#include "auvplan/model/mission.hpp"
+#include "auvplan/model/route.hpp"
+
+namespace auvplan::merge {
+
+/// The edges any of `routes` travels (each once), as the parent's edge indices, ascending.
+std::vector<EdgeIndex> travelled_edges(const Mission& mission, std::span<const Route> routes);
+
+/// `mission` with every edge that no route of `routes` travels removed: the same waypoints
+/// (indices, tasks), times and budget, so each of the routes, and every route of the result,
+/// is a route of `mission` with the same time and weight. InternalError when a leg of a
+/// route is not an edge of `mission`.
+Mission union_mission(const Mission& mission, std::span<const Route> routes);
+
+}  // namespace auvplan::merge

@@ -1,0 +1,162 @@
+#include "auvplan/planners/merge/merging_planner.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <iostream>
+#include <optional>
+#include <vector>
+
+#include "auvplan/eval/validator.hpp"
+#include "auvplan/model/rng.hpp"
+#include "auvplan/planners/factories.hpp"
+#include "auvplan/planners/merge/union_mission.hpp"
+#include "auvplan/planners/params.hpp"
+
+namespace auvplan {
+namespace merge {
+namespace {
+
+bool has_edge_profits(const Mission& mission) {
+  return std::any_of(mission.edges().begin(), mission.edges().end(),
+                     [](const Edge& e) { return e.weight > 0.0; });
+}
+
+// Appends a stage's convergence (minus its best weight per iteration) to the whole run's,
+// which never increases.
+void append_convergence(std::vector<double>& into, const std::vector<double>& stage) {
+  for (const double c : stage) {
+    into.push_back(into.empty() ? c : std::min(into.back(), c));
+  }
+}
+
+// The better of two routes of `mission` (weight, then time), as the ILS ranks them.
+bool better(const ValidationReport& a, const ValidationReport& b) {
+  return a.weight > b.weight + 1e-9 ||
+         (a.weight >= b.weight - 1e-9 && a.travel_time < b.travel_time - 1e-9);
+}
+
+}  // namespace
+
+MergeParams MergeParams::parse(const PlannerParams& params) {
+  ParamReader in("auto", params);
+  MergeParams p;
+  p.merge = static_cast<int>(in.get_int("merge", p.merge, -1, 1));
+  p.starts = static_cast<int>(in.get_int("starts", p.starts, 2, 64));
+  p.start_share = in.get_double("start_share", p.start_share, 0.01, 0.9);
+  p.search = search::AutoParams::read(in);
+  in.finish();
+  return p;
+}
+
+bool MergingPlanner::merges(const Mission& mission, const StopCondition& stop,
+                            const SolveOptions& options) const {
+  if (params_.merge == 0 || stop.max_iterations() >= 0) return false;
+  if (params_.merge == 1) return true;
+  // Without a time limit but with a stall limit the ILS alone decides when to stop.
+  if (!stop.has_time_limit() && stop.stall_limit() >= 0) return false;
+  return !options.warm_start && mission.size() <= kMaxAutoMergeWaypoints &&
+         has_edge_profits(mission);
+}
+
+SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& stop,
+                                  const SolveOptions& options) {
+  if (!merges(mission, stop, options)) return ils_.solve(mission, stop, options);
+
+  // The time budget: the limit, or without one the ILS's own cap of a run.
+  const double budget = stop.has_time_limit() ? stop.time_limit() : params_.search.default_time;
+  auto until = [&](double seconds) {
+    StopCondition s = stop;
+    s.with_time_limit(std::min(budget, seconds));
+    return s;
+  };
+  // Each stage's own seed, from the run's seed (the same for any thread count).
+  auto stage_seed = [&](int stage) {
+    Rng rng = Rng::stream(options.seed, static_cast<std::uint64_t>(stage));
+    return rng();
+  };
+
+  SolveResult result;
+  result.planner = "auto";
+  std::vector<Route> routes;  // every start's elite pool and best route
+  std::vector<Route> elite;
+  std::optional<ValidationReport> best_report;
+  auto consider = [&](const Route& route) {
+    const ValidationReport report = validate(mission, route);
+    if (!report.ok()) return;
+    if (!best_report || better(report, *best_report)) {
+      best_report = report;
+      result.route = route;
+    }
+  };
+
+  // 1. Independent short runs: the same start route, different random streams.
+  const double slice = params_.start_share * budget / params_.starts;
+  for (int k = 0; k < params_.starts; ++k) {
+    SolveOptions o = options;
+    o.seed = stage_seed(k);
+    o.verbose = false;
+    const SolveResult run = ils_.solve(mission, until(stop.elapsed() + slice), o, &elite);
+    result.iterations += run.iterations;
+    append_convergence(result.convergence, run.convergence);
+    if (!run.found_feasible) {
+      // No route fits (proven or not): every start would say the same.
+      if (k == 0) return run;
+      continue;
+    }
+    consider(run.route);
+    routes.insert(routes.end(), elite.begin(), elite.end());
+    routes.push_back(run.route);
+    if (stop.should_stop(0, 0, best_report->weight)) break;
+  }
+  if (!best_report) return ils_.solve(mission, stop, options);  // cannot happen: k = 0 returned
+  const double after_starts = best_report->weight;
+
+  // 2. The merge: the exact planner on the union of the routes' edges, warm-started with
+  // the best of them (its own `auto` start off: the routes are that start).
+  if (!stop.interrupted() && !stop.should_stop(0, 0, best_report->weight)) {
+    const Mission sub = union_mission(mission, routes);
+    auto exact = make_exact_planner({{"warm_start", "false"}});
+    SolveOptions o = options;
+    o.warm_start = result.route;
+    o.verbose = false;
+    o.threads = 1;
+    const SolveResult merged = exact->solve(sub, until(budget), o);
+    if (merged.found_feasible) consider(merged.route);
+    append_convergence(result.convergence, {-best_report->weight});  // the merge: one step
+    if (options.verbose) {
+      std::cerr << fmt::format(
+          "auto: {} starts {:.4f}; merged {} routes on {} of {} edges: {} {:.4f} ({:.3f} s)\n",
+          params_.starts, after_starts, routes.size(), sub.edges().size(), mission.edges().size(),
+          to_string(merged.status), best_report->weight, stop.elapsed());
+    }
+  }
+
+  // 3. The search again from the merged route for whatever time is left.
+  if (!stop.interrupted() && stop.elapsed() < budget &&
+      !stop.should_stop(0, 0, best_report->weight)) {
+    SolveOptions o = options;
+    o.seed = stage_seed(params_.starts);
+    o.warm_start = result.route;
+    StopCondition rest = until(budget);
+    // Given no limit, the search may also end as the ILS alone would: when it stalls.
+    if (!stop.has_time_limit()) rest.with_stall_limit(params_.search.stall);
+    const SolveResult run = ils_.solve(mission, rest, o);
+    result.iterations += run.iterations;
+    append_convergence(result.convergence, run.convergence);
+    if (run.found_feasible) consider(run.route);
+  }
+
+  result.found_feasible = true;
+  result.status = SolveStatus::Feasible;
+  result.seconds = stop.elapsed();
+  return result;
+}
+
+}  // namespace merge
+
+std::unique_ptr<Planner> make_merging_planner(const PlannerParams& params) {
+  return std::make_unique<merge::MergingPlanner>(merge::MergeParams::parse(params));
+}
+
+}  // namespace auvplan

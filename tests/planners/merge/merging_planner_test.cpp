@@ -1,0 +1,165 @@
+// Tour merging ("auto"): the union sub-mission, and the planner's contract: validated routes
+// never worse than the optimum (brute force), the ILS alone where merging does not apply,
+// infeasible missions, parameters.
+#include "auvplan/planners/merge/merging_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <string>
+
+#include "auvplan/eval/validator.hpp"
+#include "auvplan/model/errors.hpp"
+#include "auvplan/planners/factories.hpp"
+#include "auvplan/planners/merge/union_mission.hpp"
+#include "auvplan/planners/registry.hpp"
+#include "planners/search/search_fixtures.hpp"
+
+namespace auvplan::merge {
+namespace {
+
+using search::testing::brute_force_weight;
+using search::testing::random_mission;
+using search::testing::RandomMissionOptions;
+
+SolveResult solve_for(const Mission& m, double seconds, std::uint64_t seed,
+                      const PlannerParams& params = {}) {
+  StopCondition stop;
+  stop.with_time_limit(seconds);
+  SolveOptions o;
+  o.seed = seed;
+  return make_planner("auto", params)->solve(m, stop, o);
+}
+
+TEST(UnionMission, KeepsExactlyTheEdgesTheRoutesTravel) {
+  const Mission m = random_mission(3, RandomMissionOptions{});  // 7 waypoints, complete
+  const std::array<Route, 2> routes = {Route{{0, 2, 4, 6}, {}}, Route{{0, 4, 2, 1, 6}, {}}};
+  const std::vector<EdgeIndex> kept = travelled_edges(m, routes);
+  // 0-2, 2-4, 4-6 and 0-4, 2-1, 1-6 (4-2 is 2-4 again).
+  EXPECT_EQ(kept.size(), 6U);
+  const Mission sub = union_mission(m, routes);
+  EXPECT_EQ(sub.size(), m.size());
+  EXPECT_EQ(sub.edges().size(), 6U);
+  EXPECT_TRUE(sub.has_edge(2, 1));
+  EXPECT_FALSE(sub.has_edge(0, 6));
+  EXPECT_FALSE(sub.has_edge(1, 4));
+  for (const Route& r : routes) {
+    const ValidationReport in_sub = validate(sub, r);
+    const ValidationReport in_full = validate(m, r);
+    EXPECT_DOUBLE_EQ(in_sub.weight, in_full.weight);
+    EXPECT_DOUBLE_EQ(in_sub.travel_time, in_full.travel_time);
+  }
+}
+
+TEST(UnionMission, ALegThatIsNotAnEdgeIsAnInternalError) {
+  MissionSpec s;
+  s.source = "test";
+  s.speed = 1.0;
+  s.time_available = 100.0;
+  for (const char* id : {"a", "b", "c"}) {
+    WaypointSpec w;
+    w.id = id;
+    w.x = id[0] == 'a' ? 0.0 : (id[0] == 'b' ? 10.0 : 20.0);
+    s.waypoints.push_back(w);
+  }
+  s.edges = {EdgeSpec{"a", "b", std::nullopt}, EdgeSpec{"b", "c", std::nullopt}};
+  s.start = "a";
+  s.destination = "c";
+  const Mission m(std::move(s));
+  const std::array<Route, 1> bad = {Route{{0, 2}, {}}};
+  EXPECT_THROW(union_mission(m, bad), InternalError);
+}
+
+TEST(MergingPlanner, NeverAboveAndUsuallyAtTheOptimum) {
+  // 9-waypoint missions with edge profits: merging is on (time limit, cold, edge profits).
+  RandomMissionOptions o;
+  o.waypoints = 9;
+  int missed = 0;
+  for (std::uint64_t k = 0; k < 12; ++k) {
+    const Mission m = random_mission(7000 + k, o);
+    const double best = brute_force_weight(m);
+    const SolveResult r = solve_for(m, 0.03, k + 1);
+    if (best < 0.0) {
+      EXPECT_FALSE(r.found_feasible) << "mission " << k;
+      continue;
+    }
+    ASSERT_TRUE(r.found_feasible) << "mission " << k;
+    EXPECT_EQ(r.status, SolveStatus::Feasible);
+    EXPECT_EQ(r.planner, "auto");
+    const ValidationReport v = validate(m, r.route);
+    ASSERT_TRUE(v.ok()) << "mission " << k << ": " << v.summary();
+    EXPECT_LE(v.weight, best + 1e-6) << "mission " << k;
+    if (v.weight < best - 1e-6) ++missed;
+  }
+  EXPECT_LE(missed, 1);
+}
+
+TEST(MergingPlanner, ValidRoutesOnEveryKindOfMission) {
+  // Forced on (merge=1): tours, sparse graphs, transit legs, directed times, node profits.
+  for (int kind = 0; kind < 5; ++kind) {
+    RandomMissionOptions o;
+    o.waypoints = 12;
+    o.tour = kind == 0;
+    o.density = kind == 1 ? 0.35 : 1.0;
+    o.allow_transit = kind == 2;
+    o.directed = kind == 3;
+    o.node_tasks = kind == 4;
+    o.edge_tasks = kind != 4;
+    for (std::uint64_t k = 0; k < 4; ++k) {
+      const Mission m = random_mission(100 * static_cast<std::uint64_t>(kind) + k, o);
+      const SolveResult r = solve_for(m, 0.02, k + 1, {{"merge", "1"}});
+      if (!r.found_feasible) continue;
+      const ValidationReport v = validate(m, r.route);
+      EXPECT_TRUE(v.ok()) << "kind " << kind << " mission " << k << ": " << v.summary();
+      // The convergence never worsens and ends at the route's weight.
+      ASSERT_FALSE(r.convergence.empty());
+      for (std::size_t i = 1; i < r.convergence.size(); ++i) {
+        EXPECT_LE(r.convergence[i], r.convergence[i - 1]);
+      }
+      EXPECT_LE(r.convergence.back(), -v.weight + 1e-6);
+    }
+  }
+}
+
+TEST(MergingPlanner, WithAnIterationLimitItIsTheSearchAlone) {
+  // Deterministic runs (an iteration limit) are the ILS's: the same route as make_auto_planner.
+  RandomMissionOptions twelve;
+  twelve.waypoints = 12;
+  const Mission m = random_mission(11, twelve);
+  StopCondition stop;
+  stop.with_max_iterations(50);
+  SolveOptions o;
+  o.seed = 5;
+  const SolveResult merged = make_planner("auto")->solve(m, stop, o);
+  const SolveResult ils = make_auto_planner({})->solve(m, stop, o);
+  EXPECT_EQ(merged.route, ils.route);
+  EXPECT_EQ(merged.iterations, ils.iterations);
+}
+
+TEST(MergingPlanner, NoRouteFitsIsInfeasible) {
+  RandomMissionOptions o;
+  o.budget_share = 1e-6;
+  const Mission m = random_mission(5, o);
+  const SolveResult r = solve_for(m, 0.02, 1, {{"merge", "1"}});
+  EXPECT_FALSE(r.found_feasible);
+  EXPECT_EQ(r.status, SolveStatus::Infeasible);
+}
+
+TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
+  EXPECT_NO_THROW(make_planner("auto", {{"starts", "6"}, {"pool", "4"}, {"merge", "0"}}));
+  EXPECT_THROW(make_planner("auto", {{"starts", "1"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"merge", "2"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"start_share", "1"}}), InputError);
+  try {
+    make_planner("auto", {{"colour", "blue"}});
+    FAIL() << "an unknown key was accepted";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    // The message lists the keys of both: the merge's and the search's.
+    EXPECT_NE(what.find("starts"), std::string::npos) << what;
+    EXPECT_NE(what.find("perturb"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace auvplan::merge
