@@ -1,7 +1,7 @@
 include(GoogleTest)
 # One executable per test folder; tests/ mirrors src/. tests/data/ holds good and
 # malformed inputs. A folder with no .cpp yet is skipped.
-auvplan_test(test_model DIRS model LINKS auvplan_core)
+auvplan_test(test_model DIRS model planners LINKS auvplan_core)
 auvplan_test(test_eval DIRS eval LINKS auvplan_core auvplan_io)
 auvplan_test(test_io DIRS io LINKS auvplan_io)
 auvplan_test(test_paper DIRS planners/paper LINKS auvplan_all)

@@ -129,6 +129,7 @@ BenchReport run_benchmark(const BenchOptions& o, const BenchProgress& progress) 
       auto planner = factory();
       StopCondition stop;
       if (o.time_limit >= 0.0) stop.with_time_limit(o.time_limit);
+      if (o.cpu_time) stop.with_cpu_clock();
       if (o.iterations >= 0) stop.with_max_iterations(o.iterations);
       if (o.stop_at_reference && s.reference != nullptr) {
         stop.with_target_weight(s.reference->value - 1e-9 * std::max(1.0, s.reference->value));

@@ -27,6 +27,7 @@ int run_bench(BenchArgs& a) {
   o.planner = a.flags.planner;
   o.params = a.flags.planner_params();
   o.time_limit = a.flags.time_limit;
+  o.cpu_time = a.flags.cpu_time;
   o.iterations = a.flags.iterations;
   o.first_seed = a.flags.seed;
   o.threads = a.flags.threads;
@@ -75,6 +76,7 @@ const CommandRegistration registration{Command{
       sub.add_flag("--quiet,-q", args->quiet, "no progress lines on stderr");
       args->flags.time_limit = 0.1;
       args->flags.add_to(sub);
+      add_cpu_time_flag(sub, args->flags.cpu_time);
       sub.get_option("--time-limit")
           ->description("wall-clock limit per run in seconds (-1: none)")
           ->capture_default_str();

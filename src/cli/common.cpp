@@ -99,9 +99,16 @@ void add_cost_flags(CLI::App& app, CostParams& cost) {
   }
 }
 
+void add_cpu_time_flag(CLI::App& app, bool& cpu_time) {
+  app.add_flag("--cpu-time", cpu_time,
+               "time limits count the planner thread's CPU seconds, not wall-clock ones "
+               "(benchmarks on a loaded machine)");
+}
+
 StopCondition PlannerFlags::stop() const {
   StopCondition s;
   if (time_limit >= 0.0) s.with_time_limit(time_limit);
+  if (cpu_time) s.with_cpu_clock();
   if (iterations >= 0) s.with_max_iterations(iterations);
   return s;
 }

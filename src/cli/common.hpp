@@ -18,6 +18,7 @@ struct PlannerFlags {
   std::uint64_t seed = 1;
   std::int64_t iterations = -1;
   double time_limit = -1.0;
+  bool cpu_time = false;  ///< --cpu-time: limits count CPU seconds, not wall-clock ones
   int threads = 1;
   std::vector<std::string> params;  ///< "key=value"
   CostParams cost;
@@ -37,6 +38,8 @@ CLI::Validator seconds_or_none();
 CLI::Validator seed_value();
 /// --phi1, --phi2, --eta, --beta, --gamma (eq. 10-14), each finite and >= 0.
 void add_cost_flags(CLI::App& app, CostParams& cost);
+/// --cpu-time: the time limits of the command count CPU seconds (StopCondition::with_cpu_clock).
+void add_cpu_time_flag(CLI::App& app, bool& cpu_time);
 
 /// Runs `flags.planner` on `mission`; the result's route is what the user gets.
 SolveResult run_planner(const Mission& mission, const PlannerFlags& flags,

@@ -26,6 +26,7 @@ struct CommonArgs {
   double time_limit = 120.0;
   double auto_time_limit = 1.0;
   double exact_time_limit = 60.0;
+  bool cpu_time = false;
   int threads = 1;
   std::string csv;
   std::string summary_csv;
@@ -71,6 +72,7 @@ std::vector<PlannerSetup> setups(const CommonArgs& a, const std::vector<PlannerS
     }
   }
   for (auto& s : out) {
+    s.cpu_time = a.cpu_time;
     if (s.name == "auto") {
       s.time_limit = a.auto_time_limit;
     } else if (s.name == "exact") {
@@ -328,6 +330,7 @@ void add_common(CLI::App& app, CommonArgs& a, const std::string& default_planner
   app.add_option("--exact-time-limit", a.exact_time_limit, "exact planner time limit, seconds")
       ->check(seconds_or_none())
       ->capture_default_str();
+  add_cpu_time_flag(app, a.cpu_time);
   app.add_option("--threads", a.threads,
                  "independent runs in parallel (results do not depend on it; CPU times do)")
       ->check(CLI::Range(1, 256))

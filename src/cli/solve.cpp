@@ -81,6 +81,7 @@ const CommandRegistration registration{
               sub.add_option("--out,-o", args->out, "write the route (auvplan-route/1 JSON) here");
               sub.add_flag("--quiet,-q", args->quiet, "print nothing but errors");
               args->flags.add_to(sub);
+              add_cpu_time_flag(sub, args->flags.cpu_time);
               return [args] { return run_solve(*args); };
             }}};
 

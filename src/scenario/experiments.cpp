@@ -138,6 +138,7 @@ RunRecord run_planner_once(const Mission& mission, const PlannerSetup& setup, st
   options.cost = cost;
   StopCondition stop;
   if (setup.time_limit >= 0.0) stop.with_time_limit(setup.time_limit);
+  if (setup.cpu_time) stop.with_cpu_clock();
   if (setup.iterations >= 0) stop.with_max_iterations(setup.iterations);
 
   const auto t0 = std::chrono::steady_clock::now();

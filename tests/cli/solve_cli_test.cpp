@@ -54,6 +54,22 @@ TEST(CliSolve, RoutesOfEveryPlannerPassEvaluate) {
   }
 }
 
+TEST(CliSolve, ACpuTimeLimitIsHonouredAndReported) {
+  // `auto` with tour merging on a paper-style edge-profit mission, limited in CPU seconds.
+  const TempDir dir;
+  const std::string out = dir.file("route.json");
+  const auto r = run_cli({"solve", std::string(AUVPLAN_TEST_DATA) + "/good/small.json",
+                          "--time-limit", "0.05", "--cpu-time", "-q", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(slurp(out));
+  EXPECT_EQ(doc["metrics"]["feasible"], true);
+  // The run stops at its CPU limit (plus one step), not at some other clock's.
+  EXPECT_LT(doc["cpu_seconds"].get<double>(), 0.5);
+  const auto bad = run_cli(
+      {"solve", std::string(AUVPLAN_TEST_DATA) + "/good/small.json", "--cpu-time=maybe", "-q"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+}
+
 TEST(CliSolve, UnwritableOutputIsAnIoError) {
   const TempDir dir;
   const auto r = run_cli({"solve", std::string(AUVPLAN_TEST_DATA) + "/good/small.json",

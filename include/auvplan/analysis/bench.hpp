@@ -20,6 +20,7 @@ struct BenchOptions {
   std::string planner = "auto";
   PlannerParams params;
   double time_limit = 0.1;       ///< seconds per run; < 0: none
+  bool cpu_time = false;         ///< the limit counts CPU seconds (StopCondition::with_cpu_clock)
   std::int64_t iterations = -1;  ///< per run; < 0: the planner's default
   int seeds = 3;                 ///< runs per instance, seeds first_seed, first_seed + 1, ...
   std::uint64_t first_seed = 1;

@@ -2,9 +2,12 @@
 // When a planner must stop: composable limits (time OR iterations OR stall OR a target
 // value OR an external cancel flag), the same for every planner.
 
+#include <pthread.h>
+
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <ctime>
 #include <limits>
 
 namespace auvplan {
@@ -39,10 +42,27 @@ class StopCondition {
     return *this;
   }
 
-  /// Restart the clock (when a planner's own set-up must not count).
-  void restart_clock() { started_ = Clock::now(); }
+  /// Time limits count the CPU seconds of the calling thread from now, instead of wall
+  /// time: benchmarks on a loaded machine then measure the planner, not the load. (Other
+  /// threads of a multi-threaded planner run alongside; they are not added.) Falls back to
+  /// wall time when the thread has no CPU clock.
+  StopCondition& with_cpu_clock() {
+    cpu_clock_ = pthread_getcpuclockid(pthread_self(), &cpu_clock_id_) == 0;
+    started_cpu_ = cpu_seconds();
+    return *this;
+  }
+  bool cpu_clock() const noexcept { return cpu_clock_; }
 
-  double elapsed() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
+  /// Restart the clock (when a planner's own set-up must not count).
+  void restart_clock() {
+    started_ = Clock::now();
+    started_cpu_ = cpu_seconds();
+  }
+
+  double elapsed() const {
+    if (cpu_clock_) return cpu_seconds() - started_cpu_;
+    return std::chrono::duration<double>(Clock::now() - started_).count();
+  }
   /// Seconds left before the time limit (+infinity without one).
   double remaining() const {
     return time_limit_ == kNone ? std::numeric_limits<double>::infinity() : time_limit_ - elapsed();
@@ -72,7 +92,16 @@ class StopCondition {
 
  private:
   static constexpr double kNone = -1.0;
+  double cpu_seconds() const {
+    timespec t{};
+    if (!cpu_clock_ || clock_gettime(cpu_clock_id_, &t) != 0) return 0.0;
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  }
+
   Clock::time_point started_;
+  bool cpu_clock_ = false;
+  clockid_t cpu_clock_id_{};
+  double started_cpu_ = 0.0;
   double time_limit_ = kNone;
   std::int64_t max_iterations_ = -1;
   std::int64_t stall_limit_ = -1;

@@ -563,7 +563,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     cbc.messageHandler()->setLogLevel(log);
     cbc.solver()->messageHandler()->setLogLevel(0);
     cbc.setNumberThreads(0);
-    cbc.setUseElapsedTime(true);
+    cbc.setUseElapsedTime(!stop.cpu_clock());  // CBC counts the process CPU time otherwise
     if (stop.has_time_limit()) cbc.setMaximumSeconds(std::max(0.0, stop.remaining()));
     if (node_limit >= 0) cbc.setMaximumNodes(static_cast<int>(node_limit));
     if (params.gap > 0.0) cbc.setAllowableFractionGap(params.gap);
