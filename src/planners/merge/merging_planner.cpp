@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <optional>
 #include <vector>
@@ -44,9 +45,18 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   p.merge = static_cast<int>(in.get_int("merge", p.merge, -1, 1));
   p.starts = static_cast<int>(in.get_int("starts", p.starts, 2, 64));
   p.start_share = in.get_double("start_share", p.start_share, 0.01, 0.9);
+  p.merge_share = in.get_double("merge_share", p.merge_share, 0.01, 1.0);
   p.search = search::AutoParams::read(in);
   in.finish();
   return p;
+}
+
+int MergingPlanner::start_count(const Mission& mission, double budget) const {
+  // A start shorter than a few first local searches returns the start route barely
+  // searched: fewer starts then, each of at least kStartSecondsPerEdge per edge.
+  const double least = kStartSecondsPerEdge * static_cast<double>(mission.edges().size());
+  const double fit = params_.start_share * budget / least;
+  return static_cast<int>(std::clamp(std::floor(fit), 0.0, static_cast<double>(params_.starts)));
 }
 
 bool MergingPlanner::merges(const Mission& mission, const StopCondition& stop,
@@ -55,6 +65,8 @@ bool MergingPlanner::merges(const Mission& mission, const StopCondition& stop,
   if (params_.merge == 1) return true;
   // Without a time limit but with a stall limit the ILS alone decides when to stop.
   if (!stop.has_time_limit() && stop.stall_limit() >= 0) return false;
+  const double budget = stop.has_time_limit() ? stop.time_limit() : params_.search.default_time;
+  if (start_count(mission, budget) < 2) return false;  // too little time to merge anything
   return !options.warm_start && mission.size() <= kMaxAutoMergeWaypoints &&
          has_edge_profits(mission);
 }
@@ -91,8 +103,9 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
   };
 
   // 1. Independent short runs: the same start route, different random streams.
-  const double slice = params_.start_share * budget / params_.starts;
-  for (int k = 0; k < params_.starts; ++k) {
+  const int starts = std::max(2, start_count(mission, budget));  // merge=1: at least two
+  const double slice = params_.start_share * budget / starts;
+  for (int k = 0; k < starts; ++k) {
     SolveOptions o = options;
     o.seed = stage_seed(k);
     o.verbose = false;
@@ -121,13 +134,16 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     o.warm_start = result.route;
     o.verbose = false;
     o.threads = 1;
-    const SolveResult merged = exact->solve(sub, until(budget), o);
+    // At most `merge_share` of the budget: a union too hard to solve in it still leaves the
+    // search time to improve on the starts.
+    const SolveResult merged =
+        exact->solve(sub, until(stop.elapsed() + params_.merge_share * budget), o);
     if (merged.found_feasible) consider(merged.route);
     append_convergence(result.convergence, {-best_report->weight});  // the merge: one step
     if (options.verbose) {
       std::cerr << fmt::format(
           "auto: {} starts {:.4f}; merged {} routes on {} of {} edges: {} {:.4f} ({:.3f} s)\n",
-          params_.starts, after_starts, routes.size(), sub.edges().size(), mission.edges().size(),
+          starts, after_starts, routes.size(), sub.edges().size(), mission.edges().size(),
           to_string(merged.status), best_report->weight, stop.elapsed());
     }
   }
@@ -136,7 +152,7 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
   if (!stop.interrupted() && stop.elapsed() < budget &&
       !stop.should_stop(0, 0, best_report->weight)) {
     SolveOptions o = options;
-    o.seed = stage_seed(params_.starts);
+    o.seed = stage_seed(starts);
     o.warm_start = result.route;
     StopCondition rest = until(budget);
     // Given no limit, the search may also end as the ILS alone would: when it stalls.

@@ -16,14 +16,20 @@ namespace auvplan::merge {
 /// searches would use up their share of the time.
 inline constexpr std::size_t kMaxAutoMergeWaypoints = 300;
 
+/// The least time a start gets, per edge of the mission (G1's 1197 edges: 4.8 ms, about ten
+/// first local searches; G2's 4886: 19.5 ms); with less, fewer starts (and below two, no
+/// merge: G2 at 0.1 s, 2e-6 here, mean gap 1.40 % against 1.27 % for the ILS alone).
+inline constexpr double kStartSecondsPerEdge = 4e-6;
+
 /// Tour merging's keys (--param key=value); every other key is the ILS's (AutoParams).
 struct MergeParams {
   /// "merge" [-1, 1]: 1 on, 0 off (the ILS alone); -1: on for missions with profits on
   /// edges (the paper's), at most kMaxAutoMergeWaypoints waypoints, no warm start, a time
   /// budget (a time limit, or no limit at all: then `default_time`) and no iteration limit.
   int merge = -1;
-  int starts = 4;             ///< "starts" [2, 64]: independent ILS runs before the merge
-  double start_share = 0.2;   ///< "start_share" [0.01, 0.9]: the share of the budget they take
+  int starts = 8;             ///< "starts" [2, 64]: independent ILS runs before the merge
+  double start_share = 0.3;   ///< "start_share" [0.01, 0.9]: the share of the budget they take
+  double merge_share = 0.5;   ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
   search::AutoParams search;  ///< the ILS's own keys
 
   static MergeParams parse(const PlannerParams& params);
@@ -38,6 +44,7 @@ class MergingPlanner final : public Planner {
 
  private:
   bool merges(const Mission& mission, const StopCondition& stop, const SolveOptions& options) const;
+  int start_count(const Mission& mission, double budget) const;
 
   MergeParams params_;
   search::AutoPlanner ils_;
