@@ -128,7 +128,9 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
   // 2. The merge: the exact planner on the union of the routes' edges, warm-started with
   // the best of them (its own `auto` start off: the routes are that start).
   if (!stop.interrupted() && !stop.should_stop(0, 0, best_report->weight)) {
+    const double merge_started = stop.elapsed();
     const Mission sub = union_mission(mission, routes);
+    const double union_built = stop.elapsed();
     auto exact = make_exact_planner({{"warm_start", "false"}});
     SolveOptions o = options;
     o.warm_start = result.route;
@@ -142,9 +144,11 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     append_convergence(result.convergence, {-best_report->weight});  // the merge: one step
     if (options.verbose) {
       std::cerr << fmt::format(
-          "auto: {} starts {:.4f}; merged {} routes on {} of {} edges: {} {:.4f} ({:.3f} s)\n",
+          "auto: {} starts {:.4f}; merged {} routes on {} of {} edges (built in {:.1f} ms): {} "
+          "{:.4f} in {:.1f} ms ({:.3f} s)\n",
           starts, after_starts, routes.size(), sub.edges().size(), mission.edges().size(),
-          to_string(merged.status), best_report->weight, stop.elapsed());
+          1e3 * (union_built - merge_started), to_string(merged.status), best_report->weight,
+          1e3 * (stop.elapsed() - union_built), stop.elapsed());
     }
   }
 

@@ -27,7 +27,7 @@ struct MergeParams {
   /// edges (the paper's), at most kMaxAutoMergeWaypoints waypoints, no warm start, a time
   /// budget (a time limit, or no limit at all: then `default_time`) and no iteration limit.
   int merge = -1;
-  int starts = 8;             ///< "starts" [2, 64]: independent ILS runs before the merge
+  int starts = 4;             ///< "starts" [2, 64]: independent ILS runs before the merge
   double start_share = 0.3;   ///< "start_share" [0.01, 0.9]: the share of the budget they take
   double merge_share = 0.5;   ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
   search::AutoParams search;  ///< the ILS's own keys
