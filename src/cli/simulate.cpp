@@ -42,6 +42,7 @@ int run_simulate(const SimulateArgs& a) {
   o.cv = a.cv;
   o.policy = sim::policy_from_string(a.replan);
   for (const auto& e : a.events) o.events.push_back(sim::parse_sim_event(e));
+  sim::check_events(mission, o.events);  // before the plan is made: a bad event fails at once
   o.planner = a.flags.planner;
   o.params = a.flags.planner_params();
   o.plan_time_limit = a.flags.time_limit >= 0.0 ? a.flags.time_limit : 0.02;

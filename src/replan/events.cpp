@@ -9,6 +9,41 @@ namespace auvplan {
 
 using nlohmann::json;
 
+namespace {
+
+bool same_edge(const EdgeRef& a, const EdgeRef& b) {
+  return (a.from == b.from && a.to == b.to) || (a.from == b.to && a.to == b.from);
+}
+
+void check_not_closed(const MissionState& s, const EdgeRef& e, const std::string& source,
+                      const char* what) {
+  for (const EdgeRef& c : s.closed) {
+    if (same_edge(c, e)) {
+      throw InputError(
+          source, e.path,
+          fmt::format("edge \"{}\"-\"{}\" was closed by an earlier event; it cannot be {}", e.from,
+                      e.to, what));
+    }
+  }
+}
+
+}  // namespace
+
+void record_edge_closed(MissionState& s, EdgeRef edge, const std::string& source) {
+  check_not_closed(s, edge, source, "closed again");
+  s.closed.push_back(std::move(edge));
+}
+
+void record_edge_slower(MissionState& s, SlowEdge slower, const std::string& source) {
+  check_not_closed(s, slower.edge, source, "slowed");
+  s.slower.push_back(std::move(slower));
+}
+
+void record_task_added(MissionState& s, AddedTask added, const std::string& source) {
+  check_not_closed(s, added.edge, source, "given a task");
+  s.added.push_back(std::move(added));
+}
+
 void apply_event(MissionState& s, const json& event, const Mission& mission,
                  const std::string& source) {
   const JsonObject o(event, source, "$");
@@ -75,7 +110,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     a.task.priority = t.number("priority");
     a.task.risk = t.number("risk");
     a.task.duration = t.number_or("duration", 0.0);
-    s.added.push_back(std::move(a));
+    record_task_added(s, std::move(a), source);
   } else if (type == "task_changed") {
     o.allow_only({"type", "elapsed", "task", "priority", "risk", "duration"});
     set_elapsed();
@@ -90,7 +125,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
   } else if (type == "edge_closed") {
     o.allow_only({"type", "elapsed", "edge"});
     set_elapsed();
-    s.closed.push_back(edge_ref_from_json(o.at("edge"), source, "$.edge"));
+    record_edge_closed(s, edge_ref_from_json(o.at("edge"), source, "$.edge"), source);
   } else if (type == "edge_slower") {
     o.allow_only({"type", "elapsed", "edge", "factor"});
     set_elapsed();
@@ -98,7 +133,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     e.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
     e.factor = o.number("factor");
     if (!(e.factor > 0.0)) o.fail("$.factor", fmt::format("must be > 0, got {}", e.factor));
-    s.slower.push_back(std::move(e));
+    record_edge_slower(s, std::move(e), source);
   } else if (type == "time") {
     o.allow_only({"type", "elapsed", "time_available", "time_remaining"});
     if (o.has("time_available") && o.has("time_remaining")) {

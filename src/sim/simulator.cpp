@@ -12,6 +12,7 @@
 
 #include "auvplan/model/errors.hpp"
 #include "auvplan/model/rng.hpp"
+#include "auvplan/replan/events.hpp"
 #include "auvplan/replan/replan.hpp"
 
 namespace auvplan::sim {
@@ -108,17 +109,24 @@ SimEvent parse_sim_event(const std::string& text) {
 
 namespace {
 
+// The scripted events in the order a run meets them: by time, ties in the order given.
+std::vector<SimEvent> in_order(std::vector<SimEvent> events) {
+  std::stable_sort(events.begin(), events.end(),
+                   [](const SimEvent& a, const SimEvent& b) { return a.time < b.time; });
+  return events;
+}
+
 MissionState with_event(MissionState s, const SimEvent& e) {
-  const EdgeRef edge{e.from, e.to, "--event " + e.text};
+  EdgeRef edge{e.from, e.to, "--event " + e.text};
   switch (e.kind) {
     case SimEvent::Kind::Close:
-      s.closed.push_back(edge);
+      record_edge_closed(s, std::move(edge), s.source);
       break;
     case SimEvent::Kind::Slow:
-      s.slower.push_back({edge, e.factor});
+      record_edge_slower(s, {std::move(edge), e.factor}, s.source);
       break;
     case SimEvent::Kind::Add:
-      s.added.push_back({edge, e.task});
+      record_task_added(s, {std::move(edge), e.task}, s.source);
       break;
   }
   return s;
@@ -135,15 +143,22 @@ bool edge_closed(const MissionState& s, const Mission& m, NodeIndex u, NodeIndex
 
 }  // namespace
 
+void check_events(const Mission& mission, const std::vector<SimEvent>& events) {
+  MissionState s;
+  s.source = "";  // the messages name the event: "--event close:A-B@t: ..."
+  for (const SimEvent& e : in_order(events)) {
+    s = with_event(std::move(s), e);
+    resolve_state(mission, s);
+  }
+}
+
 RunResult simulate_run(const Mission& mission, const Route& plan, const SimOptions& o,
                        ReplanPolicy policy, int run) {
   Rng rng = Rng::stream(o.seed, static_cast<std::uint64_t>(run));
   RunResult out;
   out.run = run;
   out.policy = policy;
-  std::vector<SimEvent> pending = o.events;
-  std::stable_sort(pending.begin(), pending.end(),
-                   [](const SimEvent& a, const SimEvent& b) { return a.time < b.time; });
+  const std::vector<SimEvent> pending = in_order(o.events);
   std::size_t next_event = 0;
 
   MissionState state;
@@ -226,10 +241,7 @@ RunResult simulate_run(const Mission& mission, const Route& plan, const SimOptio
 std::vector<RunResult> simulate(const Mission& mission, const Route& plan, const SimOptions& o,
                                 ReplanPolicy policy,
                                 const std::function<void(int, int)>& progress) {
-  for (const auto& e : o.events) {
-    // Checks the ids once, with a message naming the event.
-    resolve_state(mission, with_event(MissionState{}, e));
-  }
+  check_events(mission, o.events);
   std::vector<RunResult> out(static_cast<std::size_t>(std::max(o.runs, 0)));
   std::atomic<int> next{0};
   std::atomic<int> done{0};

@@ -78,6 +78,42 @@ TEST_F(Events, EveryTaskAndEdgeEvent) {
   EXPECT_EQ(state_to_json(back), state_to_json(state));
 }
 
+TEST_F(Events, EdgeEventsAreCheckedInTheirOrderAgainstTheMissionAsChanged) {
+  // B-D is no edge of the square: a task added on it makes one, which later events can
+  // slow and close (each event was checked alone against the original mission before).
+  apply(R"({"type": "task_added", "edge": ["B", "D"], "task": {"priority": 6, "risk": 2}})");
+  apply(R"({"type": "edge_slower", "edge": ["D", "B"], "factor": 2})");
+  apply(R"({"type": "edge_closed", "edge": ["B", "D"]})");
+  const ResolvedState r = resolve_state(mission, state);
+  EXPECT_TRUE(r.updated->has_edge(id("B"), id("D")));
+  EXPECT_FALSE(r.residual->has_edge(id("B"), id("D")));
+  // A closed edge is gone: it cannot be closed again, slowed or given a task.
+  apply(R"({"type": "edge_closed", "edge": ["D", "C"]})");
+  auto message = [&](const char* text) {
+    MissionState copy = state;
+    try {
+      apply_event(copy, json::parse(text), mission, "request body");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("<no error>");
+  };
+  EXPECT_EQ(message(R"({"type": "edge_slower", "edge": ["C", "D"], "factor": 2})"),
+            R"(request body: $.edge: edge "C"-"D" was closed by an earlier event; it cannot be )"
+            "slowed");
+  EXPECT_EQ(message(R"({"type": "edge_closed", "edge": ["D", "C"]})"),
+            R"(request body: $.edge: edge "D"-"C" was closed by an earlier event; it cannot be )"
+            "closed again");
+  EXPECT_EQ(message(R"({"type": "task_added", "edge": ["D", "C"], "task": {"priority": 1, )"
+                    R"("risk": 1}})"),
+            R"(request body: $.edge: edge "D"-"C" was closed by an earlier event; it cannot be )"
+            "given a task");
+  // Slowing first and closing later is the order things happen in: accepted.
+  apply(R"({"type": "edge_slower", "edge": ["A", "D"], "factor": 2})");
+  apply(R"({"type": "edge_closed", "edge": ["A", "D"]})");
+  EXPECT_NO_THROW(resolve_state(mission, state));
+}
+
 TEST_F(Events, MalformedEventsNameTheProblem) {
   EXPECT_EQ(error_path(R"({"type": "teleport"})"), "$.type");
   EXPECT_EQ(error_path(R"({"kind": "position"})"), "$.type");

@@ -124,5 +124,51 @@ TEST(Simulator, AddedTaskIsCollectedWhenThePlanAdapts) {
   EXPECT_EQ(r.tasks, 2);
 }
 
+std::string event_error(const Mission& m, const std::vector<std::string>& texts) {
+  std::vector<SimEvent> events;
+  for (const auto& t : texts) events.push_back(parse_sim_event(t));
+  try {
+    check_events(m, events);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+TEST(Simulator, EventsAreCheckedInTheirOrderAgainstTheMissionAsChanged) {
+  const Mission m(testing::square_spec());  // B-D is no edge
+  // A task added on B-D makes the edge; a later event may slow or close it.
+  EXPECT_EQ(event_error(m, {"add:B-D:5:2@0", "close:B-D@0"}), "<no error>");
+  EXPECT_EQ(event_error(m, {"add:B-D:5:2@0", "slow:D-B*2@10", "close:B-D@20"}), "<no error>");
+  // The order is the runs' order, by time (ties as given), not the order of the flags.
+  EXPECT_EQ(event_error(m, {"close:B-D@10", "add:B-D:5:2@0"}), "<no error>");
+  EXPECT_EQ(event_error(m, {"add:B-D:5:2@10", "close:B-D@0"}),
+            R"(--event close:B-D@0: no edge "B"-"D" in the mission)");
+  EXPECT_EQ(event_error(m, {"close:B-D@0", "add:B-D:5:2@0"}),
+            R"(--event close:B-D@0: no edge "B"-"D" in the mission)");
+  // A closed edge is gone.
+  EXPECT_EQ(event_error(m, {"close:A-B@0", "slow:A-B*2@5"}),
+            R"(--event slow:A-B*2@5: edge "A"-"B" was closed by an earlier event; it cannot be )"
+            "slowed");
+  EXPECT_EQ(event_error(m, {"close:D-C@0", "add:C-D:5:2@1"}),
+            R"(--event add:C-D:5:2@1: edge "C"-"D" was closed by an earlier event; it cannot be )"
+            "given a task");
+  EXPECT_EQ(event_error(m, {"close:D-C@0", "close:C-D@1"}),
+            R"(--event close:C-D@1: edge "C"-"D" was closed by an earlier event; it cannot be )"
+            "closed again");
+  EXPECT_EQ(event_error(m, {"slow:A-B*2@0", "close:A-B@5"}), "<no error>");
+
+  // The runs apply them the same way: the added-then-closed edge earns nothing.
+  const Route plan{{m.find("A"), m.find("B"), m.find("C")}, {}};
+  SimOptions o = repair_options();
+  o.cv = 0.0;
+  o.runs = 2;
+  o.events = {parse_sim_event("add:B-D:500:1@0"), parse_sim_event("close:B-D@0")};
+  for (const RunResult& r : simulate(m, plan, o, ReplanPolicy::Waypoint)) {
+    EXPECT_TRUE(r.reached);
+    EXPECT_LT(r.weight, 500.0);
+  }
+}
+
 }  // namespace
 }  // namespace auvplan::sim

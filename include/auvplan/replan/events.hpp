@@ -19,4 +19,14 @@ namespace auvplan {
 void apply_event(MissionState& state, const nlohmann::json& event, const Mission& mission,
                  const std::string& source);
 
+/// The edge events recorded in `state` in the order they happen: apply_event and the
+/// simulator's scripted events (`auvplan simulate --event`) both go through these, so the
+/// order rule lives here. An edge closed by an earlier event is gone: closing it again,
+/// slowing it or adding a task on it is refused (InputError: `source`, the edge's path).
+/// Whether the edge is one of the mission as the earlier events left it (an edge added by
+/// an earlier task_added counts) is checked by resolve_state on the state so far.
+void record_edge_closed(MissionState& state, EdgeRef edge, const std::string& source);
+void record_edge_slower(MissionState& state, SlowEdge slower, const std::string& source);
+void record_task_added(MissionState& state, AddedTask added, const std::string& source);
+
 }  // namespace auvplan

@@ -33,8 +33,14 @@ struct SimEvent {
 };
 
 /// "close:A-B@t", "slow:A-B*1.5@t", "add:A-B:priority:risk[:duration]@t". InputError on a
-/// malformed text (ids are checked against the mission by simulate()).
+/// malformed text (ids are checked against the mission by check_events()).
 SimEvent parse_sim_event(const std::string& text);
+
+/// InputError (naming the event) unless the events apply in the order a run meets them (by
+/// time, ties in the order given), each to the mission as the earlier ones left it: an edge
+/// added by one can be closed or slowed by a later one; a closed edge cannot be closed again,
+/// slowed or given a task (docs/simulation.md). simulate() checks this first.
+void check_events(const Mission& mission, const std::vector<SimEvent>& events);
 
 struct SimOptions {
   int runs = 100;
