@@ -32,6 +32,7 @@ int run_export(const ExportArgs& a) {
     for (const auto& note : report.notes) std::cerr << "environment: " << note << "\n";
   }
   const Route route = read_route_json(a.route, mission);
+  check_route_legs(route, mission, a.route);
   const std::string text = export_route(mission, route, format);
   if (a.out.empty() || a.out == "-") {
     std::cout << text;

@@ -34,6 +34,7 @@ int run_plot(const PlotArgs& a) {
   }
   const nlohmann::json doc = parse_json_text(read_text_file(a.route), a.route);
   const Route route = route_from_json(doc, mission, a.route);
+  check_route_legs(route, mission, a.route);
   PlotOptions options;
   options.title = a.title;
   if (doc.contains("convergence")) {

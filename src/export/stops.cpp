@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
-
 #include "auvplan/model/errors.hpp"
 
 namespace auvplan {
@@ -34,16 +32,10 @@ RouteStops route_stops(const Mission& mission, const Route& route) {
     if (k > 0) {
       const NodeIndex h = route.nodes[k - 1];
       const EdgeIndex e = mission.edge_index(h, i);
-      // A vehicle must never be handed a leg the environment step ruled out.
-      if (e == kNoEdge || !std::isfinite(mission.transit_time(h, i))) {
-        throw InputError(
-            mission.spec().source, "",
-            fmt::format("leg {} -> {} (route position {}) is {}; the route does not fit this "
-                        "mission",
-                        mission.waypoint(h).id, w.id, k - 1,
-                        e == kNoEdge ? "not an edge of the mission (never there, or removed by a "
-                                       "no-go zone or the bathymetry)"
-                                     : "unusable: it cannot be made good against the current"));
+      // A vehicle must never be handed a leg the environment step ruled out. (A route read
+      // from a file is checked first, naming the file: check_route_legs.)
+      if (const std::string why = unusable_leg(mission, h, i); !why.empty()) {
+        throw InputError(fmt::format("route position {}: {}", k, why));
       }
       const bool does_task = e != kNoEdge && mission.edge(e).has_task && !route.is_transit(k - 1);
       t += does_task ? mission.leg_time(h, i) : mission.transit_time(h, i);

@@ -137,4 +137,11 @@ Route read_route_json(const std::string& path, const Mission& mission) {
   return route_from_json(parse_json_text(read_text_file(path), path), mission, path);
 }
 
+void check_route_legs(const Route& route, const Mission& mission, const std::string& source) {
+  for (std::size_t k = 1; k < route.nodes.size(); ++k) {
+    const std::string why = unusable_leg(mission, route.nodes[k - 1], route.nodes[k]);
+    if (!why.empty()) throw InputError(source, fmt::format("$.route[{}]", k), why);
+  }
+}
+
 }  // namespace auvplan

@@ -74,6 +74,37 @@ TEST_F(CliExport, BadFormatAndMissingOriginExitTwo) {
             0);
 }
 
+TEST_F(CliExport, LegsThatDoNotFitTheMissionNameTheRouteFileOneLineExitTwo) {
+  // 0 -> 2 is no edge of the mission; the message named the mission file, not the route's.
+  write_file_atomic(file("bad.json"), R"({"format": "auvplan-route/1", "route": [0, 1, 3, 0]})");
+  const std::string no_edge = fmt::format(
+      "auvplan: error: {}: $.route[2]: leg \"1\"-\"3\" is not an edge of mission {} "
+      "(never there, or removed by a no-go zone or the bathymetry)\n",
+      file("bad.json"), file("mission.json"));
+  for (const std::string& command :
+       {fmt::format("export {} --mission {} --format csv --out {}", file("bad.json"),
+                    file("mission.json"), file("x.csv")),
+        fmt::format("plot {} --mission {} --out {}", file("bad.json"), file("mission.json"),
+                    file("x.svg"))}) {
+    SCOPED_TRACE(command);
+    EXPECT_EQ(run(command + " --quiet"), 2);
+    EXPECT_EQ(read_text_file(file("stderr.txt")), no_edge);
+  }
+  EXPECT_FALSE(std::filesystem::exists(file("x.csv")));
+  EXPECT_FALSE(std::filesystem::exists(file("x.svg")));
+  // A current faster than the vehicle makes every leg but the eastward ones unusable.
+  auto doc = test::geo_mission_json();
+  doc["currents"] = {{"type", "uniform"}, {"east", 2.0}, {"north", 0.0}};
+  write_file_atomic(file("strong.json"), doc.dump());
+  EXPECT_EQ(run(fmt::format("export {} --mission {} --format kml --out {} --quiet",
+                            file("route.json"), file("strong.json"), file("x.kml"))),
+            2);
+  EXPECT_EQ(read_text_file(file("stderr.txt")),
+            fmt::format("auvplan: error: {}: $.route[1]: leg \"0\"-\"1\" is unusable in mission "
+                        "{}: it cannot be made good against the current\n",
+                        file("route.json"), file("strong.json")));
+}
+
 TEST_F(CliExport, PlotWritesWellFormedSvg) {
   ASSERT_EQ(run(fmt::format("plot {} --mission {} --out {}", file("route.json"),
                             file("mission.json"), file("route.svg"))),

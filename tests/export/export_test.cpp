@@ -268,7 +268,9 @@ TEST(ExportsSafety, LegsTheEnvironmentRuledOutAreRefused) {
     route_stops(m, Route{{0, 2, 3, 0}, {}});
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("leg 0 -> 2"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()),
+              R"(route position 1: leg "0"-"2" is not an edge of mission geo.json (never )"
+              "there, or removed by a no-go zone or the bathymetry)");
   }
   // A current faster than the vehicle makes the westward leg 3 -> 0 unusable.
   auto doc = test::geo_mission_json();

@@ -127,6 +127,22 @@ TEST(RouteJson, SolveResultRoundTrips) {
   EXPECT_EQ(route_from_json(json::parse(doc.dump()), m, "r.json"), result.route);
 }
 
+TEST(RouteJson, LegsThatAreNoEdgeNameTheRouteFileTheFieldAndTheMissionFile) {
+  const Mission m = good("small.json");  // s-d is no edge
+  const std::string mission = std::string(AUVPLAN_TEST_DATA) + "/good/small.json";
+  EXPECT_NO_THROW(check_route_legs(ids(m, {"s", "a", "d"}), m, "r.json"));
+  try {
+    check_route_legs(ids(m, {"s", "a", "b", "s", "d"}), m, "r.json");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              R"(r.json: $.route[4]: leg "s"-"d" is not an edge of mission )" + mission +
+                  " (never there, or removed by a no-go zone or the bathymetry)");
+    EXPECT_EQ(e.source(), "r.json");
+    EXPECT_EQ(e.path(), "$.route[4]");
+  }
+}
+
 TEST(RouteJson, ReadErrorsNameFilePathAndProblem) {
   const Mission m = good("small.json");
   const json ok = json::parse(R"({"format": "auvplan-route/1", "route": ["s", "a", "d"]})");

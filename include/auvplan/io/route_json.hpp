@@ -28,4 +28,9 @@ nlohmann::json solve_result_to_json(const Mission& mission, const SolveResult& r
 Route route_from_json(const nlohmann::json& doc, const Mission& mission, const std::string& source);
 Route read_route_json(const std::string& path, const Mission& mission);
 
+/// InputError naming `source` and "$.route[k]" (one line) for the first leg into route
+/// position k that cannot be flown in `mission` (unusable_leg, which names the mission's
+/// file): `auvplan export` and `plot` refuse such a route read by route_from_json.
+void check_route_legs(const Route& route, const Mission& mission, const std::string& source);
+
 }  // namespace auvplan
