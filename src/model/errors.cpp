@@ -68,4 +68,12 @@ std::string one_line(const std::string& text) {
 InputError::InputError(std::string source, std::string path, const std::string& problem)
     : Error(compose(source, path, problem)), source_(std::move(source)), path_(std::move(path)) {}
 
+PlannerOptionError::PlannerOptionError(std::string planner, std::string key, std::string problem)
+    : InputError("",
+                 key.empty() ? "--planner" : fmt::format("--param {} (planner {})", key, planner),
+                 problem),
+      planner_(std::move(planner)),
+      key_(std::move(key)),
+      problem_(std::move(problem)) {}
+
 }  // namespace auvplan

@@ -106,20 +106,7 @@ class Checker {
   }
 
   void task(const TaskSpec& t, const Where& path) const {
-    finite(t.priority, path / ".priority");
-    if (t.priority < 0.0) fail(path / ".priority", "must be >= 0, got " + fmt_number(t.priority));
-    finite(t.risk, path / ".risk");
-    if (!(t.risk > 0.0 && t.risk <= 100.0)) {
-      fail(path / ".risk", "must be a percentage in (0, 100], got " + fmt_number(t.risk));
-    }
-    if (const double weight = t.priority / t.risk; !(weight <= kMaxTaskWeight)) {
-      fail(path / ".priority",
-           fmt::format("priority / risk = {} exceeds {} (priority {}, risk {})", fmt_number(weight),
-                       fmt_number(kMaxTaskWeight), fmt_number(t.priority), fmt_number(t.risk)));
-    }
-    finite(t.duration, path / ".duration");
-    if (t.duration < 0.0)
-      fail(path / ".duration", "must be >= 0 seconds, got " + fmt_number(t.duration));
+    if (auto p = task_problem(t)) fail(path / p->path, p->problem);
   }
 
  private:
@@ -127,6 +114,29 @@ class Checker {
 };
 
 }  // namespace
+
+std::optional<TaskProblem> task_problem(const TaskSpec& t) {
+  auto finite = [](double v) -> std::optional<std::string> {
+    if (std::isfinite(v)) return std::nullopt;
+    return "must be a finite number, got " + fmt_number(v);
+  };
+  if (auto p = finite(t.priority)) return TaskProblem{".priority", *p};
+  if (t.priority < 0.0)
+    return TaskProblem{".priority", "must be >= 0, got " + fmt_number(t.priority)};
+  if (auto p = finite(t.risk)) return TaskProblem{".risk", *p};
+  if (!(t.risk > 0.0 && t.risk <= 100.0))
+    return TaskProblem{".risk", "must be a percentage in (0, 100], got " + fmt_number(t.risk)};
+  if (const double weight = t.priority / t.risk; !(weight <= kMaxTaskWeight)) {
+    return TaskProblem{
+        ".priority",
+        fmt::format("priority / risk = {} exceeds {} (priority {}, risk {})", fmt_number(weight),
+                    fmt_number(kMaxTaskWeight), fmt_number(t.priority), fmt_number(t.risk))};
+  }
+  if (auto p = finite(t.duration)) return TaskProblem{".duration", *p};
+  if (t.duration < 0.0)
+    return TaskProblem{".duration", "must be >= 0 seconds, got " + fmt_number(t.duration)};
+  return std::nullopt;
+}
 
 Mission::Mission(MissionSpec spec) : spec_(std::move(spec)) {
   const Checker check(spec_);

@@ -8,13 +8,6 @@
 #include "auvplan/model/errors.hpp"
 
 namespace auvplan {
-namespace {
-
-std::string where(const std::string& planner, const std::string& key) {
-  return fmt::format("--param {} (planner {})", key, planner);
-}
-
-}  // namespace
 
 double ParamReader::get_double(const std::string& key, double fallback, double lo, double hi) {
   used_.insert(key);
@@ -24,11 +17,10 @@ double ParamReader::get_double(const std::string& key, double fallback, double l
   double v = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc{} || end != text.data() + text.size() || !std::isfinite(v)) {
-    throw InputError("", where(planner_, key), "expected a number, got \"" + text + "\"");
+    throw PlannerOptionError(planner_, key, "expected a number, got \"" + text + "\"");
   }
   if (v < lo || v > hi) {
-    throw InputError("", where(planner_, key),
-                     fmt::format("must be in [{}, {}], got {}", lo, hi, v));
+    throw PlannerOptionError(planner_, key, fmt::format("must be in [{}, {}], got {}", lo, hi, v));
   }
   return v;
 }
@@ -42,11 +34,10 @@ std::int64_t ParamReader::get_int(const std::string& key, std::int64_t fallback,
   std::int64_t v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc{} || end != text.data() + text.size()) {
-    throw InputError("", where(planner_, key), "expected an integer, got \"" + text + "\"");
+    throw PlannerOptionError(planner_, key, "expected an integer, got \"" + text + "\"");
   }
   if (v < lo || v > hi) {
-    throw InputError("", where(planner_, key),
-                     fmt::format("must be in [{}, {}], got {}", lo, hi, v));
+    throw PlannerOptionError(planner_, key, fmt::format("must be in [{}, {}], got {}", lo, hi, v));
   }
   return v;
 }
@@ -57,7 +48,7 @@ bool ParamReader::get_bool(const std::string& key, bool fallback) {
   if (it == params_.end()) return fallback;
   if (it->second == "true" || it->second == "1") return true;
   if (it->second == "false" || it->second == "0") return false;
-  throw InputError("", where(planner_, key), "expected true or false, got \"" + it->second + "\"");
+  throw PlannerOptionError(planner_, key, "expected true or false, got \"" + it->second + "\"");
 }
 
 void ParamReader::finish() const {
@@ -65,8 +56,8 @@ void ParamReader::finish() const {
     if (used_.count(key) == 0) {
       std::string known;
       for (const auto& k : used_) known += (known.empty() ? "" : ", ") + k;
-      throw InputError("", where(planner_, key),
-                       "unknown parameter; known: " + (known.empty() ? "none" : known));
+      throw PlannerOptionError(planner_, key,
+                               "unknown parameter; known: " + (known.empty() ? "none" : known));
     }
   }
 }

@@ -65,6 +65,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     return id;
   };
   if (s.visited.empty()) s.visited.push_back(mission.spec().start);
+  s.last_visited_path.clear();  // a path names a field of this event only
   if (type == "position") {
     o.allow_only({"type", "elapsed", "at", "edge"});
     if (o.has("at") == o.has("edge"))
@@ -76,7 +77,10 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
         o.fail("$.at", fmt::format("the vehicle is on edge \"{}\"-\"{}\", it cannot be at \"{}\"",
                                    s.on_edge->from, s.on_edge->to, at));
       }
-      if (at != s.visited.back()) s.visited.push_back(at);
+      if (at != s.visited.back()) {
+        s.visited.push_back(at);
+        s.last_visited_path = "$.at";
+      }
       s.at = at;
       s.on_edge.reset();
     } else {
@@ -90,7 +94,10 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
       if (oe.fraction < 0.0 || oe.fraction > 1.0)
         e.fail("$.edge.fraction", fmt::format("must be in [0, 1], got {}", oe.fraction));
       if (oe.from == oe.to) e.fail("$.edge", "an edge joins two different waypoints");
-      if (oe.from != s.visited.back()) s.visited.push_back(oe.from);
+      if (oe.from != s.visited.back()) {
+        s.visited.push_back(oe.from);
+        s.last_visited_path = "$.edge.from";
+      }
       s.at.reset();
       s.on_edge = oe;
     }
@@ -104,6 +111,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     set_elapsed();
     AddedTask a;
     a.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
+    a.path = "$.task";
     const JsonObject t = o.object("task");
     t.allow_only({"id", "priority", "risk", "duration"});
     if (t.has("id")) a.task.id = json_id(t.at("id"), source, "$.task.id");
@@ -115,6 +123,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     o.allow_only({"type", "elapsed", "task", "priority", "risk", "duration"});
     set_elapsed();
     TaskChange c;
+    c.path = "$";  // the new values sit beside "task"
     c.task = task_ref_from_json(o.at("task"), source, "$.task");
     c.priority = o.optional_number("priority");
     c.risk = o.optional_number("risk");
@@ -150,7 +159,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
       const double t = o.number("time_remaining");
       if (t < 0.0) o.fail("$.time_remaining", fmt::format("must be >= 0, got {}", t));
       // Kept as a total budget so that later position reports count down from it.
-      s.time_available = std::max(s.elapsed + t, 1e-9);
+      s.time_available = budget_from_remaining(s.elapsed, t, source, "$.time_remaining");
       s.time_remaining.reset();
     }
   } else if (type == "destination") {

@@ -50,8 +50,12 @@ Route stitch(const Route& prefix, const Route& rest) {
 
 }  // namespace
 
-void check_replan_planner(const std::string& name) {
-  if (name != "repair") (void)make_planner(name);
+void check_replan_planner(const std::string& name, const PlannerParams& params) {
+  if (name != "repair") {
+    (void)make_planner(name, params);
+  } else if (!params.empty()) {
+    throw PlannerOptionError(name, params.begin()->first, "unknown parameter; known: none");
+  }
 }
 
 ReplanResult replan(const Mission& mission, const MissionState& state,
@@ -93,6 +97,7 @@ ReplanResult replan(const Mission& mission, const MissionState& state,
   out.phases.repair = lap();
   Route best = repaired;
   if (options.planner == "repair") {
+    check_replan_planner(options.planner, options.params);  // no parameters to ignore
     out.solve.planner = "repair";
     out.solve.route = repaired;
     out.solve.found_feasible = repaired_report.ok();

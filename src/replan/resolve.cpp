@@ -173,14 +173,10 @@ class Refs {
   std::vector<std::pair<std::string, Slot>> added_ids_;
 };
 
+// The mission's own task check, naming the state's (or the event's) field: a task the
+// updated mission would refuse never reaches it (its message would name the mission).
 void check_task_values(const TaskSpec& t, const std::string& source, const std::string& path) {
-  if (!(t.priority >= 0.0))
-    throw InputError(source, path + ".priority", fmt::format("must be >= 0, got {}", t.priority));
-  if (!(t.risk > 0.0 && t.risk <= 100.0)) {
-    throw InputError(source, path + ".risk", fmt::format("must be in (0, 100], got {}", t.risk));
-  }
-  if (!(t.duration >= 0.0))
-    throw InputError(source, path + ".duration", fmt::format("must be >= 0, got {}", t.duration));
+  if (auto p = task_problem(t)) throw InputError(source, path + std::string(p->path), p->problem);
 }
 
 double spec_distance(const MissionSpec& spec, std::size_t u, std::size_t v) {
@@ -216,7 +212,7 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     const AddedTask& a = state.added[k];
     const NodeIndex i = refs.node(a.edge.from, a.edge.path);
     const NodeIndex j = refs.node(a.edge.to, a.edge.path);
-    const std::string tpath = fmt::format("$.added[{}].task", k);
+    const std::string tpath = a.path.empty() ? fmt::format("$.added[{}].task", k) : a.path;
     check_task_values(a.task, src, tpath);
     if (!a.task.id.empty() && refs.task_id_taken(a.task.id)) {
       fail(tpath + ".id", fmt::format("task id \"{}\" is already used", a.task.id));
@@ -225,7 +221,8 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     if (e >= 0) {
       const Slot s{true, static_cast<std::size_t>(e)};
       if (refs.task(s))
-        fail(a.edge.path, fmt::format("edge \"{}\"-\"{}\" already has a task; use \"changed\"",
+        fail(a.edge.path, fmt::format("edge \"{}\"-\"{}\" already has a task; change it instead "
+                                      "(\"changed\" in a state, a \"task_changed\" event)",
                                       a.edge.from, a.edge.to));
       refs.set_task(s, a.task);
     } else {
@@ -239,14 +236,16 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     if (c.priority) t.priority = *c.priority;
     if (c.risk) t.risk = *c.risk;
     if (c.duration) t.duration = *c.duration;
-    check_task_values(t, src, c.task.path);
+    check_task_values(t, src, c.path.empty() ? c.task.path : c.path);
     refs.set_task(s, t);
   }
   std::optional<NodeIndex> destination;
   if (state.destination) destination = refs.node(*state.destination, "$.destination");
   std::optional<double> time_available;
   if (state.time_available) time_available = *state.time_available;
-  if (state.time_remaining) time_available = std::max(state.elapsed + *state.time_remaining, 1e-9);
+  if (state.time_remaining)
+    time_available =
+        budget_from_remaining(state.elapsed, *state.time_remaining, src, "$.time_remaining");
   std::optional<std::vector<double>> times;
   if (!state.slower.empty() || (base.transit_time_matrix && !refs.new_edges.empty())) {
     // Slow edges become a directed transit-time matrix (the model's hook for currents): the
@@ -313,6 +312,11 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
   out.phases.update = lap();
 
   // 2. The executed part.
+  auto visited_path = [&](std::size_t k) {
+    if (k + 1 == state.visited.size() && !state.last_visited_path.empty())
+      return state.last_visited_path;
+    return fmt::format("$.visited[{}]", k);
+  };
   NodeIndex here = mission.start();
   std::string here_path = "$.position";
   if (state.at) {
@@ -322,13 +326,13 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     here = refs.node(state.on_edge->from, state.on_edge->path + ".from");
     here_path = state.on_edge->path + ".from";
   } else if (!state.visited.empty()) {
-    here = refs.node(state.visited.back(), fmt::format("$.visited[{}]", state.visited.size() - 1));
+    here = refs.node(state.visited.back(), visited_path(state.visited.size() - 1));
   }
   Route& prefix = out.prefix;
   if (!state.visited.empty()) {
     for (std::size_t k = 0; k < state.visited.size(); ++k) {
       NodeIndex v = mission.find(state.visited[k]);
-      if (v < 0) v = refs.node(state.visited[k], fmt::format("$.visited[{}]", k));  // throws
+      if (v < 0) v = refs.node(state.visited[k], visited_path(k));  // throws
       prefix.nodes.push_back(v);
     }
     if (prefix.nodes.back() != here) {
@@ -376,7 +380,7 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     seen[static_cast<std::size_t>(v)] = 1;
   };
   for (std::size_t k = 0; k < prefix.nodes.size(); ++k)
-    visit(k, [k] { return fmt::format("$.visited[{}]", k); });
+    visit(k, [&, k] { return visited_path(k); });
   out.elapsed_at_current = state.elapsed;
   if (state.on_edge) {
     const NodeIndex to = refs.node(state.on_edge->to, state.on_edge->path + ".to");

@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/json_reader.hpp"
 #include "auvplan/io/mission_json.hpp"
@@ -110,6 +113,17 @@ json task_ref_to_json(const TaskRef& r) {
   return json();
 }
 
+double budget_from_remaining(double elapsed, double remaining, const std::string& source,
+                             const std::string& path) {
+  const double total = elapsed + remaining;
+  if (!std::isfinite(total)) {
+    throw InputError(
+        source, path,
+        fmt::format("{} s left after {} s elapsed is not a finite budget", remaining, elapsed));
+  }
+  return std::max(total, 1e-9);
+}
+
 MissionState state_from_json(const json& doc, const std::string& source) {
   const JsonObject root(doc, source, "$");
   root.allow_only({"format", "elapsed", "visited", "position", "done", "cancelled", "added",
@@ -164,6 +178,7 @@ MissionState state_from_json(const json& doc, const std::string& source) {
     AddedTask a;
     a.edge = edge_ref_from_json(o.at("edge"), source, o.path("edge"));
     a.task = parse_task(o.object("task"));
+    a.path = o.path("task");
     return a;
   });
   s.changed = parse_list<TaskChange>(root, "changed", [&](const json& v, const std::string& p) {
@@ -174,6 +189,7 @@ MissionState state_from_json(const json& doc, const std::string& source) {
       if (o.has(k)) ref[k] = o.at(k);
     }
     TaskChange c;
+    c.path = p;
     c.task = task_ref_from_json(ref, source, p);
     c.priority = o.optional_number("priority");
     c.risk = o.optional_number("risk");
@@ -198,6 +214,7 @@ MissionState state_from_json(const json& doc, const std::string& source) {
   if (root.has("time_remaining")) {
     s.time_remaining = root.number("time_remaining");
     if (*s.time_remaining < 0.0) root.fail("$.time_remaining", "must be >= 0");
+    budget_from_remaining(s.elapsed, *s.time_remaining, source, "$.time_remaining");
   }
   if (root.has("destination"))
     s.destination = json_id(root.at("destination"), source, "$.destination");

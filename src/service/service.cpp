@@ -267,6 +267,14 @@ PlanRequest parse_plan_request(const json& doc, const ServiceOptions& o,
       }
     }
   }
+  // Checked here, so that the message names the request's fields, not the CLI's flags.
+  try {
+    check_replan_planner(r.planner, r.params);
+  } catch (const PlannerOptionError& e) {
+    if (e.key().empty()) root.fail(root.path("planner"), e.problem());
+    root.fail(root.path("params") + "." + e.key(),
+              fmt::format("{} (planner {})", e.problem(), e.planner()));
+  }
   return r;
 }
 

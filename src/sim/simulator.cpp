@@ -96,6 +96,8 @@ SimEvent parse_sim_event(const std::string& text) {
     e.task.priority = number(extra[1], text);
     e.task.risk = number(extra[2], text);
     if (extra.size() == 4) e.task.duration = number(extra[3], text);
+    if (const auto p = task_problem(e.task))
+      bad(fmt::format("the task's {}: {}", p->path.substr(1), p->problem));
   } else {
     bad("unknown kind \"" + kind + "\"");
   }
@@ -126,7 +128,7 @@ MissionState with_event(MissionState s, const SimEvent& e) {
       record_edge_slower(s, {std::move(edge), e.factor}, s.source);
       break;
     case SimEvent::Kind::Add:
-      record_task_added(s, {std::move(edge), e.task}, s.source);
+      record_task_added(s, {edge, e.task, edge.path}, s.source);
       break;
   }
   return s;

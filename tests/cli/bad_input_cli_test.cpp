@@ -81,6 +81,20 @@ TEST(CliBadInput, UnknownPlannerIsExitCode2OnOneLine) {
   EXPECT_TRUE(dir.entries().empty());
 }
 
+TEST(CliBadInput, PlannerParameterErrorsNameTheCliFlags) {
+  // The service names the same problems "$.planner" / "$.params.KEY"; the CLI keeps its flags.
+  const TempDir dir;
+  const std::string mission = std::string(AUVPLAN_TEST_DATA) + "/good/small.json";
+  auto r = run_cli({"solve", mission, "--param", "pool=x", "--out", dir.file("r.json")});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err, "auvplan: error: --param pool (planner auto): expected an integer, got \"x\"\n");
+  r = run_cli({"solve", mission, "--planner", "magic", "--out", dir.file("r.json")});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err,
+            "auvplan: error: --planner: unknown planner \"magic\"; expected one of: auto, exact, "
+            "ga, pso\n");
+}
+
 TEST(CliBadInput, NewlineInAnIdStaysOnOneLine) {
   const TempDir dir;
   const std::string mission = dir.file("newline-id.json");

@@ -44,7 +44,10 @@ TEST_F(Events, PositionAtWaypointsAndOnEdges) {
   EXPECT_EQ(*state.at, "B");
   apply(R"({"type": "position", "at": "B"})");  // a repeated fix changes nothing
   EXPECT_EQ(state.visited.size(), 2u);
-  EXPECT_EQ(error_path(R"({"type": "position", "at": "D"})"), "$.visited[2]");  // no edge B-D
+  EXPECT_EQ(error_path(R"({"type": "position", "at": "D"})"), "$.at");  // no edge B-D
+  EXPECT_EQ(error_path(R"({"type": "position", "edge": {"from": "D", "to": "C"}})"),
+            "$.edge.from");                                             // no edge B-D either
+  EXPECT_EQ(error_path(R"({"type": "position", "at": "A"})"), "$.at");  // visited twice
   EXPECT_EQ(error_path(R"({"type": "position", "elapsed": 5, "at": "C"})"), "$.elapsed");
 }
 
@@ -121,6 +124,10 @@ TEST_F(Events, MalformedEventsNameTheProblem) {
             "$");
   EXPECT_EQ(error_path(R"({"type": "edge_slower", "edge": ["A", "D"], "factor": -1})"), "$.factor");
   EXPECT_EQ(error_path(R"({"type": "task_changed", "task": "ab"})"), "$");
+  EXPECT_EQ(error_path(R"({"type": "task_changed", "task": "ab", "risk": 0})"), "$.risk");
+  EXPECT_EQ(error_path(R"({"type": "task_added", "edge": ["B", "D"], "task": {"priority": 1, )"
+                       R"("risk": 101}})"),
+            "$.task.risk");
   EXPECT_EQ(error_path(R"({"type": "task_done", "task": "nope"})"), "$.task");
   EXPECT_EQ(error_path(R"({"type": "edge_closed", "edge": ["A", "Q"]})"), "$.edge");
   EXPECT_EQ(error_path(R"({"type": "time", "time_available": 0})"), "$.time_available");

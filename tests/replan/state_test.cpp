@@ -134,6 +134,23 @@ TEST_F(Resolve, UnknownIdsNameTheirPath) {
               resolve(R"({"format": "auvplan-state/1", "changed": [{"task": "ab", "risk": 0}]})");
             }),
             "$.changed[0].risk");
+  // A task the updated mission would refuse names the state, not the mission's own spec
+  // ("<square>: $.edges[5].task.priority" before).
+  try {
+    resolve(R"({"format": "auvplan-state/1", "added": [{"edge": ["B", "D"], "task": )"
+            R"({"priority": 5e13, "risk": 2}}]})");
+    FAIL() << "accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "<t>: $.added[0].task.priority: priority / risk = 25000000000000 exceeds "
+              "1000000000000 (priority 50000000000000, risk 2)");
+  }
+  // So does a budget that overflows ("<square>: $.time_available: must be a finite number").
+  EXPECT_EQ(input_error_path([&] {
+              resolve(R"({"format": "auvplan-state/1", "elapsed": 1.7e308, "time_remaining": )"
+                      R"(1.7e308})");
+            }),
+            "$.time_remaining");
 }
 
 TEST_F(Resolve, AtStartNothingChangedIsTheMission) {

@@ -209,6 +209,75 @@ TEST_F(Loopback, MalformedRequestsGet4xxWithAReason) {
   EXPECT_EQ(get(fmt::format("/missions/{}/history", id), 200)["events"].size(), 1u);
 }
 
+TEST_F(Loopback, BadRequestsNameTheRequestsOwnFieldsNotTheCliFlagsOrTheStateFile) {
+  const int id = post("/missions", square_json(), 201)["id"];
+  auto expect_message = [&](const std::string& path, const std::string& body,
+                            const std::string& message) {
+    const json e = post(path, body, 400);
+    ASSERT_TRUE(e.contains("error")) << e.dump();
+    EXPECT_EQ(e["error"].get<std::string>(), message) << body;
+  };
+  // The planner and its parameters: "$.planner", "$.params.KEY", not "--planner", "--param".
+  const std::string plan = fmt::format("/missions/{}/plan", id);
+  expect_message(plan, R"({"planner": "magic"})",
+                 R"(request body: $.planner: unknown planner "magic"; expected one of: auto, )"
+                 "exact, ga, pso");
+  expect_message(plan, R"({"planner": "auto", "params": {"pool": -3}})",
+                 "request body: $.params.pool: must be in [1, 1000], got -3 (planner auto)");
+  expect_message(plan, R"({"planner": "auto", "params": {"pool": "many"}})",
+                 R"(request body: $.params.pool: expected an integer, got "many" (planner auto))");
+  // The server's default planner here is the repair, which takes none (they were ignored).
+  expect_message(plan, R"({"params": {"pool": 2}})",
+                 "request body: $.params.pool: unknown parameter; known: none (planner repair)");
+
+  // Events: the event's fields, not the state's "$.visited[k]", "$.added[k].task" or the
+  // mission's "$.edges[k].task" (B-D is no edge of the square; A-B has task "ab").
+  const std::string ev = fmt::format("/missions/{}/events", id);
+  post(ev, R"({"type": "position", "elapsed": 100, "at": "B", "replan": false})", 201);
+  expect_message(ev, R"({"type": "position", "at": "D"})",
+                 R"(request body: $.at: no edge "B"-"D" in the mission)");
+  expect_message(ev, R"({"type": "position", "edge": {"from": "D", "to": "C"}})",
+                 R"(request body: $.edge.from: no edge "B"-"D" in the mission)");
+  expect_message(ev, R"({"type": "position", "at": "A"})",
+                 R"(request body: $.at: waypoint "A" visited twice)");
+  expect_message(ev,
+                 R"({"type": "task_added", "edge": ["B", "D"], "task": {"priority": -1, )"
+                 R"("risk": 2}})",
+                 "request body: $.task.priority: must be >= 0, got -1");
+  expect_message(ev,
+                 R"({"type": "task_added", "edge": ["B", "D"], "task": {"priority": 1, )"
+                 R"("risk": 0}})",
+                 "request body: $.task.risk: must be a percentage in (0, 100], got 0");
+  expect_message(ev,
+                 R"({"type": "task_added", "edge": ["B", "D"], "task": {"priority": 5e13, )"
+                 R"("risk": 2}})",
+                 "request body: $.task.priority: priority / risk = 25000000000000 exceeds "
+                 "1000000000000 (priority 50000000000000, risk 2)");
+  expect_message(ev,
+                 R"({"type": "task_added", "edge": ["B", "D"], "task": {"id": "ab", )"
+                 R"("priority": 1, "risk": 1}})",
+                 R"(request body: $.task.id: task id "ab" is already used)");
+  expect_message(ev,
+                 R"({"type": "task_added", "edge": ["A", "B"], "task": {"priority": 1, )"
+                 R"("risk": 1}})",
+                 R"(request body: $.edge: edge "A"-"B" already has a task; change it instead )"
+                 R"(("changed" in a state, a "task_changed" event))");
+  expect_message(ev, R"({"type": "task_changed", "task": "ab", "risk": 0})",
+                 "request body: $.risk: must be a percentage in (0, 100], got 0");
+  expect_message(ev, R"({"type": "task_changed", "task": {"edge": ["A", "B"]}, "duration": -5})",
+                 "request body: $.duration: must be >= 0 seconds, got -5");
+  expect_message(ev, R"({"type": "task_changed", "task": "ac", "priority": 2e13})",
+                 "request body: $.priority: priority / risk = 2222222222222.222 exceeds "
+                 "1000000000000 (priority 20000000000000, risk 9)");
+  expect_message(ev, R"({"type": "time", "elapsed": 1.7e308, "time_remaining": 1.7e308})",
+                 "request body: $.time_remaining: 1.7e+308 s left after 1.7e+308 s elapsed is "
+                 "not a finite budget");
+  // Only the one good event was stored; the state is as it was.
+  const json h = get(fmt::format("/missions/{}/history", id), 200);
+  EXPECT_EQ(h["events"].size(), 1u);
+  EXPECT_EQ(get(fmt::format("/missions/{}", id), 200)["state"]["visited"], json::array({"A", "B"}));
+}
+
 TEST_F(Loopback, BytesThatAreNotUtf8InTheRequestLineGetA4xxNotACrash) {
   // The JSON error bodies echo the method and path; dump() threw on invalid UTF-8, which
   // aborted the server (httplib's error handler) or answered 500 (a path to a mission).

@@ -40,8 +40,17 @@ TEST(SimEvent, Parses) {
   EXPECT_DOUBLE_EQ(a.task.risk, 2.0);
   EXPECT_DOUBLE_EQ(a.task.duration, 30.0);
   for (const char* bad : {"close:A-B", "close:AB@1", "open:A-B@1", "slow:A-B@1", "slow:A-B*0@1",
-                          "add:A-B:1@2", "close:A-B@x", "close:-B@1"}) {
+                          "add:A-B:1@2", "close:A-B@x", "close:-B@1", "add:A-B:-1:2@0",
+                          "add:A-B:1:0@0", "add:A-B:5e13:2@0", "add:A-B:1:1:-3@0"}) {
     EXPECT_THROW(parse_sim_event(bad), InputError) << bad;
+  }
+  try {
+    parse_sim_event("add:A-B:-1:2@0");
+  } catch (const InputError& e) {
+    // Named by the event, not as "$.added[0].task.priority" of a state.
+    EXPECT_EQ(std::string(e.what()),
+              R"(--event: "add:A-B:-1:2@0": the task's priority: must be >= 0, got -1; expected )"
+              "close:A-B@t, slow:A-B*factor@t or add:A-B:priority:risk[:duration]@t");
   }
   EXPECT_EQ(policy_from_string("events"), ReplanPolicy::Events);
   EXPECT_THROW(policy_from_string("always"), InputError);

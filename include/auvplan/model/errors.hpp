@@ -32,6 +32,24 @@ class InputError : public Error {
   std::string path_;
 };
 
+/// An InputError about a planner option: the planner's name (`key` empty: no such planner)
+/// or one of its parameters. what() names them as the CLI does (`--planner`,
+/// `--param KEY (planner NAME)`); the parts are kept so that a front end with other field
+/// names (the service: `$.planner`, `$.params.KEY`) can name its own.
+class PlannerOptionError : public InputError {
+ public:
+  PlannerOptionError(std::string planner, std::string key, std::string problem);
+
+  const std::string& planner() const noexcept { return planner_; }
+  const std::string& key() const noexcept { return key_; }  ///< empty: the planner's name
+  const std::string& problem() const noexcept { return problem_; }
+
+ private:
+  std::string planner_;
+  std::string key_;
+  std::string problem_;
+};
+
 /// A file could not be read or written for reasons outside its content. CLI exit code 3.
 class IoError : public Error {
  public:

@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace auvplan {
@@ -26,6 +27,18 @@ struct TaskSpec {
   double risk = 1.0;      ///< xi, a percentage in (0, 100]
   double duration = 0.0;  ///< delta >= 0, seconds, on top of the travel time
 };
+
+/// A task value out of its bounds: where it sits under the task (".priority", ".risk" or
+/// ".duration", a JSON path suffix) and the problem.
+struct TaskProblem {
+  std::string_view path;
+  std::string problem;
+};
+
+/// The first value of `t` out of its bounds (each finite; priority >= 0, risk a percentage in
+/// (0, 100], priority / risk <= kMaxTaskWeight, duration >= 0), or nothing. The one check of
+/// a task's values: missions, re-planning states and events, simulated events.
+std::optional<TaskProblem> task_problem(const TaskSpec& t);
 
 /// A geodetic position (WGS-84), for missions given in latitude/longitude.
 struct GeoPoint {

@@ -61,9 +61,10 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
 Route repair_route(const Mission& residual, const std::optional<Route>& previous_suffix,
                    const StopCondition& stop);
 
-/// Throws InputError unless replan() can run planner `name`: "repair" or a registered one
-/// (checked up front by the service, whose default planner names every re-plan).
-void check_replan_planner(const std::string& name);
+/// Throws PlannerOptionError unless replan() can run planner `name` with `params`: "repair"
+/// (which takes no parameters) or a registered one whose parameters parse (checked up front
+/// by the service: its default planner at start, a plan request's before it runs).
+void check_replan_planner(const std::string& name, const PlannerParams& params = {});
 
 struct ReplanOptions {
   /// A registered planner (make_planner) run on the residual mission with the repaired

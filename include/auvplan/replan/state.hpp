@@ -36,12 +36,14 @@ struct TaskChange {
   std::optional<double> priority;
   std::optional<double> risk;
   std::optional<double> duration;
+  std::string path;  ///< JSON path of the object holding the new values, for error messages
 };
 
 /// A new task on an existing task-free edge, or on a new edge between existing waypoints.
 struct AddedTask {
   EdgeRef edge;
   TaskSpec task;
+  std::string path;  ///< JSON path of the task object, for error messages
 };
 
 struct SlowEdge {
@@ -64,6 +66,10 @@ struct MissionState {
   /// current waypoint (or the edge's `from` when on an edge). Empty: take the executed
   /// part from the previous route.
   std::vector<std::string> visited;
+  /// The JSON path that names the last `visited` entry in error messages instead of
+  /// "$.visited[k]" (empty: that one). apply_event sets it to the field of the position
+  /// report that appended the entry ("$.at", "$.edge.from"). Not part of the document.
+  std::string last_visited_path;
   std::optional<std::string> at;  ///< current waypoint (exclusive with on_edge)
   std::optional<OnEdge> on_edge;
   std::vector<TaskRef> done;
@@ -76,6 +82,12 @@ struct MissionState {
   std::optional<double> time_remaining;  ///< or: seconds left from now (battery estimate)
   std::optional<std::string> destination;
 };
+
+/// The total budget (seconds since the start) that `remaining` seconds left at `elapsed`
+/// make: elapsed + remaining, at least 1e-9 s. InputError (source, path) when the sum is not
+/// finite: the mission would refuse it naming its own file.
+double budget_from_remaining(double elapsed, double remaining, const std::string& source,
+                             const std::string& path);
 
 /// Parses an auvplan-state/1 document; InputError with the JSON path on any problem.
 MissionState state_from_json(const nlohmann::json& doc, const std::string& source);

@@ -38,8 +38,9 @@ std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerParams
   }
   std::string known;
   for (const auto& e : entries()) known += (known.empty() ? "" : ", ") + e.info.name;
-  throw InputError("", "--planner",
-                   "unknown planner \"" + std::string(name) + "\"; expected one of: " + known);
+  throw PlannerOptionError(
+      std::string(name), "",
+      "unknown planner \"" + std::string(name) + "\"; expected one of: " + known);
 }
 
 }  // namespace auvplan
