@@ -9,6 +9,41 @@ namespace auvplan {
 
 using nlohmann::json;
 
+namespace {
+
+bool same_edge(const EdgeRef& a, const EdgeRef& b) {
+  return (a.from == b.from && a.to == b.to) || (a.from == b.to && a.to == b.from);
+}
+
+void check_not_closed(const MissionState& s, const EdgeRef& e, const std::string& source,
+                      const char* what) {
+  for (const EdgeRef& c : s.closed) {
+    if (same_edge(c, e)) {
+      throw InputError(
+          source, e.path,
+          fmt::format("edge \"{}\"-\"{}\" was closed by an earlier event; it cannot be {}", e.from,
+                      e.to, what));
+    }
+  }
+}
+
+}  // namespace
+
+void record_edge_closed(MissionState& s, EdgeRef edge, const std::string& source) {
+  check_not_closed(s, edge, source, "closed again");
+  s.closed.push_back(std::move(edge));
+}
+
+void record_edge_slower(MissionState& s, SlowEdge slower, const std::string& source) {
+  check_not_closed(s, slower.edge, source, "slowed");
+  s.slower.push_back(std::move(slower));
+}
+
+void record_task_added(MissionState& s, AddedTask added, const std::string& source) {
+  check_not_closed(s, added.edge, source, "given a task");
+  s.added.push_back(std::move(added));
+}
+
 void apply_event(MissionState& s, const json& event, const Mission& mission,
                  const std::string& source) {
   const JsonObject o(event, source, "$");
@@ -30,6 +65,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     return id;
   };
   if (s.visited.empty()) s.visited.push_back(mission.spec().start);
+  s.last_visited_path.clear();  // a path names a field of this event only
   if (type == "position") {
     o.allow_only({"type", "elapsed", "at", "edge"});
     if (o.has("at") == o.has("edge"))
@@ -41,7 +77,10 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
         o.fail("$.at", fmt::format("the vehicle is on edge \"{}\"-\"{}\", it cannot be at \"{}\"",
                                    s.on_edge->from, s.on_edge->to, at));
       }
-      if (at != s.visited.back()) s.visited.push_back(at);
+      if (at != s.visited.back()) {
+        s.visited.push_back(at);
+        s.last_visited_path = "$.at";
+      }
       s.at = at;
       s.on_edge.reset();
     } else {
@@ -55,7 +94,10 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
       if (oe.fraction < 0.0 || oe.fraction > 1.0)
         e.fail("$.edge.fraction", fmt::format("must be in [0, 1], got {}", oe.fraction));
       if (oe.from == oe.to) e.fail("$.edge", "an edge joins two different waypoints");
-      if (oe.from != s.visited.back()) s.visited.push_back(oe.from);
+      if (oe.from != s.visited.back()) {
+        s.visited.push_back(oe.from);
+        s.last_visited_path = "$.edge.from";
+      }
       s.at.reset();
       s.on_edge = oe;
     }
@@ -69,17 +111,19 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     set_elapsed();
     AddedTask a;
     a.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
+    a.path = "$.task";
     const JsonObject t = o.object("task");
     t.allow_only({"id", "priority", "risk", "duration"});
     if (t.has("id")) a.task.id = json_id(t.at("id"), source, "$.task.id");
     a.task.priority = t.number("priority");
     a.task.risk = t.number("risk");
     a.task.duration = t.number_or("duration", 0.0);
-    s.added.push_back(std::move(a));
+    record_task_added(s, std::move(a), source);
   } else if (type == "task_changed") {
     o.allow_only({"type", "elapsed", "task", "priority", "risk", "duration"});
     set_elapsed();
     TaskChange c;
+    c.path = "$";  // the new values sit beside "task"
     c.task = task_ref_from_json(o.at("task"), source, "$.task");
     c.priority = o.optional_number("priority");
     c.risk = o.optional_number("risk");
@@ -90,7 +134,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
   } else if (type == "edge_closed") {
     o.allow_only({"type", "elapsed", "edge"});
     set_elapsed();
-    s.closed.push_back(edge_ref_from_json(o.at("edge"), source, "$.edge"));
+    record_edge_closed(s, edge_ref_from_json(o.at("edge"), source, "$.edge"), source);
   } else if (type == "edge_slower") {
     o.allow_only({"type", "elapsed", "edge", "factor"});
     set_elapsed();
@@ -98,7 +142,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
     e.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
     e.factor = o.number("factor");
     if (!(e.factor > 0.0)) o.fail("$.factor", fmt::format("must be > 0, got {}", e.factor));
-    s.slower.push_back(std::move(e));
+    record_edge_slower(s, std::move(e), source);
   } else if (type == "time") {
     o.allow_only({"type", "elapsed", "time_available", "time_remaining"});
     if (o.has("time_available") && o.has("time_remaining")) {
@@ -115,7 +159,7 @@ void apply_event(MissionState& s, const json& event, const Mission& mission,
       const double t = o.number("time_remaining");
       if (t < 0.0) o.fail("$.time_remaining", fmt::format("must be >= 0, got {}", t));
       // Kept as a total budget so that later position reports count down from it.
-      s.time_available = std::max(s.elapsed + t, 1e-9);
+      s.time_available = budget_from_remaining(s.elapsed, t, source, "$.time_remaining");
       s.time_remaining.reset();
     }
   } else if (type == "destination") {

@@ -40,8 +40,17 @@ TEST(SimEvent, Parses) {
   EXPECT_DOUBLE_EQ(a.task.risk, 2.0);
   EXPECT_DOUBLE_EQ(a.task.duration, 30.0);
   for (const char* bad : {"close:A-B", "close:AB@1", "open:A-B@1", "slow:A-B@1", "slow:A-B*0@1",
-                          "add:A-B:1@2", "close:A-B@x", "close:-B@1"}) {
+                          "add:A-B:1@2", "close:A-B@x", "close:-B@1", "add:A-B:-1:2@0",
+                          "add:A-B:1:0@0", "add:A-B:5e13:2@0", "add:A-B:1:1:-3@0"}) {
     EXPECT_THROW(parse_sim_event(bad), InputError) << bad;
+  }
+  try {
+    parse_sim_event("add:A-B:-1:2@0");
+  } catch (const InputError& e) {
+    // Named by the event, not as "$.added[0].task.priority" of a state.
+    EXPECT_EQ(std::string(e.what()),
+              R"(--event: "add:A-B:-1:2@0": the task's priority: must be >= 0, got -1; expected )"
+              "close:A-B@t, slow:A-B*factor@t or add:A-B:priority:risk[:duration]@t");
   }
   EXPECT_EQ(policy_from_string("events"), ReplanPolicy::Events);
   EXPECT_THROW(policy_from_string("always"), InputError);
@@ -122,6 +131,52 @@ TEST(Simulator, AddedTaskIsCollectedWhenThePlanAdapts) {
   const RunResult r = simulate_run(m, plan, o, ReplanPolicy::Never, 0);
   EXPECT_NEAR(r.weight, 1.0 + 50.0, 1e-9);  // A-D (1) then the new D-C task (50)
   EXPECT_EQ(r.tasks, 2);
+}
+
+std::string event_error(const Mission& m, const std::vector<std::string>& texts) {
+  std::vector<SimEvent> events;
+  for (const auto& t : texts) events.push_back(parse_sim_event(t));
+  try {
+    check_events(m, events);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "<no error>";
+}
+
+TEST(Simulator, EventsAreCheckedInTheirOrderAgainstTheMissionAsChanged) {
+  const Mission m(testing::square_spec());  // B-D is no edge
+  // A task added on B-D makes the edge; a later event may slow or close it.
+  EXPECT_EQ(event_error(m, {"add:B-D:5:2@0", "close:B-D@0"}), "<no error>");
+  EXPECT_EQ(event_error(m, {"add:B-D:5:2@0", "slow:D-B*2@10", "close:B-D@20"}), "<no error>");
+  // The order is the runs' order, by time (ties as given), not the order of the flags.
+  EXPECT_EQ(event_error(m, {"close:B-D@10", "add:B-D:5:2@0"}), "<no error>");
+  EXPECT_EQ(event_error(m, {"add:B-D:5:2@10", "close:B-D@0"}),
+            R"(--event close:B-D@0: no edge "B"-"D" in the mission)");
+  EXPECT_EQ(event_error(m, {"close:B-D@0", "add:B-D:5:2@0"}),
+            R"(--event close:B-D@0: no edge "B"-"D" in the mission)");
+  // A closed edge is gone.
+  EXPECT_EQ(event_error(m, {"close:A-B@0", "slow:A-B*2@5"}),
+            R"(--event slow:A-B*2@5: edge "A"-"B" was closed by an earlier event; it cannot be )"
+            "slowed");
+  EXPECT_EQ(event_error(m, {"close:D-C@0", "add:C-D:5:2@1"}),
+            R"(--event add:C-D:5:2@1: edge "C"-"D" was closed by an earlier event; it cannot be )"
+            "given a task");
+  EXPECT_EQ(event_error(m, {"close:D-C@0", "close:C-D@1"}),
+            R"(--event close:C-D@1: edge "C"-"D" was closed by an earlier event; it cannot be )"
+            "closed again");
+  EXPECT_EQ(event_error(m, {"slow:A-B*2@0", "close:A-B@5"}), "<no error>");
+
+  // The runs apply them the same way: the added-then-closed edge earns nothing.
+  const Route plan{{m.find("A"), m.find("B"), m.find("C")}, {}};
+  SimOptions o = repair_options();
+  o.cv = 0.0;
+  o.runs = 2;
+  o.events = {parse_sim_event("add:B-D:500:1@0"), parse_sim_event("close:B-D@0")};
+  for (const RunResult& r : simulate(m, plan, o, ReplanPolicy::Waypoint)) {
+    EXPECT_TRUE(r.reached);
+    EXPECT_LT(r.weight, 500.0);
+  }
 }
 
 }  // namespace
