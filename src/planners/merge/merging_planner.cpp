@@ -18,11 +18,6 @@ namespace auvplan {
 namespace merge {
 namespace {
 
-bool has_edge_profits(const Mission& mission) {
-  return std::any_of(mission.edges().begin(), mission.edges().end(),
-                     [](const Edge& e) { return e.weight > 0.0; });
-}
-
 // Appends a stage's convergence (minus its best weight per iteration) to the whole run's,
 // which never increases.
 void append_convergence(std::vector<double>& into, const std::vector<double>& stage) {
@@ -59,24 +54,26 @@ int MergingPlanner::start_count(const Mission& mission, double budget) const {
   return static_cast<int>(std::clamp(std::floor(fit), 0.0, static_cast<double>(params_.starts)));
 }
 
+double MergingPlanner::budget(const StopCondition& stop) const {
+  return stop.has_time_limit() ? stop.time_limit() : params_.search.default_time;
+}
+
 bool MergingPlanner::merges(const Mission& mission, const StopCondition& stop,
                             const SolveOptions& options) const {
   if (params_.merge == 0 || stop.max_iterations() >= 0) return false;
   if (params_.merge == 1) return true;
   // Without a time limit but with a stall limit the ILS alone decides when to stop.
   if (!stop.has_time_limit() && stop.stall_limit() >= 0) return false;
-  const double budget = stop.has_time_limit() ? stop.time_limit() : params_.search.default_time;
-  if (start_count(mission, budget) < 2) return false;  // too little time to merge anything
+  if (start_count(mission, budget(stop)) < 2) return false;  // too little time to merge anything
   return !options.warm_start && mission.size() <= kMaxAutoMergeWaypoints &&
-         has_edge_profits(mission);
+         search::has_edge_profits(mission);
 }
 
 SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& stop,
                                   const SolveOptions& options) {
   if (!merges(mission, stop, options)) return ils_.solve(mission, stop, options);
 
-  // The time budget: the limit, or without one the ILS's own cap of a run.
-  const double budget = stop.has_time_limit() ? stop.time_limit() : params_.search.default_time;
+  const double budget = this->budget(stop);
   auto until = [&](double seconds) {
     StopCondition s = stop;
     s.with_time_limit(std::min(budget, seconds));

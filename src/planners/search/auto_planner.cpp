@@ -41,17 +41,12 @@ struct Worker {
 
 int automatic_neighbours(std::size_t n) { return n <= 150 ? 0 : 24; }
 
-// Whether any edge carries a profit (the paper's missions), which sets several defaults.
-bool has_edge_profits(const Mission& mission) {
-  for (NodeIndex i = 0; i < static_cast<NodeIndex>(mission.size()); ++i) {
-    for (NodeIndex j = 0; j < static_cast<NodeIndex>(mission.size()); ++j) {
-      if (mission.edge_weight(i, j) > 0.0) return true;
-    }
-  }
-  return false;
-}
-
 }  // namespace
+
+bool has_edge_profits(const Mission& mission) {
+  return std::any_of(mission.edges().begin(), mission.edges().end(),
+                     [](const Edge& e) { return e.weight > 0.0; });
+}
 
 AutoParams AutoParams::parse(const PlannerParams& params) {
   ParamReader in("auto", params);

@@ -45,6 +45,8 @@ class MergingPlanner final : public Planner {
  private:
   bool merges(const Mission& mission, const StopCondition& stop, const SolveOptions& options) const;
   int start_count(const Mission& mission, double budget) const;
+  /// The time budget: the limit, or without one the ILS's own cap of a run.
+  double budget(const StopCondition& stop) const;
 
   MergeParams params_;
   search::AutoPlanner ils_;

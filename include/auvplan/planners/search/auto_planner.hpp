@@ -12,6 +12,9 @@
 
 namespace auvplan::search {
 
+/// Whether any edge carries a profit (the paper's missions), which sets several defaults.
+bool has_edge_profits(const Mission& mission);
+
 /// The planner's parameters (--param key=value), with their defaults and bounds.
 struct AutoParams {
   int neighbours = 0;  ///< "neighbours" [0, 100000]: candidate list length, 0 = automatic
