@@ -1,7 +1,10 @@
 #include "auvplan/io/load.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cstdlib>
+#include <new>
 #include <string_view>
 
 #include "auvplan/env/prepare.hpp"
@@ -68,12 +71,25 @@ Mission load_problem(const std::string& path) {
 
 Mission load_problem(const std::string& path, EnvironmentReport& report) {
   report = {};
-  const bool json_name = ends_with(path, ".json");
-  bool mission_json = json_name;
-  // A *.json file is streamed: no copy of its text, no DOM of its edges (docs/formats.md).
-  MissionSpec spec = json_name ? read_mission_spec_file(path) : spec_by_content(path, mission_json);
-  if (mission_json) report = prepare_environment(spec);
-  return Mission(std::move(spec));
+  std::size_t waypoints = 0;
+  try {
+    const bool json_name = ends_with(path, ".json");
+    bool mission_json = json_name;
+    // A *.json file is streamed: no copy of its text, no DOM of its edges (docs/formats.md).
+    MissionSpec spec =
+        json_name ? read_mission_spec_file(path) : spec_by_content(path, mission_json);
+    waypoints = spec.waypoints.size();
+    if (mission_json) report = prepare_environment(spec);
+    return Mission(std::move(spec));
+  } catch (const std::bad_alloc&) {
+    // The machine, not the file, is short: an IoError that names the file and the need.
+    const double n = static_cast<double>(waypoints);
+    throw IoError(waypoints == 0
+                      ? fmt::format("{}: not enough memory to read it", path)
+                      : fmt::format("{}: not enough memory to load it ({} waypoints: the "
+                                    "mission's matrices alone take {:.0f} MB)",
+                                    path, waypoints, kMatrixBytesPerPair * n * n / 1e6));
+  }
 }
 
 }  // namespace auvplan

@@ -126,6 +126,38 @@ TEST(CliBadInput, LargeGarbageFileIsRejectedQuickly) {
   EXPECT_NE(r.err.find("invalid JSON"), std::string::npos) << r.err;
 }
 
+TEST(CliBadInput, OutOfMemoryNamesTheFileAndWhatItNeedsExitCode3) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit allows";
+#endif
+  // 4000 waypoints on a ring: a small file whose matrices (28 bytes per ordered pair, 448 MB)
+  // cannot be had under a 300 MB address-space limit.
+  const TempDir dir;
+  const std::string mission = dir.file("ring.json");
+  {
+    std::ofstream out(mission);
+    constexpr int n = 4000;
+    out << R"({"format": "auvplan-mission/1", "vehicle": {"speed": 2}, "time_available": 1e6,
+      "start": 1, "destination": 2, "waypoints": [)";
+    for (int i = 1; i <= n; ++i) {
+      out << (i > 1 ? "," : "") << R"({"id": )" << i << R"(, "x": )" << i << R"(, "y": 0})";
+    }
+    out << R"(], "edges": [)";
+    for (int i = 1; i <= n; ++i) {
+      out << (i > 1 ? "," : "") << R"({"from": )" << i << R"(, "to": )" << (i % n + 1) << "}";
+    }
+    out << "]}";
+  }
+  const auto r = run_cli({"solve", mission, "--out", dir.file("r.json")}, "ulimit -v 300000; ");
+  EXPECT_EQ(r.exit_code, 3) << r.err;
+  EXPECT_EQ(r.err_lines(), 1U) << r.err;
+  EXPECT_NE(r.err.find(mission + ": not enough memory to load it (4000 waypoints: the "
+                                 "mission's matrices alone take 448 MB)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.file("r.json")));
+}
+
 TEST(CliBadInput, DeeplyNestedArraysAreRejectedNotOverflowed) {
   const TempDir dir;
   const std::string mission = dir.file("nested.json");

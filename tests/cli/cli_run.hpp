@@ -78,9 +78,11 @@ inline std::string slurp(const std::string& path) {
   return s.str();
 }
 
-inline CliResult run_cli(const std::vector<std::string>& args) {
+/// `shell_prefix`: shell commands run first in the same shell (say, a `ulimit`).
+inline CliResult run_cli(const std::vector<std::string>& args,
+                         const std::string& shell_prefix = "") {
   const TempDir capture;
-  std::string command = shell_quote(AUVPLAN_CLI);
+  std::string command = shell_prefix + shell_quote(AUVPLAN_CLI);
   for (const auto& a : args) command.append(" ").append(shell_quote(a));
   command.append(" >").append(shell_quote(capture.file("out")));
   command.append(" 2>").append(shell_quote(capture.file("err")));

@@ -13,9 +13,10 @@
 namespace auvplan {
 
 /// Limits a Mission is validated against; readers check the waypoint count before they
-/// allocate for it. The dense matrices cost 28 bytes per ordered pair (three doubles and an
-/// int32): 112 MB at 2000 waypoints, 700 MB at this limit.
+/// allocate for it. The dense matrices cost kMatrixBytesPerPair bytes per ordered pair
+/// (three doubles and an int32): 112 MB at 2000 waypoints, 700 MB at this limit.
 inline constexpr std::size_t kMaxWaypoints = 5000;
+inline constexpr double kMatrixBytesPerPair = 3 * sizeof(double) + sizeof(std::int32_t);
 /// A task's weight (priority / risk, or a score) at most: weights enter the exact planner's
 /// LP, whose solver refuses coefficients of 1e25 and more.
 inline constexpr double kMaxTaskWeight = 1e12;
