@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <new>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <vector>
@@ -182,6 +183,11 @@ Response Service::handle(const std::string& method, const std::string& path,
     return error(400, e.what());
   } catch (const IoError& e) {
     return error(500, std::string("storage: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    // The server, not the request, is short; a smaller mission (or a larger machine) fits.
+    return error(503,
+                 "not enough memory for this request (a mission's matrices take 28 bytes "
+                 "per ordered pair of waypoints: 448 MB at 4000)");
   } catch (const std::exception& e) {
     return error(500, std::string("internal error: ") + e.what());
   }

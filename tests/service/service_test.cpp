@@ -10,6 +10,7 @@
 #include <netinet/in.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -17,7 +18,9 @@
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "auvplan/eval/validator.hpp"
@@ -285,6 +288,72 @@ TEST_F(Loopback, BytesThatAreNotUtf8InTheRequestLineGetA4xxNotACrash) {
   expect_raw_status("OPTIONS /%FF HTTP/1.1", 404);
   expect_raw_status("G\xffT /health HTTP/1.1", 400);
   EXPECT_EQ(get("/health", 200)["status"], "ok");  // still serving
+}
+
+// A mission too large for the memory left: 503 with one JSON error, and the service goes on.
+// In a child process whose address space is capped 200 MB above what it holds already (the
+// 4000-waypoint ring needs 448 MB of matrices).
+TEST(ServiceMemory, AMissionTooLargeForTheMemoryIs503AndTheServiceGoesOn) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer reserves more address space than the limit allows";
+#endif
+  const fs::path dir = temp_dir();
+  std::string body = R"({"format": "auvplan-mission/1", "vehicle": {"speed": 2},
+    "time_available": 1e6, "start": 1, "destination": 2, "waypoints": [)";
+  constexpr int n = 4000;
+  for (int i = 1; i <= n; ++i)
+    body += fmt::format("{}{{\"id\": {}, \"x\": {}, \"y\": 0}}", i > 1 ? "," : "", i, i);
+  body += R"(], "edges": [)";
+  for (int i = 1; i <= n; ++i)
+    body += fmt::format("{}{{\"from\": {}, \"to\": {}}}", i > 1 ? "," : "", i, i % n + 1);
+  body += "]}";
+  int pipe_fd[2];
+  ASSERT_EQ(::pipe(pipe_fd), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    ::close(pipe_fd[0]);
+    std::string out = "-1 -1";
+    try {
+      ServiceOptions o;
+      o.db = (dir / "service.db").string();
+      o.max_body = 1 << 20;
+      o.planner = "repair";
+      Service service(o);
+      long pages = 0;
+      std::ifstream("/proc/self/statm") >> pages;
+      const rlim_t held = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+      const rlimit cap{held + (200U << 20), held + (200U << 20)};
+      ::setrlimit(RLIMIT_AS, &cap);
+      const Response big = service.handle("POST", "/missions", body);
+      const Response small = service.handle("POST", "/missions", square_json());
+      out = fmt::format("{} {} {}", big.status, small.status, big.body);
+    } catch (...) {
+    }
+    (void)!::write(pipe_fd[1], out.data(), out.size());
+    ::_exit(0);
+  }
+  ::close(pipe_fd[1]);
+  std::string got;
+  char buffer[1024];
+  for (ssize_t k; (k = ::read(pipe_fd[0], buffer, sizeof buffer)) > 0;)
+    got.append(buffer, static_cast<std::size_t>(k));
+  ::close(pipe_fd[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  fs::remove_all(dir);
+  ASSERT_TRUE(WIFEXITED(status));
+  std::istringstream in(got);
+  int big = 0, small = 0;
+  in >> big >> small;
+  std::string reply;
+  std::getline(in >> std::ws, reply);
+  EXPECT_EQ(big, 503) << got;
+  EXPECT_EQ(small, 201) << got;
+  EXPECT_EQ(json::parse(reply)["error"],
+            "not enough memory for this request (a mission's matrices take 28 bytes per ordered "
+            "pair of waypoints: 448 MB at 4000)")
+      << got;
 }
 
 TEST(ServiceOptionsCheck, UnknownDefaultPlannerAndEmptyDbAreRefusedAtStart) {
