@@ -54,6 +54,13 @@ int MergingPlanner::start_count(const Mission& mission, double budget) const {
   return static_cast<int>(std::clamp(std::floor(fit), 0.0, static_cast<double>(params_.starts)));
 }
 
+double MergingPlanner::start_slice(const Mission& mission, double budget, int count) const {
+  const double wanted = kStartWantedSecondsPerEdge * static_cast<double>(mission.edges().size());
+  const double least = params_.start_share * budget / count;
+  const double most = std::max(least, kMaxStartShare * budget / count);
+  return std::clamp(wanted, least, most);
+}
+
 double MergingPlanner::budget(const StopCondition& stop) const {
   return stop.has_time_limit() ? stop.time_limit() : params_.search.default_time;
 }
@@ -101,7 +108,7 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
 
   // 1. Independent short runs: the same start route, different random streams.
   const int starts = std::max(2, start_count(mission, budget));  // merge=1: at least two
-  const double slice = params_.start_share * budget / starts;
+  const double slice = start_slice(mission, budget, starts);
   for (int k = 0; k < starts; ++k) {
     SolveOptions o = options;
     o.seed = stage_seed(k);
@@ -133,10 +140,11 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     o.warm_start = result.route;
     o.verbose = false;
     o.threads = 1;
-    // At most `merge_share` of the budget: a union too hard to solve in it still leaves the
-    // search time to improve on the starts.
-    const SolveResult merged =
-        exact->solve(sub, until(stop.elapsed() + params_.merge_share * budget), o);
+    // At most `merge_share` of the budget, and at most kMergeShareOfRest of what the starts
+    // left: a union too hard to solve in it still leaves the search time to improve on them.
+    const double rest = budget - stop.elapsed();
+    const double merge_time = std::min(params_.merge_share * budget, kMergeShareOfRest * rest);
+    const SolveResult merged = exact->solve(sub, until(stop.elapsed() + merge_time), o);
     if (merged.found_feasible) consider(merged.route);
     append_convergence(result.convergence, {-best_report->weight});  // the merge: one step
     if (options.verbose) {

@@ -21,15 +21,28 @@ inline constexpr std::size_t kMaxAutoMergeWaypoints = 300;
 /// merge: G2 at 0.1 s, 2e-6 here, mean gap 1.40 % against 1.27 % for the ILS alone).
 inline constexpr double kStartSecondsPerEdge = 4e-6;
 
+/// The time a start is given when the budget allows, per edge (G1: 9 ms, G2: 37 ms), within
+/// `start_share` to kMaxStartShare of the budget for all starts. A fixed share of 0.3 left
+/// G2's starts at 22.5 ms at 0.3 s: 25 / 100 optima, against 35 / 100 with 37 ms (G1 at 0.1 s
+/// is unchanged within noise: 54-59 / 100 with 7.5 ms, 57 with 9 ms, 47 with 12.5 ms).
+inline constexpr double kStartWantedSecondsPerEdge = 7.5e-6;
+inline constexpr double kMaxStartShare = 0.5;
+
+/// The most of the time left after the starts that the merge takes, so that the search
+/// after it always has some (G2 at 0.3 s, whose merge mostly ends at its cap: 35 / 100
+/// optima and a mean gap of 0.59 % when it could take all that was left, 34 / 100 and
+/// 0.45 % so).
+inline constexpr double kMergeShareOfRest = 0.7;
+
 /// Tour merging's keys (--param key=value); every other key is the ILS's (AutoParams).
 struct MergeParams {
   /// "merge" [-1, 1]: 1 on, 0 off (the ILS alone); -1: on for missions with profits on
   /// edges (the paper's), at most kMaxAutoMergeWaypoints waypoints, no warm start, a time
   /// budget (a time limit, or no limit at all: then `default_time`) and no iteration limit.
   int merge = -1;
-  int starts = 4;             ///< "starts" [2, 64]: independent ILS runs before the merge
-  double start_share = 0.3;   ///< "start_share" [0.01, 0.9]: the share of the budget they take
-  double merge_share = 0.5;   ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
+  int starts = 4;            ///< "starts" [2, 64]: independent ILS runs before the merge
+  double start_share = 0.3;  ///< "start_share" [0.01, 0.9]: the least share of the budget they take
+  double merge_share = 0.5;  ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
   search::AutoParams search;  ///< the ILS's own keys
 
   static MergeParams parse(const PlannerParams& params);
@@ -45,6 +58,8 @@ class MergingPlanner final : public Planner {
  private:
   bool merges(const Mission& mission, const StopCondition& stop, const SolveOptions& options) const;
   int start_count(const Mission& mission, double budget) const;
+  /// Each of `count` starts' time: kStartWantedSecondsPerEdge per edge, within the shares.
+  double start_slice(const Mission& mission, double budget, int count) const;
   /// The time budget: the limit, or without one the ILS's own cap of a run.
   double budget(const StopCondition& stop) const;
 
