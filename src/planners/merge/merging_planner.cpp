@@ -46,19 +46,21 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   return p;
 }
 
-int MergingPlanner::start_count(const Mission& mission, double budget) const {
+StartPlan plan_starts(std::size_t edges, double budget, const MergeParams& params,
+                      int least_count) {
   // A start shorter than a few first local searches returns the start route barely
   // searched: fewer starts then, each of at least kStartSecondsPerEdge per edge.
-  const double least = kStartSecondsPerEdge * static_cast<double>(mission.edges().size());
-  const double fit = params_.start_share * budget / least;
-  return static_cast<int>(std::clamp(std::floor(fit), 0.0, static_cast<double>(params_.starts)));
-}
-
-double MergingPlanner::start_slice(const Mission& mission, double budget, int count) const {
-  const double wanted = kStartWantedSecondsPerEdge * static_cast<double>(mission.edges().size());
-  const double least = params_.start_share * budget / count;
-  const double most = std::max(least, kMaxStartShare * budget / count);
-  return std::clamp(wanted, least, most);
+  const double n = static_cast<double>(edges);
+  const double fit = params.start_share * budget / (kStartSecondsPerEdge * n);
+  StartPlan plan;
+  plan.count = std::max(
+      least_count,
+      static_cast<int>(std::clamp(std::floor(fit), 0.0, static_cast<double>(params.starts))));
+  if (plan.count == 0) return plan;
+  const double least = params.start_share * budget / plan.count;
+  const double most = std::max(least, kMaxStartShare * budget / plan.count);
+  plan.slice = std::clamp(kStartWantedSecondsPerEdge * n, least, most);
+  return plan;
 }
 
 double MergingPlanner::budget(const StopCondition& stop) const {
@@ -71,7 +73,8 @@ bool MergingPlanner::merges(const Mission& mission, const StopCondition& stop,
   if (params_.merge == 1) return true;
   // Without a time limit but with a stall limit the ILS alone decides when to stop.
   if (!stop.has_time_limit() && stop.stall_limit() >= 0) return false;
-  if (start_count(mission, budget(stop)) < 2) return false;  // too little time to merge anything
+  // Too little time to merge anything:
+  if (plan_starts(mission.edges().size(), budget(stop), params_).count < 2) return false;
   return !options.warm_start && mission.size() <= kMaxAutoMergeWaypoints &&
          search::has_edge_profits(mission);
 }
@@ -107,8 +110,9 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
   };
 
   // 1. Independent short runs: the same start route, different random streams.
-  const int starts = std::max(2, start_count(mission, budget));  // merge=1: at least two
-  const double slice = start_slice(mission, budget, starts);
+  const StartPlan plan = plan_starts(mission.edges().size(), budget, params_, 2);  // merge=1
+  const int starts = plan.count;
+  const double slice = plan.slice;
   for (int k = 0; k < starts; ++k) {
     SolveOptions o = options;
     o.seed = stage_seed(k);

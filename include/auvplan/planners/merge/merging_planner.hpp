@@ -48,6 +48,18 @@ struct MergeParams {
   static MergeParams parse(const PlannerParams& params);
 };
 
+/// How the starts share a budget: `count` runs of `slice` seconds each. `count` is how many
+/// starts of at least kStartSecondsPerEdge per edge `start_share` of the budget holds (at
+/// most `starts`; below two there is no merge); each asks for kStartWantedSecondsPerEdge
+/// per edge, within `start_share` to kMaxStartShare of the budget in all. `least_count`:
+/// at least this many starts however short they are (merge=1 forces two).
+struct StartPlan {
+  int count = 0;
+  double slice = 0.0;
+};
+StartPlan plan_starts(std::size_t edges, double budget, const MergeParams& params,
+                      int least_count = 0);
+
 class MergingPlanner final : public Planner {
  public:
   explicit MergingPlanner(MergeParams params) : params_(params), ils_(params.search) {}
@@ -57,9 +69,6 @@ class MergingPlanner final : public Planner {
 
  private:
   bool merges(const Mission& mission, const StopCondition& stop, const SolveOptions& options) const;
-  int start_count(const Mission& mission, double budget) const;
-  /// Each of `count` starts' time: kStartWantedSecondsPerEdge per edge, within the shares.
-  double start_slice(const Mission& mission, double budget, int count) const;
   /// The time budget: the limit, or without one the ILS's own cap of a run.
   double budget(const StopCondition& stop) const;
 
