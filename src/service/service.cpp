@@ -13,6 +13,7 @@
 #include "auvplan/io/mission_json.hpp"
 #include "auvplan/io/route_json.hpp"
 #include "auvplan/model/errors.hpp"
+#include "auvplan/model/mission_spec.hpp"
 #include "auvplan/replan/events.hpp"
 #include "auvplan/replan/replan.hpp"
 
@@ -185,9 +186,10 @@ Response Service::handle(const std::string& method, const std::string& path,
     return error(500, std::string("storage: ") + e.what());
   } catch (const std::bad_alloc&) {
     // The server, not the request, is short; a smaller mission (or a larger machine) fits.
-    return error(503,
-                 "not enough memory for this request (a mission's matrices take 28 bytes "
-                 "per ordered pair of waypoints: 448 MB at 4000)");
+    return error(503, fmt::format("not enough memory for this request (a mission's matrices "
+                                  "take {:.0f} bytes per ordered pair of waypoints: {:.0f} MB "
+                                  "at 4000)",
+                                  kMatrixBytesPerPair, kMatrixBytesPerPair * 4000 * 4000 / 1e6));
   } catch (const std::exception& e) {
     return error(500, std::string("internal error: ") + e.what());
   }
