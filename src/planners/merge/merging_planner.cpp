@@ -32,6 +32,12 @@ bool better(const ValidationReport& a, const ValidationReport& b) {
          (a.weight >= b.weight - 1e-9 && a.travel_time < b.travel_time - 1e-9);
 }
 
+// The weight per second of the time available a route collects: the exchange rate at which
+// edges are ranked for widening, as the search ranks its reordering candidates.
+double worth_per_second(const ValidationReport& best, const Mission& mission) {
+  return mission.time_available() > 0.0 ? best.weight / mission.time_available() : 0.0;
+}
+
 }  // namespace
 
 MergeParams MergeParams::parse(const PlannerParams& params) {
@@ -41,6 +47,7 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   p.starts = static_cast<int>(in.get_int("starts", p.starts, 2, 64));
   p.start_share = in.get_double("start_share", p.start_share, 0.01, 0.9);
   p.merge_share = in.get_double("merge_share", p.merge_share, 0.01, 1.0);
+  p.widen = static_cast<int>(in.get_int("widen", p.widen, 0, 100000));
   p.search = search::AutoParams::read(in);
   in.finish();
   return p;
@@ -135,34 +142,52 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
 
   // 2. The merge: the exact planner on the union of the routes' edges, warm-started with
   // the best of them (its own `auto` start off: the routes are that start).
+  bool proven = false;  // the mission's optimum proven: the last merge had all its edges
   if (!stop.interrupted() && !stop.should_stop(0, 0, best_report->weight)) {
-    const double merge_started = stop.elapsed();
-    const Mission sub = union_mission(mission, routes);
-    const double union_built = stop.elapsed();
     auto exact = make_exact_planner({{"warm_start", "false"}});
     SolveOptions o = options;
-    o.warm_start = result.route;
     o.verbose = false;
     o.threads = 1;
     // At most `merge_share` of the budget, and at most kMergeShareOfRest of what the starts
     // left: a union too hard to solve in it still leaves the search time to improve on them.
     const double rest = budget - stop.elapsed();
-    const double merge_time = std::min(params_.merge_share * budget, kMergeShareOfRest * rest);
-    const SolveResult merged = exact->solve(sub, until(stop.elapsed() + merge_time), o);
-    if (merged.found_feasible) consider(merged.route);
-    append_convergence(result.convergence, {-best_report->weight});  // the merge: one step
-    if (options.verbose) {
-      std::cerr << fmt::format(
-          "auto: {} starts {:.4f}; merged {} routes on {} of {} edges (built in {:.1f} ms): {} "
-          "{:.4f} in {:.1f} ms ({:.3f} s)\n",
-          starts, after_starts, routes.size(), sub.edges().size(), mission.edges().size(),
-          1e3 * (union_built - merge_started), to_string(merged.status), best_report->weight,
-          1e3 * (stop.elapsed() - union_built), stop.elapsed());
+    const double merge_end =
+        stop.elapsed() + std::min(params_.merge_share * budget, kMergeShareOfRest * rest);
+    // Then, while each merge proves its union's optimum before that end, the union widened
+    // by every waypoint's `widen` (then twice, four times as many) most profitable edges.
+    std::size_t edges = 0;
+    for (int widen = 0; !stop.interrupted() && stop.elapsed() < merge_end;
+         widen = widen == 0 ? params_.widen : 2 * widen) {
+      const double built_from = stop.elapsed();
+      const std::vector<EdgeIndex> extra =
+          widen == 0 ? std::vector<EdgeIndex>{}
+                     : profitable_edges(mission, widen, worth_per_second(*best_report, mission));
+      const Mission sub = union_mission(mission, routes, extra);
+      if (widen > 0 && sub.edges().size() == edges) break;  // nothing new
+      edges = sub.edges().size();
+      const double built = stop.elapsed();
+      o.warm_start = result.route;
+      const SolveResult merged = exact->solve(sub, until(merge_end), o);
+      if (merged.found_feasible) consider(merged.route);
+      append_convergence(result.convergence, {-best_report->weight});  // a merge: one step
+      const bool optimal = merged.status == SolveStatus::Optimal;
+      proven = optimal && edges == mission.edges().size();
+      if (options.verbose) {
+        std::cerr << fmt::format(
+            "auto: {} {} routes on {} of {} edges (built in {:.1f} ms): {} {:.4f} in {:.1f} ms "
+            "({:.3f} s){}\n",
+            widen == 0 ? fmt::format("{} starts {:.4f}; merged", starts, after_starts)
+                       : fmt::format("widened by {} edges a waypoint, merged", widen),
+            routes.size(), edges, mission.edges().size(), 1e3 * (built - built_from),
+            to_string(merged.status), best_report->weight, 1e3 * (stop.elapsed() - built),
+            stop.elapsed(), proven ? ": the mission's optimum" : "");
+      }
+      if (!optimal || proven || params_.widen == 0) break;
     }
   }
 
   // 3. The search again from the merged route for whatever time is left.
-  if (!stop.interrupted() && stop.elapsed() < budget &&
+  if (!proven && !stop.interrupted() && stop.elapsed() < budget &&
       !stop.should_stop(0, 0, best_report->weight)) {
     SolveOptions o = options;
     o.seed = stage_seed(starts);
@@ -177,7 +202,8 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
   }
 
   result.found_feasible = true;
-  result.status = SolveStatus::Feasible;
+  result.status = proven ? SolveStatus::Optimal : SolveStatus::Feasible;
+  if (proven) result.bound = best_report->weight;
   result.seconds = stop.elapsed();
   return result;
 }

@@ -1,10 +1,12 @@
-// Tour merging ("auto"): the union sub-mission, and the planner's contract: validated routes
-// never worse than the optimum (brute force), the ILS alone where merging does not apply,
+// Tour merging ("auto"): the union sub-mission and its widening by profitable edges, and the
+// planner's contract: validated routes never worse than the optimum (brute force), a proof
+// once the widened union is the whole mission, the ILS alone where merging does not apply,
 // infeasible missions, parameters.
 #include "auvplan/planners/merge/merging_planner.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <string>
 
@@ -70,6 +72,91 @@ TEST(UnionMission, ALegThatIsNotAnEdgeIsAnInternalError) {
   EXPECT_THROW(union_mission(m, bad), InternalError);
 }
 
+TEST(UnionMission, ExtraEdgesJoinTheUnion) {
+  const Mission m = random_mission(3, RandomMissionOptions{});  // 7 waypoints, complete
+  const std::array<Route, 1> routes = {Route{{0, 2, 4, 6}, {}}};
+  const std::array<EdgeIndex, 2> extra = {m.edge_index(0, 6), m.edge_index(1, 5)};
+  const Mission sub = union_mission(m, routes, extra);
+  EXPECT_EQ(sub.edges().size(), 5U);  // 0-2, 2-4, 4-6, then 0-6 and 1-5
+  EXPECT_TRUE(sub.has_edge(0, 6));
+  EXPECT_TRUE(sub.has_edge(5, 1));
+  EXPECT_FALSE(sub.has_edge(0, 4));
+}
+
+// Four waypoints, every pair joined, speed 1 and no task durations, so an edge's time is its
+// length: A(0,0) B(10,0) C(0,10) D(30,0); weights (priority, risk 1) AB 1, AC 3, AD 6,
+// BC 2, BD 2.5, CD 4.
+Mission four_waypoints() {
+  MissionSpec s;
+  s.source = "test";
+  s.speed = 1.0;
+  s.time_available = 100.0;
+  const std::array<std::array<double, 2>, 4> at = {{{0, 0}, {10, 0}, {0, 10}, {30, 0}}};
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    WaypointSpec w;
+    w.id = std::string(1, static_cast<char>('A' + i));
+    w.x = at[i][0];
+    w.y = at[i][1];
+    s.waypoints.push_back(w);
+  }
+  auto edge = [&](const char* a, const char* b, double priority) {
+    TaskSpec t;
+    t.id = std::string(a) + b;
+    t.priority = priority;
+    s.edges.push_back(EdgeSpec{a, b, t});
+  };
+  edge("A", "B", 1.0);
+  edge("A", "C", 3.0);
+  edge("A", "D", 6.0);
+  edge("B", "C", 2.0);
+  edge("B", "D", 2.5);
+  edge("C", "D", 4.0);
+  s.start = "A";
+  s.destination = "D";
+  return Mission(std::move(s));
+}
+
+TEST(ProfitableEdges, EachWaypointKeepsItsMostProfitableEdges) {
+  const Mission m = four_waypoints();
+  auto names = [&](const std::vector<EdgeIndex>& edges) {
+    std::vector<std::string> out;
+    for (const EdgeIndex e : edges) out.push_back(m.edge(e).task.id);
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  using Names = std::vector<std::string>;
+  // Worth at 0.1 per second (weight - 0.1 x length): AB 0, AC 2, AD 3, BC 2 - 1.414 = 0.586,
+  // BD 0.5, CD 4 - 3.162 = 0.838. Best of A: AD; of B: BC; of C: AC; of D: AD.
+  EXPECT_EQ(names(profitable_edges(m, 1, 0.1)), (Names{"AC", "AD", "BC"}));
+  // Two each: A AD AC, B BC BD, C AC CD, D AD CD: every edge but AB.
+  EXPECT_EQ(names(profitable_edges(m, 2, 0.1)), (Names{"AC", "AD", "BC", "BD", "CD"}));
+  // At rate 0 only weights count: A AD, B BD, C CD, D AD.
+  EXPECT_EQ(names(profitable_edges(m, 1, 0.0)), (Names{"AD", "BD", "CD"}));
+  EXPECT_EQ(profitable_edges(m, 3, 0.1).size(), 6U);
+  EXPECT_TRUE(profitable_edges(m, 0, 0.1).empty());
+}
+
+TEST(MergingPlanner, WideningToTheWholeMissionProvesItsOptimum) {
+  // Given time, each proven merge widens the union until it holds every edge of the
+  // mission: then the proof is the mission's, and the result says so.
+  RandomMissionOptions o;
+  o.waypoints = 9;
+  for (std::uint64_t k = 0; k < 3; ++k) {
+    const Mission m = random_mission(7100 + k, o);
+    const double best = brute_force_weight(m);
+    if (best < 0.0) continue;
+    const SolveResult r = solve_for(m, 1.0, k + 1);
+    ASSERT_TRUE(r.found_feasible) << "mission " << k;
+    EXPECT_EQ(r.status, SolveStatus::Optimal) << "mission " << k;
+    const ValidationReport v = validate(m, r.route);
+    ASSERT_TRUE(v.ok()) << v.summary();
+    EXPECT_NEAR(v.weight, best, 1e-6) << "mission " << k;
+    EXPECT_NEAR(r.bound, v.weight, 1e-9) << "mission " << k;
+    // Without widening a merge proves only its union's optimum: no proof for the mission.
+    EXPECT_EQ(solve_for(m, 0.2, k + 1, {{"widen", "0"}}).status, SolveStatus::Feasible);
+  }
+}
+
 TEST(MergingPlanner, NeverAboveAndUsuallyAtTheOptimum) {
   // 9-waypoint missions with edge profits: merging is on (time limit, cold, edge profits).
   RandomMissionOptions o;
@@ -84,11 +171,15 @@ TEST(MergingPlanner, NeverAboveAndUsuallyAtTheOptimum) {
       continue;
     }
     ASSERT_TRUE(r.found_feasible) << "mission " << k;
-    EXPECT_EQ(r.status, SolveStatus::Feasible);
+    EXPECT_TRUE(r.status == SolveStatus::Feasible || r.status == SolveStatus::Optimal);
     EXPECT_EQ(r.planner, "auto");
     const ValidationReport v = validate(m, r.route);
     ASSERT_TRUE(v.ok()) << "mission " << k << ": " << v.summary();
     EXPECT_LE(v.weight, best + 1e-6) << "mission " << k;
+    // Optimal only with a proof: widened to the whole mission (see below).
+    if (r.status == SolveStatus::Optimal) {
+      EXPECT_NEAR(v.weight, best, 1e-6) << "mission " << k;
+    }
     if (v.weight < best - 1e-6) ++missed;
   }
   EXPECT_LE(missed, 1);
@@ -150,6 +241,7 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_THROW(make_planner("auto", {{"starts", "1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"merge", "2"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"start_share", "1"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"widen", "-1"}}), InputError);
   try {
     make_planner("auto", {{"colour", "blue"}});
     FAIL() << "an unknown key was accepted";

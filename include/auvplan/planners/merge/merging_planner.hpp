@@ -43,6 +43,11 @@ struct MergeParams {
   int starts = 4;            ///< "starts" [2, 64]: independent ILS runs before the merge
   double start_share = 0.3;  ///< "start_share" [0.01, 0.9]: the least share of the budget they take
   double merge_share = 0.5;  ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
+  /// "widen" [0, 100000]: once a merge proves its union's optimum within its time, the
+  /// union widened by every waypoint's `widen` most profitable edges is merged from that
+  /// optimum, then by twice as many, ... (0: no widening). When the widened union is the
+  /// whole mission, that proof is the mission's: the result is Optimal.
+  int widen = 5;
   search::AutoParams search;  ///< the ILS's own keys
 
   static MergeParams parse(const PlannerParams& params);

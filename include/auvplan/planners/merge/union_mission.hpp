@@ -15,6 +15,12 @@ std::vector<EdgeIndex> travelled_edges(const Mission& mission, std::span<const R
 /// (indices, tasks), times and budget, so each of the routes, and every route of the result,
 /// is a route of `mission` with the same time and weight. InternalError when a leg of a
 /// route is not an edge of `mission`.
-Mission union_mission(const Mission& mission, std::span<const Route> routes);
+Mission union_mission(const Mission& mission, std::span<const Route> routes,
+                      std::span<const EdgeIndex> extra = {});
+
+/// Each waypoint's `per_node` most profitable edges (ascending, each once): an edge u-v is
+/// worth its weight minus `rate` times its time (the quicker direction, its task done),
+/// the waypoint task of v counted half (as the search's profit-ranked candidate lists).
+std::vector<EdgeIndex> profitable_edges(const Mission& mission, int per_node, double rate);
 
 }  // namespace auvplan::merge
