@@ -37,7 +37,12 @@ Mission union_mission(const Mission& mission, std::span<const Route> routes,
   for (const EdgeIndex e : travelled_edges(mission, routes)) {
     edit.removed_edges[static_cast<std::size_t>(e)] = 0;
   }
-  for (const EdgeIndex e : extra) edit.removed_edges[static_cast<std::size_t>(e)] = 0;
+  for (const EdgeIndex e : extra) {
+    if (e < 0 || static_cast<std::size_t>(e) >= edit.removed_edges.size()) {
+      throw InternalError(fmt::format("tour merging: edge {} is not an edge of the mission", e));
+    }
+    edit.removed_edges[static_cast<std::size_t>(e)] = 0;
+  }
   return Mission(mission, edit);
 }
 

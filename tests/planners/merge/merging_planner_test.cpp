@@ -81,6 +81,8 @@ TEST(UnionMission, ExtraEdgesJoinTheUnion) {
   EXPECT_TRUE(sub.has_edge(0, 6));
   EXPECT_TRUE(sub.has_edge(5, 1));
   EXPECT_FALSE(sub.has_edge(0, 4));
+  const std::array<EdgeIndex, 1> beyond = {static_cast<EdgeIndex>(m.edges().size())};
+  EXPECT_THROW(union_mission(m, routes, beyond), InternalError);
 }
 
 // Four waypoints, every pair joined, speed 1 and no task durations, so an edge's time is its
