@@ -214,6 +214,36 @@ TEST(MergingPlanner, ValidRoutesOnEveryKindOfMission) {
   }
 }
 
+TEST(MergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
+  // With time to widen (merge=1): every kind of mission, valid routes, and `optimal` only
+  // at the exact planner's proven optimum.
+  int proofs = 0;
+  for (int kind = 0; kind < 5; ++kind) {
+    RandomMissionOptions o;
+    o.waypoints = 10;
+    o.tour = kind == 0;
+    o.density = kind == 1 ? 0.4 : 1.0;
+    o.allow_transit = kind == 2;
+    o.directed = kind == 3;
+    o.node_tasks = kind == 4;
+    o.edge_tasks = kind != 4;
+    for (std::uint64_t k = 0; k < 2; ++k) {
+      const Mission m = random_mission(500 + 10 * static_cast<std::uint64_t>(kind) + k, o);
+      const SolveResult r = solve_for(m, 0.5, k + 1, {{"merge", "1"}});
+      if (!r.found_feasible) continue;
+      const ValidationReport v = validate(m, r.route);
+      ASSERT_TRUE(v.ok()) << "kind " << kind << " mission " << k << ": " << v.summary();
+      if (r.status != SolveStatus::Optimal) continue;
+      ++proofs;
+      const SolveResult exact = make_planner("exact")->solve(m, StopCondition{}, SolveOptions{});
+      ASSERT_EQ(exact.status, SolveStatus::Optimal);
+      EXPECT_NEAR(v.weight, validate(m, exact.route).weight, 1e-6)
+          << "kind " << kind << " mission " << k;
+    }
+  }
+  EXPECT_GE(proofs, 5);  // most of them reach a merge of every edge in the time
+}
+
 TEST(MergingPlanner, WithAnIterationLimitItIsTheSearchAlone) {
   // Deterministic runs (an iteration limit) are the ILS's: the same route as make_auto_planner.
   RandomMissionOptions twelve;
