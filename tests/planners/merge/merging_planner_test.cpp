@@ -187,17 +187,25 @@ TEST(MergingPlanner, NeverAboveAndUsuallyAtTheOptimum) {
   EXPECT_LE(missed, 1);
 }
 
+// Mission kinds 0-4: a closed tour, a sparse graph (`density`), transit legs, directed times,
+// waypoint profits only; `waypoints` each.
+constexpr int kMissionKinds = 5;
+RandomMissionOptions mission_kind(int kind, int waypoints, double density) {
+  RandomMissionOptions o;
+  o.waypoints = waypoints;
+  o.tour = kind == 0;
+  o.density = kind == 1 ? density : 1.0;
+  o.allow_transit = kind == 2;
+  o.directed = kind == 3;
+  o.node_tasks = kind == 4;
+  o.edge_tasks = kind != 4;
+  return o;
+}
+
 TEST(MergingPlanner, ValidRoutesOnEveryKindOfMission) {
   // Forced on (merge=1): tours, sparse graphs, transit legs, directed times, node profits.
-  for (int kind = 0; kind < 5; ++kind) {
-    RandomMissionOptions o;
-    o.waypoints = 12;
-    o.tour = kind == 0;
-    o.density = kind == 1 ? 0.35 : 1.0;
-    o.allow_transit = kind == 2;
-    o.directed = kind == 3;
-    o.node_tasks = kind == 4;
-    o.edge_tasks = kind != 4;
+  for (int kind = 0; kind < kMissionKinds; ++kind) {
+    const RandomMissionOptions o = mission_kind(kind, 12, 0.35);
     for (std::uint64_t k = 0; k < 4; ++k) {
       const Mission m = random_mission(100 * static_cast<std::uint64_t>(kind) + k, o);
       const SolveResult r = solve_for(m, 0.02, k + 1, {{"merge", "1"}});
@@ -218,15 +226,8 @@ TEST(MergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
   // With time to widen (merge=1): every kind of mission, valid routes, and `optimal` only
   // at the exact planner's proven optimum.
   int proofs = 0;
-  for (int kind = 0; kind < 5; ++kind) {
-    RandomMissionOptions o;
-    o.waypoints = 10;
-    o.tour = kind == 0;
-    o.density = kind == 1 ? 0.4 : 1.0;
-    o.allow_transit = kind == 2;
-    o.directed = kind == 3;
-    o.node_tasks = kind == 4;
-    o.edge_tasks = kind != 4;
+  for (int kind = 0; kind < kMissionKinds; ++kind) {
+    const RandomMissionOptions o = mission_kind(kind, 10, 0.4);
     for (std::uint64_t k = 0; k < 2; ++k) {
       const Mission m = random_mission(500 + 10 * static_cast<std::uint64_t>(kind) + k, o);
       const SolveResult r = solve_for(m, 0.5, k + 1, {{"merge", "1"}});
