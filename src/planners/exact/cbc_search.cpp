@@ -23,10 +23,13 @@
 #include <OsiRowCut.hpp>
 // clang-format on
 #include <cmath>
+#include <cstdlib>
 #include <memory>
 
 #include "auvplan/eval/validator.hpp"
-#include "greedy.hpp"
+#include "lean_search.hpp"
+#include "lp_rounding.hpp"
+#include "search_state.hpp"
 #include "separation.hpp"
 
 namespace auvplan::exact {
@@ -47,86 +50,9 @@ bool integral_objective(const OpModel& model) {
   return true;
 }
 
-// Appends the rows to the LP in one call: OsiClp's addRow copies the whole matrix each time,
-// which made the root loop of dense graphs quadratic in its cuts (a GSEC on the complete
-// G2 graph holds about a thousand non-zeros).
-void add_rows(OsiClpSolverInterface& solver, const std::vector<SparseRow>& rows) {
-  if (rows.empty()) return;
-  std::vector<CoinBigIndex> starts{0};
-  std::vector<int> columns;
-  std::vector<double> elements, lo, hi;
-  starts.reserve(rows.size() + 1);
-  lo.reserve(rows.size());
-  hi.reserve(rows.size());
-  for (const SparseRow& r : rows) {
-    columns.insert(columns.end(), r.idx.begin(), r.idx.end());
-    elements.insert(elements.end(), r.val.begin(), r.val.end());
-    starts.push_back(static_cast<CoinBigIndex>(columns.size()));
-    lo.push_back(std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo);
-    hi.push_back(std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
-  }
-  solver.addRows(static_cast<int>(rows.size()), starts.data(), columns.data(), elements.data(),
-                 lo.data(), hi.data());
-}
-
-// State shared by CBC's clones of the generator and the handler.
-struct Shared {
-  const OpModel* model = nullptr;
-  const StopCondition* stop = nullptr;
-  Separator separator;
-  std::vector<SparseRow> buffer;
-  Route best;
-  double best_weight = -kInfinity;
-  std::int64_t cuts = 0;
-  std::int64_t rejected = 0;
-  std::int64_t node_offset = 0;  // nodes of earlier searches (the iteration limit counts all)
-  // LP heuristic throttle: after many calls without a better route it runs at fewer nodes
-  // (on the OPLib gen4 set it took 40 % of the time once the warm start was optimal).
-  std::int64_t heuristic_ticks = 0;
-  std::int64_t heuristic_fails = 0;
-  int exact_tree_passes = 0;  // exact blossom separation in a tree node's first passes
-  // CBC's LP holds only the core columns (those not fixed at the root): core[k] is the
-  // model column of LP column k, to_core the inverse (-1 outside the core).
-  std::vector<int> core;
-  std::vector<int> to_core;
-  std::vector<double> full;  // scratch: an LP vector expanded to the model's columns
-  explicit Shared(const OpModel& m) : model(&m), separator(m) {
-    core.resize(m.columns().size());
-    for (std::size_t c = 0; c < core.size(); ++c) core[c] = static_cast<int>(c);
-    to_core = core;
-  }
-  // A candidate the guard kills may be a node's integral LP solution, and CBC then fathoms
-  // that node (it has nothing to branch on) with its subtree: the search is a proof only if
-  // no killed candidate weighs more than the best route (+ step). `killed_bound` is the
-  // heaviest killed, `lost_cuts` the cuts that separate them (for the next search's LP).
-  double killed_bound = -kInfinity;
-  std::vector<SparseRow> lost_cuts;
-  int lp_columns() const noexcept { return static_cast<int>(core.size()); }
-  // A row on the model's columns rewritten on the LP's (columns outside the core dropped:
-  // they are zero for the rest of the search).
-  void to_lp(SparseRow& r) const {
-    std::size_t k = 0;
-    for (std::size_t j = 0; j < r.idx.size(); ++j) {
-      const int lp = to_core[static_cast<std::size_t>(r.idx[j])];
-      if (lp < 0) continue;
-      r.idx[k] = lp;
-      r.val[k] = r.val[j];
-      ++k;
-    }
-    r.idx.resize(k);
-    r.val.resize(k);
-  }
-  // An LP vector over the core, expanded to the model's columns (zero outside the core).
-  const double* expand(const double* x, std::vector<double>& into) const {
-    into.assign(to_core.size(), 0.0);
-    for (std::size_t k = 0; k < core.size(); ++k) into[static_cast<std::size_t>(core[k])] = x[k];
-    return into.data();
-  }
-};
-
 class LazyCuts final : public CglCutGenerator {
  public:
-  explicit LazyCuts(std::shared_ptr<Shared> shared) : shared_(std::move(shared)) {}
+  explicit LazyCuts(std::shared_ptr<SearchState> shared) : shared_(std::move(shared)) {}
   CglCutGenerator* clone() const override { return new LazyCuts(*this); }
   void generateCuts(const OsiSolverInterface& si, OsiCuts& cs,
                     const CglTreeInfo info = CglTreeInfo()) override {
@@ -151,12 +77,12 @@ class LazyCuts final : public CglCutGenerator {
   }
 
  private:
-  std::shared_ptr<Shared> shared_;
+  std::shared_ptr<SearchState> shared_;
 };
 
 class Guard final : public CbcEventHandler {
  public:
-  explicit Guard(std::shared_ptr<Shared> shared) : shared_(std::move(shared)) {}
+  explicit Guard(std::shared_ptr<SearchState> shared) : shared_(std::move(shared)) {}
   CbcEventHandler* clone() const override { return new Guard(*this); }
   CbcAction event(CbcEvent which) override {
     if (which == beforeSolution2) {
@@ -198,7 +124,7 @@ class Guard final : public CbcEventHandler {
   }
 
  private:
-  std::shared_ptr<Shared> shared_;
+  std::shared_ptr<SearchState> shared_;
   std::vector<double> full_;
 };
 
@@ -207,7 +133,7 @@ class Guard final : public CbcEventHandler {
 // shortest way, then insert nodes greedily with scores biased by their y values.
 class LpRouteHeuristic final : public CbcHeuristic {
  public:
-  LpRouteHeuristic(CbcModel& cbc, std::shared_ptr<Shared> shared)
+  LpRouteHeuristic(CbcModel& cbc, std::shared_ptr<SearchState> shared)
       : CbcHeuristic(cbc), shared_(std::move(shared)) {
     setHeuristicName("lp-route");
   }
@@ -225,59 +151,10 @@ class LpRouteHeuristic final : public CbcHeuristic {
 
  private:
   int round_lp(double& objective, double* new_solution) {
-    const OpModel& om = *shared_->model;
-    const Mission& m = om.mission();
     const double* lp = model_->solver()->getColSolution();
     if (lp == nullptr || model_->solver()->getNumCols() != shared_->lp_columns()) return 0;
-    const double* x = shared_->expand(lp, full_);
-    const auto n = static_cast<NodeIndex>(om.nodes());
-    const NodeIndex s = om.start();
-    const NodeIndex d = om.destination();
-    const double budget = m.time_available();
-    visited_.assign(static_cast<std::size_t>(n), 0);
-    Route seed;
-    seed.nodes.push_back(s);
-    visited_[static_cast<std::size_t>(s)] = 1;
-    double time = m.node_time(s);
-    NodeIndex cur = s;
-    while (true) {
-      NodeIndex next = -1;
-      double best = 0.05;
-      double leg_best = 0.0;
-      for (const int pi : om.pairs_at(cur)) {
-        const Pair& p = om.pairs()[static_cast<std::size_t>(pi)];
-        const NodeIndex v = p.a == cur ? p.b : p.a;
-        if (v == d || visited_[static_cast<std::size_t>(v)] != 0) continue;
-        const int c = om.directed() ? p.travel[p.a == cur ? 0 : 1] : p.travel[0];
-        if (c < 0 || x[c] <= best) continue;
-        const double leg = om.columns()[static_cast<std::size_t>(c)].time +
-                           (p.task >= 0 ? m.edge(p.edge).task.duration : 0.0);
-        if (time + leg + m.node_time(v) + om.time_to_destination(v) > budget) continue;
-        best = x[c];
-        next = v;
-        leg_best = leg;
-      }
-      if (next < 0) break;
-      time += leg_best + m.node_time(next);
-      visited_[static_cast<std::size_t>(next)] = 1;
-      seed.nodes.push_back(next);
-      cur = next;
-    }
-    // Close by the shortest way; give up when it crosses the walk.
-    for (NodeIndex v = om.toward_destination(cur); v >= 0; v = om.toward_destination(v)) {
-      if (v != d && visited_[static_cast<std::size_t>(v)] != 0) return 0;
-      seed.nodes.push_back(v);
-      if (v == d) break;
-      visited_[static_cast<std::size_t>(v)] = 1;
-    }
-    if (seed.nodes.back() != d) return 0;
-    if (om.closed() && seed.nodes.size() < 4) seed.nodes.clear();
-    bias_.assign(static_cast<std::size_t>(n), 0.2);
-    for (NodeIndex i = 0; i < n; ++i) {
-      const int c = om.node_col(i);
-      if (c >= 0) bias_[static_cast<std::size_t>(i)] += x[c];
-    }
-    const Route route = greedy_route(m, seed, &bias_);
+    const OpModel& om = *shared_->model;
+    const Route route = rounding_.round(om, shared_->expand(lp, full_));
     if (route.nodes.empty()) return 0;
     const std::vector<double> v = om.encode(route);
     if (v.empty()) return 0;
@@ -294,9 +171,8 @@ class LpRouteHeuristic final : public CbcHeuristic {
     return 1;
   }
 
-  std::shared_ptr<Shared> shared_;
-  std::vector<std::uint8_t> visited_;
-  std::vector<double> bias_;
+  std::shared_ptr<SearchState> shared_;
+  LpRounding rounding_;
   std::vector<double> full_;
 };
 
@@ -329,7 +205,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   // The root cutting-plane loop runs here on plain CLP, before CBC: CBC accepts an integral
   // first LP solution without calling the lazy-cut generator (only the guard would see it,
   // and a killed root solution ends CBC's search), and a tight root LP helps its heuristics.
-  auto shared = std::make_shared<Shared>(model);
+  auto shared = std::make_shared<SearchState>(model);
   shared->stop = &stop;
   shared->separator.set_blossoms(params.blossom);
   shared->separator.set_exact_blossoms(params.blossom_exact);
@@ -679,23 +555,36 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     shared->lost_cuts.clear();
     shared->killed_bound = -kInfinity;
   };
-  Pass pass = search(false, automatic && !stop.should_stop(0) ? params.escalate : -1);
-  if (automatic && pass.node_limit && !stop.should_stop(0)) {
-    out.escalated = true;
-    shared->exact_tree_passes = tree_passes;
-    learn_lost();
-    pass = search(true, -1);
-  }
   // A finished search that killed a candidate heavier than the best route may have lost the
   // better route with the killed node (OPLib berlin52-gen4-60 from a warm start of 2085:
   // "optimal" 2085, the optimum is 2089): it searches again, from the best route so far. A
   // search that still loses one, or is stopped, keeps the kill in its bound.
   auto lost_better = [&] { return shared->killed_bound > shared->best_weight + step + 1e-9; };
-  for (int again = 0;
-       again < kLostSearches && pass.finished && lost_better() && !stop.should_stop(0); ++again) {
-    learn_lost();
-    ++out.searched_again;
-    pass = search(out.escalated, -1);
+  Pass pass;
+  if (params.lean) {
+    const LeanOutcome lean =
+        lean_search(solver, *shared, step, params.y_first != 0, params.lean_dense);
+    out.nodes += lean.nodes;
+    shared->node_offset += lean.nodes;
+    pass.finished = lean.finished;
+    pass.bound = lean.bound;
+    out.lean = true;
+    out.lean_dense = lean.dense;
+    out.lean_fallbacks = lean.fallbacks;
+  } else {
+    pass = search(false, automatic && !stop.should_stop(0) ? params.escalate : -1);
+    if (automatic && pass.node_limit && !stop.should_stop(0)) {
+      out.escalated = true;
+      shared->exact_tree_passes = tree_passes;
+      learn_lost();
+      pass = search(true, -1);
+    }
+    for (int again = 0;
+         again < kLostSearches && pass.finished && lost_better() && !stop.should_stop(0); ++again) {
+      learn_lost();
+      ++out.searched_again;
+      pass = search(out.escalated, -1);
+    }
   }
   if (lost_better()) {
     pass.finished = false;

@@ -37,6 +37,9 @@ struct CbcOutcome {
   bool escalated = false;
   /// Searches run again because a killed candidate may have taken a better route with it.
   std::int64_t searched_again = 0;
+  bool lean = false;                ///< the lean tree searched (lean_search.hpp), not CBC
+  bool lean_dense = false;          ///< its node LPs on DenseLp
+  std::int64_t lean_fallbacks = 0;  ///< DenseLp solves re-solved by CLP
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within

@@ -87,6 +87,8 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.escalate = r.get_int("escalate", p.escalate, 1, 1000000000);
   p.blossom_exact_tree = r.get_int("blossom_exact_tree", p.blossom_exact_tree, 0, 1000);
   p.purge_from = r.get_int("purge_from", p.purge_from, 1, 1000000000);
+  p.lean = r.get_bool("lean", p.lean);
+  p.lean_dense = r.get_bool("lean_dense", p.lean_dense);
   r.finish();
   return p;
 }
@@ -144,11 +146,14 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), "
         "{} candidates rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at "
         "the root ({} waypoints by probing in {:.2f} s), {} root cuts kept ({} non-zeros), root "
-        "loop {} rounds to {:.2f} s{}{}\n",
+        "loop {} rounds to {:.2f} s{}{}{}\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
         out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.fixed_one,
         out.probed, out.probe_seconds, out.root_cuts_kept, out.root_cut_elements, out.root_rounds,
         out.root_seconds, out.escalated ? ", escalated to strong branching" : "",
+        out.lean ? fmt::format(", lean tree on {} LPs ({} fallbacks to CLP)",
+                               out.lean_dense ? "dense" : "CLP", out.lean_fallbacks)
+                 : "",
         out.searched_again > 0
             ? fmt::format(", searched again {} times (a rejected candidate outweighed the best)",
                           out.searched_again)

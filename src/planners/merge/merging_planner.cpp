@@ -48,6 +48,7 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   p.start_share = in.get_double("start_share", p.start_share, 0.01, 0.9);
   p.merge_share = in.get_double("merge_share", p.merge_share, 0.01, 1.0);
   p.widen = static_cast<int>(in.get_int("widen", p.widen, 0, 100000));
+  p.lean = in.get_int("lean", p.lean ? 1 : 0, 0, 1) != 0;
   p.search = search::AutoParams::read(in);
   in.finish();
   return p;
@@ -144,7 +145,8 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
   // the best of them (its own `auto` start off: the routes are that start).
   bool proven = false;  // the mission's optimum proven: the last merge had all its edges
   if (!stop.interrupted() && !stop.should_stop(0, 0, best_report->weight)) {
-    auto exact = make_exact_planner({{"warm_start", "false"}});
+    auto exact =
+        make_exact_planner({{"warm_start", "false"}, {"lean", params_.lean ? "true" : "false"}});
     SolveOptions o = options;
     o.verbose = false;
     o.threads = 1;

@@ -27,6 +27,17 @@ SolveResult solve_exact(const Mission& m, StopCondition stop = StopCondition{},
   return planner->solve(m, stop, options);
 }
 
+// A tour of OPLib berlin52-gen4-60 (optimum 2089) collecting 2085.
+Route berlin52_route_of_2085(const Mission& m) {
+  Route warm;
+  for (const int id :
+       {1,  22, 18, 3, 17, 21, 30, 23, 20, 50, 16, 44, 34, 35, 36, 39, 40, 37, 38, 48,
+        24, 5,  15, 6, 4,  25, 26, 27, 28, 12, 43, 10, 8,  41, 19, 45, 32, 49, 1}) {
+    warm.nodes.push_back(m.find(std::to_string(id)));
+  }
+  return warm;
+}
+
 // Compares the exact planner with brute force on `count` random missions of one kind.
 void check_against_brute_force(const RandomKind& kind, std::uint64_t first_seed, int count,
                                const PlannerParams& params = {}) {
@@ -145,6 +156,45 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
   check_against_brute_force({.n = 7, .closed = true}, 1950, 15, cutoff_only);
 }
 
+// The lean tree (one LP solve a node: tour merging's), on its dense LP and on CLP, keeps the
+// search exact on every kind of mission, with and without the `auto` warm start.
+TEST(ExactPlanner, LeanTreeMatchesBruteForce) {
+  for (const char* dense : {"true", "false"}) {
+    SCOPED_TRACE(fmt::format("lean_dense {}", dense));
+    const PlannerParams lean = {{"lean", "true"}, {"lean_dense", dense}};
+    check_against_brute_force({.n = 7}, 3000, 20, lean);
+    check_against_brute_force({.n = 8, .node_tasks = true}, 3100, 15, lean);
+    check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 3200, 15, lean);
+    check_against_brute_force({.n = 6, .node_tasks = true, .allow_transit = true}, 3300, 15, lean);
+    check_against_brute_force({.n = 8, .edge_probability = 0.4}, 3400, 15, lean);
+    check_against_brute_force(
+        {.n = 8, .edge_probability = 0.8, .edge_tasks = false, .node_tasks = true, .closed = true},
+        3500, 15, lean);
+    const PlannerParams cold = {
+        {"lean", "true"}, {"lean_dense", dense}, {"warm_start", "false"}, {"y_first", "0"}};
+    check_against_brute_force({.n = 8, .node_tasks = true}, 3600, 15, cold);
+    check_against_brute_force({.n = 7, .closed = true}, 3700, 15, cold);
+  }
+}
+
+// A larger tree: OPLib berlin52-gen4-60 from a warm start of 2085 (optimum 2089), whose
+// LPs gain and lose many cuts on the way.
+TEST(ExactPlanner, LeanTreeProvesAnOplibOptimum) {
+  const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
+  const Route warm = berlin52_route_of_2085(m);
+  SolveOptions options;
+  options.warm_start = warm;
+  for (const char* dense : {"true", "false"}) {
+    SCOPED_TRACE(fmt::format("lean_dense {}", dense));
+    const SolveResult r =
+        solve_exact(m, StopCondition{},
+                    {{"warm_start", "false"}, {"lean", "true"}, {"lean_dense", dense}}, options);
+    EXPECT_EQ(r.status, SolveStatus::Optimal);
+    EXPECT_NEAR(validate(m, r.route).weight, 2089.0, 1e-9);
+    EXPECT_NEAR(r.bound, 2089.0, 1e-9);
+  }
+}
+
 // Integral weights: root fixing and CBC's cutoff use "a better route is worth at least one
 // more"; node-profit-only missions with integer profits exercise it.
 TEST(ExactPlanner, IntegralWeightsMatchBruteForce) {
@@ -252,12 +302,7 @@ TEST(ExactPlanner, WithoutWarmStartOrHeuristicsStillOptimal) {
 // search again when a killed candidate outweighs its best route.
 TEST(ExactPlanner, KilledCandidateDoesNotLoseTheOptimum) {
   const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
-  Route warm;
-  for (const int id :
-       {1,  22, 18, 3, 17, 21, 30, 23, 20, 50, 16, 44, 34, 35, 36, 39, 40, 37, 38, 48,
-        24, 5,  15, 6, 4,  25, 26, 27, 28, 12, 43, 10, 8,  41, 19, 45, 32, 49, 1}) {
-    warm.nodes.push_back(m.find(std::to_string(id)));
-  }
+  const Route warm = berlin52_route_of_2085(m);
   ASSERT_NEAR(validate(m, warm).weight, 2085.0, 1e-9);
   SolveOptions options;
   options.warm_start = warm;  // and no `auto` run: the same search every time

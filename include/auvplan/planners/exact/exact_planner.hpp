@@ -39,6 +39,12 @@ struct ExactParams {
       2;  ///< blossom_exact_tree: tree-node passes with exact blossoms
   /// purge_from: root rounds after which the slack cuts leave the LP every 10 rounds
   std::int64_t purge_from = 100;
+  /// lean: the lean tree (one LP solve a node, no strong branching) instead of CBC's; for
+  /// small models such as tour merging's unions (docs/planner-exact.md)
+  bool lean = false;
+  /// lean_dense: the lean tree's node LPs on the dense dual simplex when the root LP has at
+  /// most 150 rows (else, or when it fails, on CLP)
+  bool lean_dense = true;
 };
 
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.

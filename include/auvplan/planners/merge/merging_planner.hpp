@@ -48,6 +48,9 @@ struct MergeParams {
   /// optimum, then by twice as many, ... (0: no widening). When the widened union is the
   /// whole mission, that proof is the mission's: the result is Optimal.
   int widen = 5;
+  /// "lean" [0, 1]: the merges' branch-and-cut tree: 1 the exact planner's lean tree (one LP
+  /// solve a node, dense LPs on small unions), 0 CBC's
+  bool lean = true;
   search::AutoParams search;  ///< the ILS's own keys
 
   static MergeParams parse(const PlannerParams& params);

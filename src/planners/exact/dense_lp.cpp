@@ -1,0 +1,540 @@
+#include "dense_lp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+namespace auvplan::exact {
+namespace {
+
+constexpr double kPrimalTolerance = 1e-7;  // a basic value this far outside a bound is infeasible
+constexpr double kDualTolerance = 1e-9;    // a reduced cost this far on the wrong side is one
+constexpr double kHarrisTolerance = 1e-7;  // slack of the ratio test's first pass
+constexpr double kPivotTolerance = 1e-9;   // the smallest pivot element taken
+constexpr double kSingular = 1e-11;        // the smallest pivot of a refactorization
+constexpr double kConsistency = 1e-7;      // row and column pivot must agree this well
+constexpr int kMinRefactor = 50;           // pivots between refactorizations: 2 m, at least this
+
+// Two doubles in one SSE2 / NEON register (GCC's vector extension): the loops below keep
+// two such partial sums, where a plain running sum is bound by the latency of its additions
+// and strict floating point keeps the compiler from splitting it (a pivot of a G1 union's
+// inverse took about twice as long).
+using Twin = double __attribute__((vector_size(16)));
+
+inline Twin load(const double* p) {
+  Twin t;
+  std::memcpy(&t, p, sizeof t);
+  return t;
+}
+inline void store(double* p, Twin t) { std::memcpy(p, &t, sizeof t); }
+
+// v -= f * u over m entries, returning the new |v|^2.
+double subtract_scaled(double* __restrict v, double f, const double* __restrict u, std::size_t m) {
+  const Twin ff = {f, f};
+  Twin s0 = {0.0, 0.0};
+  Twin s1 = {0.0, 0.0};
+  std::size_t c = 0;
+  for (; c + 4 <= m; c += 4) {
+    const Twin a = load(v + c) - ff * load(u + c);
+    const Twin b = load(v + c + 2) - ff * load(u + c + 2);
+    store(v + c, a);
+    store(v + c + 2, b);
+    s0 += a * a;
+    s1 += b * b;
+  }
+  double tail = 0.0;
+  for (; c < m; ++c) {
+    v[c] -= f * u[c];
+    tail += v[c] * v[c];
+  }
+  const Twin s = s0 + s1;
+  return s[0] + s[1] + tail;
+}
+
+double dot(const double* __restrict a, const double* __restrict b, std::size_t m) {
+  Twin s0 = {0.0, 0.0};
+  Twin s1 = {0.0, 0.0};
+  std::size_t c = 0;
+  for (; c + 4 <= m; c += 4) {
+    s0 += load(a + c) * load(b + c);
+    s1 += load(a + c + 2) * load(b + c + 2);
+  }
+  double tail = 0.0;
+  for (; c < m; ++c) tail += a[c] * b[c];
+  const Twin s = s0 + s1;
+  return s[0] + s[1] + tail;
+}
+
+}  // namespace
+
+DenseLp::DenseLp(std::vector<double> cost, std::vector<double> lower, std::vector<double> upper)
+    : n_(static_cast<int>(cost.size())),
+      column_entries_(cost.size()),
+      cost_(std::move(cost)),
+      lo_(std::move(lower)),
+      hi_(std::move(upper)) {
+  const auto n = static_cast<std::size_t>(n_);
+  x_.assign(n, 0.0);
+  d_ = cost_;
+  pos_.assign(n, -1);
+  at_upper_.assign(n, 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    // Dual feasible with no rows: each column at the bound its cost asks for.
+    at_upper_[j] = (cost_[j] < 0.0 && std::isfinite(hi_[j])) || !std::isfinite(lo_[j]) ? 1 : 0;
+    x_[j] = at_upper_[j] != 0 ? hi_[j] : lo_[j];
+    if (!std::isfinite(x_[j])) x_[j] = 0.0;
+  }
+}
+
+double DenseLp::column_dot(int j, const double* v) const {
+  if (j >= n_) return -v[j - n_];
+  double s = 0.0;
+  for (const auto& [r, a] : column_entries_[static_cast<std::size_t>(j)]) {
+    s += a * v[r];
+  }
+  return s;
+}
+
+void DenseLp::ftran(int j, double* out) const {
+  const auto m = static_cast<std::size_t>(m_);
+  if (j >= n_) {
+    const auto c = static_cast<std::size_t>(j - n_);
+    for (std::size_t i = 0; i < m; ++i) out[i] = -inverse_[i * stride_ + c];
+    return;
+  }
+  const auto& entries = column_entries_[static_cast<std::size_t>(j)];
+  for (std::size_t i = 0; i < m; ++i) {
+    const double* row = &inverse_[i * stride_];
+    double s = 0.0;
+    for (const auto& [r, a] : entries) s += row[r] * a;
+    out[i] = s;
+  }
+}
+
+void DenseLp::move_nonbasic(int j, double to) {
+  const double delta = to - x_[static_cast<std::size_t>(j)];
+  x_[static_cast<std::size_t>(j)] = to;
+  if (delta == 0.0 || m_ == 0) return;
+  column_alpha_.resize(static_cast<std::size_t>(m_));
+  ftran(j, column_alpha_.data());
+  for (int i = 0; i < m_; ++i) {
+    x_[static_cast<std::size_t>(basic_[static_cast<std::size_t>(i)])] -=
+        delta * column_alpha_[static_cast<std::size_t>(i)];
+  }
+}
+
+void DenseLp::add_rows(const std::vector<SparseRow>& rows) {
+  if (rows.empty()) return;
+  apply_pending();
+  const int new_m = m_ + static_cast<int>(rows.size());
+  if (stride_ < static_cast<std::size_t>(new_m)) {
+    const std::size_t stride =
+        std::max<std::size_t>(2 * stride_, static_cast<std::size_t>(new_m) + 32);
+    std::vector<double> grown(stride * stride, 0.0);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(m_); ++i) {
+      std::copy_n(&inverse_[i * stride_], m_, &grown[i * stride]);
+    }
+    inverse_ = std::move(grown);
+    stride_ = stride;
+  }
+  for (const SparseRow& row : rows) {
+    const int r = m_;
+    const auto ru = static_cast<std::size_t>(r);
+    auto& entries = row_entries_.emplace_back();
+    double activity = 0.0;
+    for (std::size_t k = 0; k < row.idx.size(); ++k) {
+      if (row.val[k] == 0.0) continue;
+      entries.emplace_back(row.idx[k], row.val[k]);
+      column_entries_[static_cast<std::size_t>(row.idx[k])].emplace_back(r, row.val[k]);
+      activity += row.val[k] * x_[static_cast<std::size_t>(row.idx[k])];
+    }
+    // The new inverse row: (a_B B^-1, -1), a_B the row's coefficients on the basic columns.
+    double* inv = &inverse_[ru * stride_];
+    std::fill_n(inv, r + 1, 0.0);
+    for (int i = 0; i < r; ++i) inverse_row(i)[r] = 0.0;  // the new row's column
+    for (const auto& [j, a] : entries) {
+      const int p = pos_[static_cast<std::size_t>(j)];
+      if (p < 0) continue;
+      const double* src = inverse_row(p);
+      for (int c = 0; c < r; ++c) inv[c] += a * src[c];
+    }
+    inv[r] = -1.0;
+    weight_.push_back(dot(inv, inv, ru + 1));
+    cost_.push_back(0.0);
+    lo_.push_back(row.lo);
+    hi_.push_back(row.hi);
+    x_.push_back(activity);
+    d_.push_back(0.0);
+    at_upper_.push_back(0);
+    pos_.push_back(r);
+    basic_.push_back(n_ + r);
+    m_ = r + 1;
+  }
+}
+
+bool DenseLp::delete_rows(const std::vector<int>& rows) {
+  apply_pending();
+  for (const int r : rows) {
+    if (!row_basic(r)) return false;
+  }
+  std::vector<int> new_index(static_cast<std::size_t>(m_), 0);
+  for (const int r : rows) new_index[static_cast<std::size_t>(r)] = -1;
+  int kept = 0;
+  for (int r = 0; r < m_; ++r) {
+    if (new_index[static_cast<std::size_t>(r)] == 0)
+      new_index[static_cast<std::size_t>(r)] = kept++;
+  }
+  // The variables: columns, then the kept rows' activities.
+  auto var_index = [&](int v) {
+    return v < n_ ? v
+                  : (new_index[static_cast<std::size_t>(v - n_)] < 0
+                         ? -1
+                         : n_ + new_index[static_cast<std::size_t>(v - n_)]);
+  };
+  std::vector<std::vector<std::pair<int, double>>> entries;
+  entries.reserve(static_cast<std::size_t>(kept));
+  for (int r = 0; r < m_; ++r) {
+    if (new_index[static_cast<std::size_t>(r)] >= 0) {
+      entries.push_back(std::move(row_entries_[static_cast<std::size_t>(r)]));
+    }
+  }
+  row_entries_ = std::move(entries);
+  for (auto& column : column_entries_) column.clear();
+  for (std::size_t r = 0; r < row_entries_.size(); ++r) {
+    for (const auto& [j, a] : row_entries_[r]) {
+      column_entries_[static_cast<std::size_t>(j)].emplace_back(static_cast<int>(r), a);
+    }
+  }
+  auto compact = [&](auto& v) {
+    std::size_t w = static_cast<std::size_t>(n_);
+    for (int r = 0; r < m_; ++r) {
+      if (new_index[static_cast<std::size_t>(r)] >= 0) v[w++] = v[static_cast<std::size_t>(n_ + r)];
+    }
+    v.resize(w);
+  };
+  compact(cost_);
+  compact(lo_);
+  compact(hi_);
+  compact(x_);
+  compact(d_);
+  compact(at_upper_);
+  // A removed row's activity is basic with column -e_r, so B is [[B', 0], [b_r, -1]] up to
+  // the order of rows and positions, and B'^-1 is B^-1 without that position's row and that
+  // constraint's column: no refactorization, and the values and reduced costs stay.
+  std::vector<int> basic;
+  std::vector<double> weight;
+  basic.reserve(static_cast<std::size_t>(kept));
+  std::size_t w = 0;
+  for (std::size_t i = 0; i < basic_.size(); ++i) {
+    const int nv = var_index(basic_[i]);
+    if (nv < 0) continue;
+    basic.push_back(nv);
+    weight.push_back(weight_[i]);
+    const double* src = &inverse_[i * stride_];
+    double* dst = &inverse_[w * stride_];
+    std::size_t c2 = 0;
+    for (int c = 0; c < m_; ++c) {
+      if (new_index[static_cast<std::size_t>(c)] >= 0) dst[c2++] = src[c];
+    }
+    ++w;
+  }
+  basic_ = std::move(basic);
+  weight_ = std::move(weight);
+  m_ = kept;
+  pos_.assign(static_cast<std::size_t>(n_ + m_), -1);
+  for (int i = 0; i < m_; ++i)
+    pos_[static_cast<std::size_t>(basic_[static_cast<std::size_t>(i)])] = i;
+  for (std::size_t i = 0; i < w; ++i) {
+    weight_[i] = dot(&inverse_[i * stride_], &inverse_[i * stride_], static_cast<std::size_t>(m_));
+  }
+  return true;
+}
+
+bool DenseLp::set_basis(const std::vector<Place>& columns, const std::vector<Place>& rows) {
+  if (columns.size() != static_cast<std::size_t>(n_) ||
+      rows.size() != static_cast<std::size_t>(m_)) {
+    return false;
+  }
+  basic_.clear();
+  for (int v = 0; v < n_ + m_; ++v) {
+    const Place p =
+        v < n_ ? columns[static_cast<std::size_t>(v)] : rows[static_cast<std::size_t>(v - n_)];
+    const auto vu = static_cast<std::size_t>(v);
+    pos_[vu] = -1;
+    if (p == Place::Basic) {
+      pos_[vu] = static_cast<int>(basic_.size());
+      basic_.push_back(v);
+      continue;
+    }
+    at_upper_[vu] = p == Place::AtUpper ? 1 : 0;
+    if (at_upper_[vu] != 0 && !std::isfinite(hi_[vu])) at_upper_[vu] = 0;
+    if (at_upper_[vu] == 0 && !std::isfinite(lo_[vu])) at_upper_[vu] = 1;
+    x_[vu] = at_upper_[vu] != 0 ? hi_[vu] : lo_[vu];
+  }
+  if (basic_.size() != static_cast<std::size_t>(m_)) return false;
+  return refactor();
+}
+
+void DenseLp::set_column_bounds(int column, double lower, double upper) {
+  const auto j = static_cast<std::size_t>(column);
+  lo_[j] = lower;
+  hi_[j] = upper;
+  if (pos_[j] >= 0) return;  // basic: the next solve sees any infeasibility
+  // Nonbasic: the bound its reduced cost asks for (dual feasibility), or the only one. The
+  // basic values follow in one product at the next solve (a node changes many bounds).
+  at_upper_[j] = lower == upper ? 0 : (d_[j] < 0.0 ? 1 : 0);
+  const double to = at_upper_[j] != 0 ? upper : lower;
+  const double delta = to - x_[j];
+  if (delta == 0.0) return;
+  x_[j] = to;
+  pending_.resize(static_cast<std::size_t>(m_), 0.0);
+  for (const auto& [r, a] : column_entries_[j]) pending_[static_cast<std::size_t>(r)] += a * delta;
+  has_pending_ = true;
+}
+
+void DenseLp::apply_pending() {
+  if (!has_pending_) return;
+  has_pending_ = false;
+  const auto m = static_cast<std::size_t>(m_);
+  pending_.resize(m, 0.0);
+  for (std::size_t i = 0; i < m; ++i) {
+    x_[static_cast<std::size_t>(basic_[i])] -= dot(&inverse_[i * stride_], pending_.data(), m);
+  }
+  std::fill(pending_.begin(), pending_.end(), 0.0);
+}
+
+bool DenseLp::refactor() {
+  const auto m = static_cast<std::size_t>(m_);
+  since_refactor_ = 0;
+  has_pending_ = false;  // compute_values() recomputes every basic value
+  pending_.assign(m, 0.0);
+  if (m == 0) return true;
+  if (stride_ < m) {
+    stride_ = m + 32;
+    inverse_.assign(stride_ * stride_, 0.0);
+  }
+  // Gauss-Jordan with partial pivoting on [B | I] -> [I | B^-1].
+  std::vector<double> b(m * m, 0.0);
+  for (std::size_t k = 0; k < m; ++k) {
+    const int v = basic_[k];
+    if (v >= n_) {
+      b[static_cast<std::size_t>(v - n_) * m + k] = -1.0;
+    } else {
+      for (const auto& [r, a] : column_entries_[static_cast<std::size_t>(v)]) {
+        b[static_cast<std::size_t>(r) * m + k] = a;
+      }
+    }
+  }
+  for (std::size_t i = 0; i < m; ++i) {
+    double* inv = &inverse_[i * stride_];
+    std::fill_n(inv, m, 0.0);
+    inv[i] = 1.0;
+  }
+  for (std::size_t k = 0; k < m; ++k) {
+    std::size_t p = k;
+    for (std::size_t i = k + 1; i < m; ++i) {
+      if (std::abs(b[i * m + k]) > std::abs(b[p * m + k])) p = i;
+    }
+    if (std::abs(b[p * m + k]) < kSingular) return false;
+    if (p != k) {
+      std::swap_ranges(&b[p * m], &b[p * m] + m, &b[k * m]);
+      std::swap_ranges(&inverse_[p * stride_], &inverse_[p * stride_] + m, &inverse_[k * stride_]);
+    }
+    const double scale = 1.0 / b[k * m + k];
+    double* __restrict bk = &b[k * m];
+    double* __restrict ik = &inverse_[k * stride_];
+    for (std::size_t c = 0; c < m; ++c) {
+      bk[c] *= scale;
+      ik[c] *= scale;
+    }
+    for (std::size_t i = 0; i < m; ++i) {
+      if (i == k) continue;
+      const double f = b[i * m + k];
+      if (f == 0.0) continue;
+      double* __restrict bi = &b[i * m];
+      double* __restrict ii = &inverse_[i * stride_];
+      for (std::size_t c = 0; c < m; ++c) {
+        bi[c] -= f * bk[c];
+        ii[c] -= f * ik[c];
+      }
+    }
+  }
+  compute_values();
+  return true;
+}
+
+void DenseLp::compute_values() {
+  const auto m = static_cast<std::size_t>(m_);
+  // x_B = -B^-1 (N x_N): the rows are A x - s = 0.
+  work_.assign(m, 0.0);
+  for (int v = 0; v < n_ + m_; ++v) {
+    const auto vu = static_cast<std::size_t>(v);
+    if (pos_[vu] >= 0 || x_[vu] == 0.0) continue;
+    if (v >= n_) {
+      work_[static_cast<std::size_t>(v - n_)] -= x_[vu];
+    } else {
+      for (const auto& [r, a] : column_entries_[vu])
+        work_[static_cast<std::size_t>(r)] += a * x_[vu];
+    }
+  }
+  std::vector<double> y(m, 0.0);
+  weight_.assign(m, 0.0);
+  for (std::size_t i = 0; i < m; ++i) {
+    const double* inv = &inverse_[i * stride_];
+    x_[static_cast<std::size_t>(basic_[i])] = -dot(inv, work_.data(), m);
+    weight_[i] = dot(inv, inv, m);
+    const double cb = cost_[static_cast<std::size_t>(basic_[i])];
+    if (cb != 0.0) {
+      for (std::size_t c = 0; c < m; ++c) y[c] += cb * inv[c];
+    }
+  }
+  for (int v = 0; v < n_ + m_; ++v) {
+    const auto vu = static_cast<std::size_t>(v);
+    d_[vu] = pos_[vu] >= 0 ? 0.0 : cost_[vu] - column_dot(v, y.data());
+  }
+}
+
+DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
+  apply_pending();
+  const auto m = static_cast<std::size_t>(m_);
+  const int total = n_ + m_;
+  row_alpha_.resize(static_cast<std::size_t>(total));
+  column_alpha_.resize(m);
+  const int refactor_every = std::max(kMinRefactor, 2 * m_);
+  bool fresh = false;  // refactored since the last pivot
+  for (std::int64_t it = 0;; ++it) {
+    if (it >= max_iterations) return Status::Failed;
+    if (since_refactor_ >= refactor_every) {
+      if (!refactor()) return Status::Failed;
+      fresh = true;
+    }
+    // Leaving row: the largest infeasibility scaled by its steepest-edge weight.
+    int r = -1;
+    double best = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+      const auto v = static_cast<std::size_t>(basic_[i]);
+      const double below = lo_[v] - x_[v];
+      const double above = x_[v] - hi_[v];
+      const double infeasibility = std::max(below, above);
+      if (infeasibility <= kPrimalTolerance * (1.0 + std::abs(x_[v]))) continue;
+      const double score = infeasibility * infeasibility / std::max(weight_[i], 1e-12);
+      if (score > best) {
+        best = score;
+        r = static_cast<int>(i);
+      }
+    }
+    if (r < 0) return Status::Optimal;
+    const int leave = basic_[static_cast<std::size_t>(r)];
+    const auto lu = static_cast<std::size_t>(leave);
+    const bool to_lower = x_[lu] < lo_[lu];
+    const double delta = to_lower ? x_[lu] - lo_[lu] : x_[lu] - hi_[lu];
+    // The pivot row alpha_j = (row r of B^-1) a_j of the nonbasic variables.
+    const double* rho = inverse_row(r);
+    std::fill_n(row_alpha_.begin(), n_, 0.0);
+    for (std::size_t c = 0; c < m; ++c) {
+      const double f = rho[c];
+      if (f == 0.0) continue;
+      for (const auto& [j, a] : row_entries_[c]) row_alpha_[static_cast<std::size_t>(j)] += f * a;
+      row_alpha_[static_cast<std::size_t>(n_) + c] = -f;
+    }
+    for (std::size_t c = 0; c < m; ++c) {
+      if (rho[c] == 0.0) row_alpha_[static_cast<std::size_t>(n_) + c] = 0.0;
+    }
+    // Harris's two-pass ratio test: the largest step with every reduced cost within the
+    // tolerance, then the largest pivot among the ratios within it.
+    auto ratio_of = [&](std::size_t j, double slack) {
+      const double a = row_alpha_[j];
+      const double s = to_lower ? -a : a;  // > 0: raising x_j moves x_leave towards its bound
+      if (at_upper_[j] == 0 && s > kPivotTolerance) return (std::max(d_[j], 0.0) + slack) / s;
+      if (at_upper_[j] != 0 && s < -kPivotTolerance) return (std::max(-d_[j], 0.0) + slack) / -s;
+      return -1.0;
+    };
+    double max_step = -1.0;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
+      if (pos_[j] >= 0 || lo_[j] == hi_[j]) continue;
+      const double t = ratio_of(j, kHarrisTolerance);
+      if (t >= 0.0 && (max_step < 0.0 || t < max_step)) max_step = t;
+    }
+    if (max_step < 0.0) {
+      // Dual unbounded: the LP is infeasible, unless the updates drifted.
+      if (fresh) return Status::Infeasible;
+      if (!refactor()) return Status::Failed;
+      fresh = true;
+      continue;
+    }
+    int q = -1;
+    double largest = 0.0;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
+      if (pos_[j] >= 0 || lo_[j] == hi_[j]) continue;
+      const double t = ratio_of(j, 0.0);
+      if (t < 0.0 || t > max_step) continue;
+      if (std::abs(row_alpha_[j]) > largest) {
+        largest = std::abs(row_alpha_[j]);
+        q = static_cast<int>(j);
+      }
+    }
+    if (q < 0) return Status::Failed;
+    const auto qu = static_cast<std::size_t>(q);
+    ftran(q, column_alpha_.data());
+    const double pivot = column_alpha_[static_cast<std::size_t>(r)];
+    if (std::abs(pivot - row_alpha_[qu]) > kConsistency * (1.0 + std::abs(pivot)) ||
+        std::abs(pivot) < kPivotTolerance) {
+      if (fresh) return Status::Failed;
+      if (!refactor()) return Status::Failed;
+      fresh = true;
+      continue;
+    }
+    const double theta_d = d_[qu] / row_alpha_[qu];
+    const double theta_p = delta / pivot;
+    for (std::size_t i = 0; i < m; ++i) {
+      x_[static_cast<std::size_t>(basic_[i])] -= theta_p * column_alpha_[i];
+    }
+    x_[qu] += theta_p;
+    x_[lu] = to_lower ? lo_[lu] : hi_[lu];
+    for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
+      if (pos_[j] < 0 && row_alpha_[j] != 0.0) d_[j] -= theta_d * row_alpha_[j];
+    }
+    d_[qu] = 0.0;
+    d_[lu] = -theta_d;
+    pos_[qu] = r;
+    pos_[lu] = -1;
+    at_upper_[lu] = to_lower ? 0 : 1;
+    basic_[static_cast<std::size_t>(r)] = q;
+    // B^-1 after the pivot, and the steepest-edge weights from its rows.
+    double* pr = inverse_row(r);
+    const double inv_pivot = 1.0 / pivot;
+    for (std::size_t c = 0; c < m; ++c) pr[c] *= inv_pivot;
+    weight_[static_cast<std::size_t>(r)] = dot(pr, pr, m);
+    for (std::size_t i = 0; i < m; ++i) {
+      const double f = column_alpha_[i];
+      if (i == static_cast<std::size_t>(r) || f == 0.0) continue;
+      weight_[i] = subtract_scaled(&inverse_[i * stride_], f, pr, m);
+    }
+    // Reduced costs the Harris step left slightly on the wrong side: a boxed variable
+    // moves to its other bound, any other is taken as zero.
+    for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
+      if (pos_[j] >= 0 || lo_[j] == hi_[j]) continue;
+      const bool wrong = at_upper_[j] == 0 ? d_[j] < -kDualTolerance : d_[j] > kDualTolerance;
+      if (!wrong) continue;
+      const double other = at_upper_[j] == 0 ? hi_[j] : lo_[j];
+      if (std::isfinite(other)) {
+        at_upper_[j] = at_upper_[j] == 0 ? 1 : 0;
+        move_nonbasic(static_cast<int>(j), other);
+      } else {
+        d_[j] = 0.0;
+      }
+    }
+    ++iterations_;
+    ++since_refactor_;
+    fresh = false;
+  }
+}
+
+double DenseLp::objective() const {
+  double s = 0.0;
+  for (std::size_t j = 0; j < static_cast<std::size_t>(n_); ++j) s += cost_[j] * x_[j];
+  return s;
+}
+
+}  // namespace auvplan::exact

@@ -1,0 +1,88 @@
+#pragma once
+// A bounded dual simplex for the small LPs of the lean branch-and-cut tree: min c x subject
+// to lo_r <= a_r x <= hi_r and l <= x <= u, with the basis inverse held as an explicit dense
+// matrix. A node of the tree changes a few column bounds or appends a few cut rows, and the
+// dual simplex goes on from the basis it holds: no start-up, no factorization to rebuild.
+// On a G1 union's LP (about 90 rows, 170 columns) a re-solve after a bound change takes
+// about 60-80 us against CLP's 250-300 us (CLP's fixed cost a solve is ~100 us, and
+// ~20 us an iteration at this size). Not a general LP solver: when a basis goes singular or
+// a solve runs out of iterations it says so (Status::Failed) and the caller falls back to
+// CLP; docs/planner-exact.md, "lean tree".
+
+#include <cstdint>
+#include <vector>
+
+#include "op_model.hpp"
+
+namespace auvplan::exact {
+
+class DenseLp {
+ public:
+  enum class Status { Optimal, Infeasible, Failed };
+  /// Where a variable (column or row activity) is in the basis.
+  enum class Place : std::uint8_t { Basic, AtLower, AtUpper };
+
+  /// The LP with `columns` structural variables and no rows; `cost` is minimised.
+  DenseLp(std::vector<double> cost, std::vector<double> lower, std::vector<double> upper);
+
+  /// Appends rows; each row's activity becomes basic (the basis stays dual feasible).
+  void add_rows(const std::vector<SparseRow>& rows);
+  /// Removes rows whose activities are basic (the basis of the rest stays optimal). False,
+  /// and nothing removed, when one of them is nonbasic. `rows` sorted ascending.
+  bool delete_rows(const std::vector<int>& rows);
+  /// Sets a basis (a place for every column, then every row) and refactors; false when it
+  /// is not one (wrong count of basic variables, or singular).
+  bool set_basis(const std::vector<Place>& columns, const std::vector<Place>& rows);
+  void set_column_bounds(int column, double lower, double upper);
+
+  /// Dual simplex from the current basis; at most `max_iterations` pivots.
+  Status solve(std::int64_t max_iterations);
+
+  int rows() const noexcept { return m_; }
+  int columns() const noexcept { return n_; }
+  double objective() const;
+  /// Column values (size columns()).
+  const double* solution() const noexcept { return x_.data(); }
+  /// Reduced costs of the columns (min form: >= 0 at lower, <= 0 at upper).
+  const double* reduced_costs() const noexcept { return d_.data(); }
+  double row_activity(int row) const { return x_[static_cast<std::size_t>(n_ + row)]; }
+  bool row_basic(int row) const { return pos_[static_cast<std::size_t>(n_ + row)] >= 0; }
+  double column_lower(int column) const { return lo_[static_cast<std::size_t>(column)]; }
+  double column_upper(int column) const { return hi_[static_cast<std::size_t>(column)]; }
+  std::int64_t iterations() const noexcept { return iterations_; }
+
+ private:
+  bool refactor();
+  void compute_values();
+  double column_dot(int j, const double* v) const;
+  void ftran(int j, double* out) const;  // out = B^-1 a_j
+  void move_nonbasic(int j, double to);  // x_j := to, x_B updated
+  void apply_pending();                  // x_B after set_column_bounds' moves
+  double* inverse_row(int i) { return &inverse_[static_cast<std::size_t>(i) * stride_]; }
+  const double* inverse_row(int i) const {
+    return &inverse_[static_cast<std::size_t>(i) * stride_];
+  }
+
+  int n_ = 0;  // structural columns; variable n_ + r is row r's activity
+  int m_ = 0;
+  // Rows, sparse, and the same entries by column.
+  std::vector<std::vector<std::pair<int, double>>> row_entries_;
+  std::vector<std::vector<std::pair<int, double>>> column_entries_;
+  std::vector<double> cost_;  // every variable (rows: 0)
+  std::vector<double> lo_, hi_;
+  std::vector<double> x_, d_;
+  std::vector<int> basic_;  // row position -> variable
+  std::vector<int> pos_;    // variable -> row position, -1 when nonbasic
+  std::vector<std::uint8_t> at_upper_;
+  std::vector<double> inverse_;  // m_ x m_, row-major with `stride_`
+  std::vector<double> weight_;   // dual steepest-edge weights: |row i of B^-1|^2
+  std::size_t stride_ = 0;
+  std::int64_t iterations_ = 0;
+  int since_refactor_ = 0;
+  std::vector<double> pending_;  // sum of a_j x (change of x_j) not yet in x_B
+  bool has_pending_ = false;
+  // Scratch.
+  std::vector<double> row_alpha_, column_alpha_, work_;
+};
+
+}  // namespace auvplan::exact

@@ -1,0 +1,421 @@
+#include "lean_search.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <utility>
+
+#include "auvplan/eval/validator.hpp"
+#include "dense_lp.hpp"
+#include "lp_rounding.hpp"
+
+namespace auvplan::exact {
+namespace {
+
+constexpr int kMinTreeCuts = 30;    // tree cuts kept in the LP before the slack ones leave
+constexpr double kIntegral = 1e-6;  // a column this close to 0 or 1 is integral
+// Re-solves with new cuts a node at a fractional point: more rounds tighten a node's bound
+// but cost more than the nodes they save (G1 union seed 8: 1 round 0.25 s to the proof,
+// 3: 0.33 s, 25: 0.38 s, none: 0.36 s with 2.5x the nodes).
+constexpr int kCutRounds = 1;
+// Re-solves at an integral point whose cuts do not change the LP (numerical trouble): then
+// the node is left unresolved, its bound kept, rather than looping.
+constexpr int kIntegralRounds = 100;
+
+struct Fix {
+  int column = 0;
+  double value = 0.0;
+};
+
+// An open node: the fixings from the root, its parent's LP bound, and how far its last
+// fixing moved the parent's value of that column (for the pseudo-costs).
+struct OpenNode {
+  double bound = kInfinity;
+  std::vector<Fix> fixes;
+  double moved = 0.0;
+};
+
+// Pseudo-costs: the mean loss of LP bound per unit a branch moves a column, down and up.
+class PseudoCosts {
+ public:
+  explicit PseudoCosts(int columns)
+      : sum_(2 * static_cast<std::size_t>(columns), 0.0),
+        count_(2 * static_cast<std::size_t>(columns), 0) {}
+  void record(const Fix& fix, double moved, double loss) {
+    if (moved < kTiny) return;
+    const std::size_t k = slot(fix.column, fix.value > 0.5);
+    sum_[k] += std::max(0.0, loss) / moved;
+    ++count_[k];
+    total_ += std::max(0.0, loss) / moved;
+    ++records_;
+  }
+  /// The product score of branching on a column at value v (larger is better).
+  double score(int column, double v) const {
+    const double down = estimate(slot(column, false)) * v;
+    const double up = estimate(slot(column, true)) * (1.0 - v);
+    return std::max(down, kTiny) * std::max(up, kTiny);
+  }
+
+ private:
+  static constexpr double kTiny = 1e-6;
+  static std::size_t slot(int column, bool up) {
+    return 2 * static_cast<std::size_t>(column) + (up ? 1 : 0);
+  }
+  double estimate(std::size_t k) const {
+    if (count_[k] > 0) return sum_[k] / count_[k];
+    return records_ > 0 ? total_ / static_cast<double>(records_) : 1.0;
+  }
+  std::vector<double> sum_;
+  std::vector<int> count_;
+  double total_ = 0.0;
+  std::int64_t records_ = 0;
+};
+
+// The node LPs: the dense dual simplex when it can, CLP's when it cannot (a singular basis or
+// a solve out of iterations: then CLP re-solves and the dense LP restarts from its basis).
+// Both hold the same bounds and rows throughout.
+class NodeLp {
+ public:
+  enum class Result { Optimal, Infeasible, Unsure };
+
+  NodeLp(OsiClpSolverInterface& solver, bool dense)
+      : solver_(solver), use_dense_(dense && solver.getNumRows() <= kDenseRows) {
+    if (use_dense_) reload();
+  }
+
+  void set_bounds(int column, double lower, double upper) {
+    solver_.setColBounds(column, lower, upper);
+    if (dense_) dense_->set_column_bounds(column, lower, upper);
+  }
+  void add_rows(const std::vector<SparseRow>& rows) {
+    exact::add_rows(solver_, rows);
+    if (dense_) dense_->add_rows(rows);
+  }
+  int rows() const { return solver_.getNumRows(); }
+  /// Removes the rows from `first` on that are slack at the current solution.
+  void purge_slack_rows(int first) {
+    slack_.clear();
+    const int m = rows();
+    const double* lower = solver_.getRowLower();
+    const double* upper = solver_.getRowUpper();
+    for (int r = first; r < m; ++r) {
+      const double a = activity(r);
+      if (a >= upper[r] - 1e-6 || a <= lower[r] + 1e-6) continue;
+      if (dense_ && !dense_->row_basic(r)) continue;
+      slack_.push_back(r);
+    }
+    if (slack_.empty()) return;
+    solver_.deleteRows(static_cast<int>(slack_.size()), slack_.data());
+    if (dense_ && !dense_->delete_rows(slack_)) dense_.reset();  // CLP until the next reload
+  }
+
+  Result solve() {
+    if (use_dense_ && !dense_) reload();
+    if (dense_) {
+      from_dense_ = true;
+      switch (dense_->solve(kDenseIterations)) {
+        case DenseLp::Status::Optimal:
+          return Result::Optimal;
+        case DenseLp::Status::Infeasible:
+          return Result::Infeasible;
+        case DenseLp::Status::Failed:
+          ++fallbacks_;
+          dense_.reset();
+          break;
+      }
+    }
+    from_dense_ = false;
+    solver_.resolve();
+    if (solver_.isProvenOptimal()) {
+      if (use_dense_) reload();
+      return Result::Optimal;
+    }
+    if (solver_.isProvenPrimalInfeasible() || solver_.isProvenDualInfeasible()) {
+      return Result::Infeasible;
+    }
+    return Result::Unsure;
+  }
+  double objective() const { return from_dense_ ? dense_->objective() : solver_.getObjValue(); }
+  const double* solution() const {
+    return from_dense_ ? dense_->solution() : solver_.getColSolution();
+  }
+  const double* reduced_costs() const {
+    return from_dense_ ? dense_->reduced_costs() : solver_.getReducedCost();
+  }
+  std::int64_t fallbacks() const noexcept { return fallbacks_; }
+  bool dense() const noexcept { return use_dense_; }
+
+ private:
+  static constexpr std::int64_t kDenseIterations = 5000;
+  // Above this many rows the explicit inverse outgrows the cache and CLP's sparse LU is
+  // faster (G2 unions, about 230 rows: 50 us a pivot against CLP's ~20 us).
+  static constexpr int kDenseRows = 150;
+
+  double activity(int r) const {
+    return from_dense_ ? dense_->row_activity(r) : solver_.getRowActivity()[r];
+  }
+  // The dense LP from CLP's LP and its current basis (CLP's last solution decides the bound
+  // of each nonbasic variable).
+  void reload() {
+    from_dense_ = false;
+    const int n = solver_.getNumCols();
+    const int m = solver_.getNumRows();
+    const double* obj = solver_.getObjCoefficients();
+    const double* cl = solver_.getColLower();
+    const double* cu = solver_.getColUpper();
+    dense_ =
+        std::make_unique<DenseLp>(std::vector<double>(obj, obj + n),
+                                  std::vector<double>(cl, cl + n), std::vector<double>(cu, cu + n));
+    const CoinPackedMatrix* by_row = solver_.getMatrixByRow();
+    const double* rl = solver_.getRowLower();
+    const double* ru = solver_.getRowUpper();
+    std::vector<SparseRow> rows(static_cast<std::size_t>(m));
+    for (int r = 0; r < m; ++r) {
+      const CoinShallowPackedVector v = by_row->getVector(r);
+      SparseRow& row = rows[static_cast<std::size_t>(r)];
+      row.idx.assign(v.getIndices(), v.getIndices() + v.getNumElements());
+      row.val.assign(v.getElements(), v.getElements() + v.getNumElements());
+      row.lo = rl[r] <= -COIN_DBL_MAX ? -kInfinity : rl[r];
+      row.hi = ru[r] >= COIN_DBL_MAX ? kInfinity : ru[r];
+    }
+    dense_->add_rows(rows);
+    std::vector<int> cstat(static_cast<std::size_t>(n)), rstat(static_cast<std::size_t>(m));
+    solver_.getBasisStatus(cstat.data(), rstat.data());
+    const double* x = solver_.getColSolution();
+    const double* act = solver_.getRowActivity();
+    auto place = [](int status, double value, double upper) {
+      if (status == 1) return DenseLp::Place::Basic;
+      return value >= upper - 1e-9 ? DenseLp::Place::AtUpper : DenseLp::Place::AtLower;
+    };
+    std::vector<DenseLp::Place> cp(static_cast<std::size_t>(n)), rp(static_cast<std::size_t>(m));
+    for (int j = 0; j < n; ++j)
+      cp[static_cast<std::size_t>(j)] = place(cstat[static_cast<std::size_t>(j)], x[j], cu[j]);
+    for (int r = 0; r < m; ++r)
+      rp[static_cast<std::size_t>(r)] = place(rstat[static_cast<std::size_t>(r)], act[r], ru[r]);
+    if (!dense_->set_basis(cp, rp)) dense_.reset();
+  }
+
+  OsiClpSolverInterface& solver_;
+  bool use_dense_ = false;
+  bool from_dense_ = false;
+  std::unique_ptr<DenseLp> dense_;
+  std::vector<int> slack_;
+  std::int64_t fallbacks_ = 0;
+};
+
+}  // namespace
+
+LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, double step,
+                        bool y_first, bool dense) {
+  const OpModel& model = *state.model;
+  const StopCondition& stop = *state.stop;
+  const int ncols = state.lp_columns();
+  const std::vector<double> lo0(solver.getColLower(), solver.getColLower() + ncols);
+  const std::vector<double> hi0(solver.getColUpper(), solver.getColUpper() + ncols);
+  std::vector<std::uint8_t> is_node(static_cast<std::size_t>(ncols), 0);
+  for (int k = 0; k < ncols; ++k) {
+    const Column& c =
+        model.columns()[static_cast<std::size_t>(state.core[static_cast<std::size_t>(k)])];
+    is_node[static_cast<std::size_t>(k)] = c.kind == ColumnKind::Node ? 1 : 0;
+  }
+
+  // Exact (Gomory-Hu) blossoms cost more than they save in a tree, as in CBC's first search.
+  state.separator.set_exact_blossoms(false);
+  const int base_rows = solver.getNumRows();
+  NodeLp lp(solver, dense);
+  // The tree's cuts that are slack at a node's LP solution leave when there are more than
+  // kMinTreeCuts: every re-solve drags them along (a G1 union on CLP: 0.5 ms a re-solve with
+  // 90 rows, 3.7 ms with 785).
+  auto purge = [&] {
+    if (lp.rows() - base_rows > kMinTreeCuts) lp.purge_slack_rows(base_rows);
+  };
+  LeanOutcome out;
+  PseudoCosts costs(ncols);
+  LpRounding rounding;
+  std::vector<SparseRow> cuts;
+  std::vector<double> full;
+  std::vector<int> applied;  // columns whose bounds the current node changed
+  std::vector<double> have_lo = lo0, have_hi = hi0, want_lo = lo0, want_hi = hi0;
+  std::vector<OpenNode> open;
+  std::optional<OpenNode> plunge = OpenNode{};  // the root
+  double unsure = -kInfinity;  // bound of nodes whose LP ended neither optimal nor infeasible
+  auto pruned_at = [&] {
+    return state.best_weight + step + 1e-9 * std::max(1.0, std::abs(state.best_weight));
+  };
+  auto offer = [&](Route route) {
+    if (route.nodes.empty() || !validate(model.mission(), route).ok()) return false;
+    const std::vector<double> v = model.encode(route);
+    if (v.empty()) return false;
+    const double w = model.weight_of(v.data());
+    if (w <= state.best_weight) return false;
+    state.best_weight = w;
+    state.best = std::move(route);
+    return true;
+  };
+
+  bool stopped = false;
+  while (plunge || !open.empty()) {
+    OpenNode node;
+    if (plunge) {
+      node = std::move(*plunge);
+      plunge.reset();
+    } else {
+      // Best bound first between plunges.
+      std::size_t pick = 0;
+      for (std::size_t k = 1; k < open.size(); ++k) {
+        if (open[k].bound > open[pick].bound) pick = k;
+      }
+      node = std::move(open[pick]);
+      open[pick] = std::move(open.back());
+      open.pop_back();
+    }
+    if (node.bound <= pruned_at()) continue;
+    if (stop.should_stop(state.node_offset + out.nodes, 0, state.best_weight)) {
+      open.push_back(std::move(node));
+      stopped = true;
+      break;
+    }
+    ++out.nodes;
+    // The node's bounds: only those that differ from the LP's change.
+    for (const int c : applied) {
+      want_lo[static_cast<std::size_t>(c)] = lo0[static_cast<std::size_t>(c)];
+      want_hi[static_cast<std::size_t>(c)] = hi0[static_cast<std::size_t>(c)];
+    }
+    std::vector<int> changed = applied;
+    applied.clear();
+    for (const Fix& f : node.fixes) {
+      want_lo[static_cast<std::size_t>(f.column)] = f.value;
+      want_hi[static_cast<std::size_t>(f.column)] = f.value;
+      applied.push_back(f.column);
+      changed.push_back(f.column);
+    }
+    for (const int c : changed) {
+      const auto cu = static_cast<std::size_t>(c);
+      if (have_lo[cu] == want_lo[cu] && have_hi[cu] == want_hi[cu]) continue;
+      have_lo[cu] = want_lo[cu];
+      have_hi[cu] = want_hi[cu];
+      lp.set_bounds(c, want_lo[cu], want_hi[cu]);
+    }
+
+    // The node's LP, cut until no cut is violated (an integral point always, a fractional
+    // one for kCutRounds re-solves at most).
+    bool prune = false;
+    bool integral = false;
+    double objective = 0.0;
+    for (int round = 0;; ++round) {
+      const NodeLp::Result result = lp.solve();
+      if (result != NodeLp::Result::Optimal) {
+        if (result == NodeLp::Result::Unsure) unsure = std::max(unsure, node.bound);
+        prune = true;
+        break;
+      }
+      objective = -lp.objective();
+      if (round == 0 && !node.fixes.empty() && node.bound < kInfinity) {
+        costs.record(node.fixes.back(), node.moved, node.bound - objective);
+      }
+      if (objective <= pruned_at()) {
+        prune = true;
+        break;
+      }
+      const double* x = lp.solution();
+      integral =
+          std::all_of(x, x + ncols, [](double v) { return v < kIntegral || v > 1.0 - kIntegral; });
+      if (!integral && round >= kCutRounds) break;
+      cuts.clear();
+      if (state.separator.separate(state.expand(x, full), cuts) == 0) break;
+      if (round >= kIntegralRounds) {
+        unsure = std::max(unsure, node.bound);
+        prune = true;
+        break;
+      }
+      for (SparseRow& r : cuts) state.to_lp(r);
+      lp.add_rows(cuts);
+      state.cuts += static_cast<std::int64_t>(cuts.size());
+      if (stop.should_stop(state.node_offset + out.nodes, 0, state.best_weight)) {
+        unsure = std::max(unsure, node.bound);
+        prune = true;
+        stopped = true;
+        break;
+      }
+    }
+    if (stopped) break;
+    if (prune) continue;
+    std::vector<double> xs(lp.solution(), lp.solution() + ncols);
+    // Reduced-cost fixing for the node's subtree: a column whose reduced cost alone takes
+    // the bound to the best route (+ step) keeps its value below this node.
+    if (state.best_weight > -kInfinity) {
+      const double gap = objective - pruned_at();
+      const double* rc = lp.reduced_costs();
+      for (int k = 0; k < ncols; ++k) {
+        if (have_lo[static_cast<std::size_t>(k)] == have_hi[static_cast<std::size_t>(k)]) continue;
+        if (xs[static_cast<std::size_t>(k)] < kIntegral && rc[k] > gap) {
+          node.fixes.push_back({k, 0.0});
+        } else if (xs[static_cast<std::size_t>(k)] > 1.0 - kIntegral && -rc[k] > gap) {
+          node.fixes.push_back({k, 1.0});
+        }
+      }
+    }
+    purge();
+    const double* x = xs.data();
+    const double* xf = state.expand(x, full);
+    if (integral) {
+      // No cut is violated, so this is a route (the separator cuts off every other
+      // integral point); one that is not is a killed candidate, as in CBC's guard.
+      if (!offer(model.extract_route(xf))) {
+        if (objective > state.best_weight) {
+          ++state.rejected;
+          state.killed_bound = std::max(state.killed_bound, objective);
+        }
+      }
+      continue;
+    }
+    // The rounding, throttled like CBC's heuristic after many calls without a better route.
+    const std::int64_t interval = 1 + std::min<std::int64_t>(199, state.heuristic_fails / 10);
+    if (++state.heuristic_ticks % interval == 0) {
+      const bool better = offer(rounding.round(model, xf));
+      state.heuristic_fails = better ? 0 : state.heuristic_fails + 1;
+      if (better && objective <= pruned_at()) continue;
+    }
+    // Branch on the fractional waypoint (y_first) or column of the best pseudo-cost score;
+    // the nearer value first.
+    int column = -1;
+    double best_score = -1.0;
+    for (int pass = y_first ? 0 : 1; pass < 2 && column < 0; ++pass) {
+      for (int k = 0; k < ncols; ++k) {
+        if (pass == 0 && is_node[static_cast<std::size_t>(k)] == 0) continue;
+        if (x[k] < kIntegral || x[k] > 1.0 - kIntegral) continue;
+        const double score = costs.score(k, x[k]);
+        if (score > best_score) {
+          best_score = score;
+          column = k;
+        }
+      }
+    }
+    if (column < 0) continue;  // cannot happen: not integral
+    const double v = x[column];
+    const double nearer = v >= 0.5 ? 1.0 : 0.0;
+    OpenNode other{objective, node.fixes, nearer > 0.5 ? v : 1.0 - v};
+    other.fixes.push_back({column, 1.0 - nearer});
+    open.push_back(std::move(other));
+    node.fixes.push_back({column, nearer});
+    node.bound = objective;
+    node.moved = nearer > 0.5 ? 1.0 - v : v;
+    plunge = std::move(node);
+  }
+  for (const int c : applied) {
+    lp.set_bounds(c, lo0[static_cast<std::size_t>(c)], hi0[static_cast<std::size_t>(c)]);
+  }
+
+  out.fallbacks = lp.fallbacks();
+  out.dense = lp.dense();
+  out.finished = !stopped && unsure == -kInfinity;
+  out.bound = std::max(state.best_weight, unsure);
+  if (plunge) out.bound = std::max(out.bound, plunge->bound);
+  for (const OpenNode& n : open) {
+    if (n.bound > pruned_at()) out.bound = std::max(out.bound, n.bound);
+  }
+  return out;
+}
+
+}  // namespace auvplan::exact

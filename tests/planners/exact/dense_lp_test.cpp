@@ -1,0 +1,191 @@
+// The dense dual simplex against CLP: the same optimal objective on random bounded LPs of
+// every row type, after bound changes and row additions re-solved from the basis it holds,
+// after removing rows whose activities are basic; an infeasible LP is infeasible.
+#include "planners/exact/dense_lp.hpp"
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <ClpSimplex.hpp>
+#include <OsiClpSolverInterface.hpp>
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "auvplan/model/rng.hpp"
+#include "planners/exact/search_state.hpp"
+
+namespace auvplan {
+namespace {
+
+using exact::DenseLp;
+using exact::SparseRow;
+
+// A random row over a few of the columns: <=, >=, = or ranged, feasible at a random 0/1-ish
+// point so that most LPs have a solution.
+SparseRow random_row(Rng& rng, int columns, const std::vector<double>& point) {
+  SparseRow row;
+  const int size = static_cast<int>(rng.between(2, std::min(columns, 8)));
+  for (int k = 0; k < size; ++k) {
+    const int j = static_cast<int>(rng.below(static_cast<std::uint64_t>(columns)));
+    if (std::find(row.idx.begin(), row.idx.end(), j) != row.idx.end()) continue;
+    row.idx.push_back(j);
+    row.val.push_back(static_cast<double>(rng.between(-3, 4)) + (rng.chance(0.3) ? 0.5 : 0.0));
+  }
+  double at = 0.0;
+  for (std::size_t k = 0; k < row.idx.size(); ++k) {
+    at += row.val[k] * point[static_cast<std::size_t>(row.idx[k])];
+  }
+  switch (rng.below(4)) {
+    case 0:
+      row.lo = -kInfinity;
+      row.hi = at + rng.uniform(0.0, 1.0);
+      break;
+    case 1:
+      row.lo = at - rng.uniform(0.0, 1.0);
+      row.hi = kInfinity;
+      break;
+    case 2:
+      row.lo = row.hi = at;
+      break;
+    default:
+      row.lo = at - rng.uniform(0.0, 1.0);
+      row.hi = at + rng.uniform(0.0, 1.0);
+  }
+  return row;
+}
+
+void add_rows_to_clp(OsiClpSolverInterface& clp, const std::vector<SparseRow>& rows) {
+  exact::add_rows(clp, rows);
+}
+
+// CLP's verdict and objective.
+bool clp_solve(OsiClpSolverInterface& clp, double& objective) {
+  clp.resolve();
+  if (!clp.isProvenOptimal()) return false;
+  objective = clp.getObjValue();
+  return true;
+}
+
+void expect_same(DenseLp& dense, OsiClpSolverInterface& clp, const std::string& what) {
+  double clp_objective = 0.0;
+  const bool clp_optimal = clp_solve(clp, clp_objective);
+  const DenseLp::Status status = dense.solve(100000);
+  ASSERT_NE(status, DenseLp::Status::Failed) << what;
+  ASSERT_EQ(status == DenseLp::Status::Optimal, clp_optimal) << what;
+  if (!clp_optimal) return;
+  EXPECT_NEAR(dense.objective(), clp_objective, 1e-6 * (1.0 + std::abs(clp_objective))) << what;
+  // The solution is feasible for the rows and bounds.
+  for (int j = 0; j < dense.columns(); ++j) {
+    EXPECT_GE(dense.solution()[j], dense.column_lower(j) - 1e-7) << what;
+    EXPECT_LE(dense.solution()[j], dense.column_upper(j) + 1e-7) << what;
+  }
+  const CoinPackedMatrix* rows = clp.getMatrixByRow();
+  for (int r = 0; r < clp.getNumRows(); ++r) {
+    const CoinShallowPackedVector v = rows->getVector(r);
+    double a = 0.0;
+    for (int k = 0; k < v.getNumElements(); ++k) {
+      a += v.getElements()[k] * dense.solution()[v.getIndices()[k]];
+    }
+    EXPECT_NEAR(a, dense.row_activity(r), 1e-6) << what;
+    EXPECT_GE(a, clp.getRowLower()[r] - 1e-6) << what << " row " << r;
+    EXPECT_LE(a, clp.getRowUpper()[r] + 1e-6) << what << " row " << r;
+  }
+}
+
+TEST(DenseLp, MatchesClpOnRandomBoundedLps) {
+  int optimal = 0;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    Rng rng(seed);
+    const int n = static_cast<int>(rng.between(3, 40));
+    const int m = static_cast<int>(rng.between(1, 30));
+    std::vector<double> cost(static_cast<std::size_t>(n)), lower(cost.size(), 0.0),
+        upper(cost.size(), 1.0), point(cost.size());
+    for (std::size_t j = 0; j < cost.size(); ++j) {
+      cost[j] = rng.uniform(-5.0, 3.0);
+      if (rng.chance(0.2)) upper[j] = 2.0;
+      point[j] = rng.chance(0.5) ? upper[j] : 0.0;
+    }
+    std::vector<SparseRow> rows;
+    for (int r = 0; r < m; ++r) rows.push_back(random_row(rng, n, point));
+
+    DenseLp dense(cost, lower, upper);
+    dense.add_rows(rows);
+    OsiClpSolverInterface clp;
+    clp.messageHandler()->setLogLevel(0);
+    // No presolve: CoinUtils' presolve leaks 16 bytes on some of these LPs (LeakSanitizer).
+    clp.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
+    clp.setHintParam(OsiDoPresolveInResolve, false, OsiHintDo);
+    CoinPackedMatrix empty(false, 0, 0);
+    empty.setDimensions(0, n);
+    clp.loadProblem(empty, lower.data(), upper.data(), cost.data(), nullptr, nullptr);
+    add_rows_to_clp(clp, rows);
+    clp.initialSolve();
+    const std::string what = fmt::format("seed {} ({} x {})", seed, m, n);
+    expect_same(dense, clp, what);
+    if (clp.isProvenOptimal()) ++optimal;
+
+    // A branch-and-bound's changes, each re-solved from the basis the LP holds.
+    for (int step = 0; step < 12; ++step) {
+      const auto kind = rng.below(3);
+      if (kind == 0) {
+        const int j = static_cast<int>(rng.below(static_cast<std::uint64_t>(n)));
+        const double v = rng.chance(0.5) ? 0.0 : upper[static_cast<std::size_t>(j)];
+        const bool fix = rng.chance(0.7);
+        dense.set_column_bounds(j, fix ? v : 0.0, fix ? v : upper[static_cast<std::size_t>(j)]);
+        clp.setColBounds(j, fix ? v : 0.0, fix ? v : upper[static_cast<std::size_t>(j)]);
+      } else if (kind == 1) {
+        const std::vector<SparseRow> more{random_row(rng, n, point)};
+        dense.add_rows(more);
+        add_rows_to_clp(clp, more);
+      } else if (dense.solve(100000) == DenseLp::Status::Optimal) {
+        std::vector<int> basic;
+        for (int r = 0; r < dense.rows(); ++r) {
+          if (dense.row_basic(r) && rng.chance(0.3)) basic.push_back(r);
+        }
+        ASSERT_TRUE(dense.delete_rows(basic));
+        clp.deleteRows(static_cast<int>(basic.size()), basic.data());
+      }
+      expect_same(dense, clp, fmt::format("{} step {}", what, step));
+    }
+  }
+  EXPECT_GT(optimal, 30);  // most random LPs must have a solution
+}
+
+TEST(DenseLp, InfeasibleRowsAreInfeasible) {
+  // x0 + x1 >= 3 with both in [0, 1].
+  DenseLp dense({1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0});
+  SparseRow row;
+  row.idx = {0, 1};
+  row.val = {1.0, 1.0};
+  row.lo = 3.0;
+  row.hi = kInfinity;
+  dense.add_rows({row});
+  EXPECT_EQ(dense.solve(1000), DenseLp::Status::Infeasible);
+  // Relaxing it to >= 1.5 makes it feasible, optimum 1.5.
+  DenseLp relaxed({1.0, 1.0}, {0.0, 0.0}, {1.0, 1.0});
+  row.lo = 1.5;
+  relaxed.add_rows({row});
+  ASSERT_EQ(relaxed.solve(1000), DenseLp::Status::Optimal);
+  EXPECT_NEAR(relaxed.objective(), 1.5, 1e-9);
+}
+
+TEST(DenseLp, NonbasicRowsAreNotRemoved) {
+  // min -x0 - x1, x0 + x1 <= 1: the row is tight at the optimum (its activity nonbasic).
+  DenseLp dense({-1.0, -2.0}, {0.0, 0.0}, {1.0, 1.0});
+  SparseRow row;
+  row.idx = {0, 1};
+  row.val = {1.0, 1.0};
+  row.lo = -kInfinity;
+  row.hi = 1.0;
+  dense.add_rows({row});
+  ASSERT_EQ(dense.solve(1000), DenseLp::Status::Optimal);
+  EXPECT_NEAR(dense.objective(), -2.0, 1e-9);
+  EXPECT_FALSE(dense.row_basic(0));
+  EXPECT_FALSE(dense.delete_rows({0}));
+  EXPECT_EQ(dense.rows(), 1);
+}
+
+}  // namespace
+}  // namespace auvplan
