@@ -5,4 +5,6 @@ foreach(src IN LISTS bench_sources)
   add_executable(bench_${stem} ${src})
   target_link_libraries(bench_${stem} PRIVATE auvplan_all benchmark::benchmark)
   auvplan_flags(bench_${stem})
+  # The exact planner's internal headers (bench_lp_resolve).
+  target_include_directories(bench_${stem} PRIVATE ${CMAKE_SOURCE_DIR}/src)
 endforeach()

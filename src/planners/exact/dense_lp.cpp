@@ -14,7 +14,7 @@ constexpr double kHarrisTolerance = 1e-7;  // slack of the ratio test's first pa
 constexpr double kPivotTolerance = 1e-9;   // the smallest pivot element taken
 constexpr double kSingular = 1e-11;        // the smallest pivot of a refactorization
 constexpr double kConsistency = 1e-7;      // row and column pivot must agree this well
-constexpr int kMinRefactor = 50;           // pivots between refactorizations: 2 m, at least this
+constexpr int kMinRefactor = 50;           // pivots between refactorizations: 4 m, at least this
 
 // Two doubles in one SSE2 / NEON register (GCC's vector extension): the loops below keep
 // two such partial sums, where a plain running sum is bound by the latency of its additions
@@ -401,7 +401,7 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
   const int total = n_ + m_;
   row_alpha_.resize(static_cast<std::size_t>(total));
   column_alpha_.resize(m);
-  const int refactor_every = std::max(kMinRefactor, 2 * m_);
+  const int refactor_every = std::max(kMinRefactor, 4 * m_);
   bool fresh = false;  // refactored since the last pivot
   for (std::int64_t it = 0;; ++it) {
     if (it >= max_iterations) return Status::Failed;
