@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "auvplan/model/mission.hpp"
-#include "auvplan/model/rng.hpp"
+#include "paper_missions.hpp"
 #include "planners/exact/dense_lp.hpp"
 #include "planners/exact/op_model.hpp"
 #include "planners/exact/search_state.hpp"
@@ -23,60 +23,28 @@ namespace {
 using namespace auvplan;
 using namespace auvplan::exact;
 
-Mission union_like_mission(std::uint64_t seed) {
-  Rng rng(seed);
-  MissionSpec s;
-  s.source = "bench";
-  s.name = "union-like";
-  s.speed = 3.0;
-  s.time_available = 25200.0;
-  const int n = 50;
-  for (int i = 0; i < n; ++i) {
-    WaypointSpec w;
-    w.id = fmt::format("{}", i + 1);
-    w.x = rng.uniform(0.0, 10000.0);
-    w.y = rng.uniform(0.0, 10000.0);
-    w.z = rng.uniform(0.0, 100.0);
-    s.waypoints.push_back(w);
-  }
-  int k = 0;
-  for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      // A chain through every waypoint (so that routes exist) plus ~10 % of the other pairs.
-      if (b != a + 1 && !rng.chance(0.1)) continue;
-      TaskSpec t;
-      t.id = fmt::format("t{}", ++k);
-      t.priority = static_cast<double>(rng.between(1, 10));
-      t.risk = static_cast<double>(rng.between(1, 5));
-      t.duration = rng.uniform(60.0, 600.0);
-      s.edges.push_back({fmt::format("{}", a + 1), fmt::format("{}", b + 1), t});
-    }
-  }
-  s.start = std::string("1");
-  s.destination = fmt::format("{}", n);
-  return Mission(std::move(s));
-}
-
 // The root LP: the model's rows and the cuts of the root's cutting-plane loop.
 struct RootLp {
-  Mission mission = union_like_mission(8);
+  // A chain through every waypoint plus ~10 % of the other pairs: about 150 edges.
+  Mission mission = bench::paper_mission(50, 8, 0.1, true);
   OpModel model{mission};
   OsiClpSolverInterface clp;
   std::vector<SparseRow> rows;
   std::vector<int> fractional;
 
+  // The LP's columns: minimised cost (minus the weight) and bounds.
+  std::vector<double> cost, lower, upper;
+
   RootLp() {
-    const auto& cols = model.columns();
-    std::vector<double> obj, lb, ub;
-    for (const Column& c : cols) {
-      obj.push_back(-c.weight);
-      lb.push_back(c.lb);
-      ub.push_back(c.ub);
+    for (const Column& c : model.columns()) {
+      cost.push_back(-c.weight);
+      lower.push_back(c.lb);
+      upper.push_back(c.ub);
     }
     CoinPackedMatrix empty(false, 0, 0);
-    empty.setDimensions(0, static_cast<int>(cols.size()));
+    empty.setDimensions(0, static_cast<int>(cost.size()));
     clp.messageHandler()->setLogLevel(0);
-    clp.loadProblem(empty, lb.data(), ub.data(), obj.data(), nullptr, nullptr);
+    clp.loadProblem(empty, lower.data(), upper.data(), cost.data(), nullptr, nullptr);
     rows = model.rows();
     add_rows(clp, rows);
     clp.initialSolve();
@@ -95,14 +63,7 @@ struct RootLp {
   }
 
   std::unique_ptr<DenseLp> dense() const {
-    const auto& cols = model.columns();
-    std::vector<double> obj, lb, ub;
-    for (const Column& c : cols) {
-      obj.push_back(-c.weight);
-      lb.push_back(c.lb);
-      ub.push_back(c.ub);
-    }
-    auto lp = std::make_unique<DenseLp>(obj, lb, ub);
+    auto lp = std::make_unique<DenseLp>(cost, lower, upper);
     lp->add_rows(rows);
     lp->solve(100000);
     return lp;

@@ -14,46 +14,15 @@
 #include "auvplan/planners/search/moves.hpp"
 #include "auvplan/planners/search/neighbours.hpp"
 #include "auvplan/planners/search/search_route.hpp"
+#include "paper_missions.hpp"
 
 namespace {
 
 using namespace auvplan;
 using namespace auvplan::search;
 
-Mission paper_mission(int n, std::uint64_t seed) {
-  Rng rng(seed);
-  MissionSpec s;
-  s.source = "bench";
-  s.name = "g2-like";
-  s.speed = 3.0;
-  s.time_available = 25200.0;
-  for (int i = 0; i < n; ++i) {
-    WaypointSpec w;
-    w.id = fmt::format("{}", i + 1);
-    w.x = rng.uniform(0.0, 10000.0);
-    w.y = rng.uniform(0.0, 10000.0);
-    w.z = rng.uniform(0.0, 100.0);
-    s.waypoints.push_back(w);
-  }
-  int k = 0;
-  for (int a = 0; a < n; ++a) {
-    for (int b = a + 1; b < n; ++b) {
-      if (!rng.chance(0.98)) continue;
-      TaskSpec t;
-      t.id = fmt::format("t{}", ++k);
-      t.priority = static_cast<double>(rng.between(1, 10));
-      t.risk = static_cast<double>(rng.between(1, 5));
-      t.duration = rng.uniform(60.0, 600.0);
-      s.edges.push_back({fmt::format("{}", a + 1), fmt::format("{}", b + 1), t});
-    }
-  }
-  s.start = std::string("1");
-  s.destination = fmt::format("{}", n);
-  return Mission(std::move(s));
-}
-
 struct Fixture {
-  Mission mission = paper_mission(100, 7);
+  Mission mission = bench::paper_mission(100, 7, 0.98, false);
   LegTable table{mission};
 
   /// A route through `interior` waypoints in index order (feasibility is irrelevant here).
