@@ -238,7 +238,10 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
   std::vector<int> applied;  // columns whose bounds the current node changed
   std::vector<double> have_lo = lo0, have_hi = hi0, want_lo = lo0, want_hi = hi0;
   std::vector<OpenNode> open;
-  std::optional<OpenNode> plunge = OpenNode{};  // the root
+  // The root, bounded by the LP as it stands (its cuts so far: a relaxation even when the
+  // root loop was cut short).
+  std::optional<OpenNode> plunge = OpenNode{};
+  if (solver.isProvenOptimal()) plunge->bound = -solver.getObjValue();
   double unsure = -kInfinity;  // bound of nodes whose LP ended neither optimal nor infeasible
   auto pruned_at = [&] {
     return state.best_weight + step + 1e-9 * std::max(1.0, std::abs(state.best_weight));

@@ -195,6 +195,33 @@ TEST(ExactPlanner, LeanTreeProvesAnOplibOptimum) {
   }
 }
 
+// Stopped by a node limit, the lean tree returns its best route and a valid bound (the
+// optimum, 2089, is never above it), on both LPs; a time limit alike.
+TEST(ExactPlanner, LeanTreeStoppedEarlyKeepsAValidBound) {
+  const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
+  SolveOptions options;
+  options.warm_start = berlin52_route_of_2085(m);
+  for (const char* dense : {"true", "false"}) {
+    SCOPED_TRACE(fmt::format("lean_dense {}", dense));
+    const PlannerParams lean = {{"warm_start", "false"}, {"lean", "true"}, {"lean_dense", dense}};
+    StopCondition nodes;
+    nodes.with_max_iterations(5);
+    StopCondition clock;
+    clock.with_time_limit(0.02);
+    for (const StopCondition& stop : {nodes, clock}) {
+      const SolveResult r = solve_exact(m, stop, lean, options);
+      ASSERT_TRUE(r.found_feasible);
+      const ValidationReport report = validate(m, r.route);
+      ASSERT_TRUE(report.ok()) << report.summary();
+      EXPECT_GE(report.weight, 2085.0 - 1e-9);
+      EXPECT_EQ(r.status, SolveStatus::Feasible);
+      EXPECT_GE(r.bound, 2089.0 - 1e-9);
+      EXPECT_TRUE(std::isfinite(r.bound));
+    }
+    EXPECT_LE(solve_exact(m, nodes, lean, options).iterations, 5);
+  }
+}
+
 // Integral weights: root fixing and CBC's cutoff use "a better route is worth at least one
 // more"; node-profit-only missions with integer profits exercise it.
 TEST(ExactPlanner, IntegralWeightsMatchBruteForce) {
