@@ -1,9 +1,13 @@
 #include "dense_lp.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <utility>
+
+#include "auvplan/model/errors.hpp"
 
 namespace auvplan::exact {
 namespace {
@@ -79,11 +83,15 @@ DenseLp::DenseLp(std::vector<double> cost, std::vector<double> lower, std::vecto
   d_ = cost_;
   pos_.assign(n, -1);
   at_upper_.assign(n, 0);
+  if (lo_.size() != n || hi_.size() != n) throw InternalError("DenseLp: bounds of another size");
   for (std::size_t j = 0; j < n; ++j) {
+    if (!std::isfinite(lo_[j]) || !std::isfinite(hi_[j]) || lo_[j] > hi_[j]) {
+      throw InternalError(fmt::format("DenseLp: column {} has bounds [{}, {}], expected finite", j,
+                                      lo_[j], hi_[j]));
+    }
     // Dual feasible with no rows: each column at the bound its cost asks for.
-    at_upper_[j] = (cost_[j] < 0.0 && std::isfinite(hi_[j])) || !std::isfinite(lo_[j]) ? 1 : 0;
+    at_upper_[j] = cost_[j] < 0.0 ? 1 : 0;
     x_[j] = at_upper_[j] != 0 ? hi_[j] : lo_[j];
-    if (!std::isfinite(x_[j])) x_[j] = 0.0;
   }
 }
 

@@ -22,7 +22,9 @@ class DenseLp {
   /// Where a variable (column or row activity) is in the basis.
   enum class Place : std::uint8_t { Basic, AtLower, AtUpper };
 
-  /// The LP with `columns` structural variables and no rows; `cost` is minimised.
+  /// The LP with `cost.size()` structural variables and no rows; `cost` is minimised. Every
+  /// column needs a finite bound on each side (the branch-and-cut's are 0/1: a start at the
+  /// bound its cost asks for is then dual feasible); InternalError otherwise.
   DenseLp(std::vector<double> cost, std::vector<double> lower, std::vector<double> upper);
 
   /// Appends rows; each row's activity becomes basic (the basis stays dual feasible).

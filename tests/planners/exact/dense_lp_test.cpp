@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "auvplan/model/errors.hpp"
 #include "auvplan/model/rng.hpp"
 #include "planners/exact/search_state.hpp"
 
@@ -185,6 +186,13 @@ TEST(DenseLp, NonbasicRowsAreNotRemoved) {
   EXPECT_FALSE(dense.row_basic(0));
   EXPECT_FALSE(dense.delete_rows({0}));
   EXPECT_EQ(dense.rows(), 1);
+}
+
+TEST(DenseLp, ColumnsNeedFiniteBounds) {
+  EXPECT_THROW(DenseLp({1.0}, {0.0}, {kInfinity}), InternalError);
+  EXPECT_THROW(DenseLp({1.0}, {-kInfinity}, {1.0}), InternalError);
+  EXPECT_THROW(DenseLp({1.0}, {1.0}, {0.0}), InternalError);
+  EXPECT_THROW(DenseLp({1.0, 2.0}, {0.0}, {1.0}), InternalError);
 }
 
 }  // namespace
