@@ -16,7 +16,7 @@ namespace {
 constexpr int kMinTreeCuts = 30;    // tree cuts kept in the LP before the slack ones leave
 constexpr double kIntegral = 1e-6;  // a column this close to 0 or 1 is integral
 // Re-solves with new cuts a node at a fractional point: more rounds tighten a node's bound
-// but cost more than the nodes they save (G1 union seed 8: 1 round 0.25 s to the proof,
+// but cost more than the nodes they save (G1 union seed 8, CLP node LPs: 1 round 0.25 s,
 // 3: 0.33 s, 25: 0.38 s, none: 0.36 s with 2.5x the nodes).
 constexpr int kCutRounds = 1;
 // Re-solves at an integral point whose cuts do not change the LP (numerical trouble): then
