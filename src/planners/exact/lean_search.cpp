@@ -236,6 +236,8 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
   std::vector<SparseRow> cuts;
   std::vector<double> full;
   std::vector<int> applied;  // columns whose bounds the current node changed
+  std::vector<int> changed;  // scratch, per node: columns whose bounds may differ
+  std::vector<double> xs;    // scratch, per node: its LP solution
   std::vector<double> have_lo = lo0, have_hi = hi0, want_lo = lo0, want_hi = hi0;
   std::vector<OpenNode> open;
   // The root, bounded by the LP as it stands (its cuts so far: a relaxation even when the
@@ -285,7 +287,7 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
       want_lo[static_cast<std::size_t>(c)] = lo0[static_cast<std::size_t>(c)];
       want_hi[static_cast<std::size_t>(c)] = hi0[static_cast<std::size_t>(c)];
     }
-    std::vector<int> changed = applied;
+    changed.assign(applied.begin(), applied.end());
     applied.clear();
     for (const Fix& f : node.fixes) {
       want_lo[static_cast<std::size_t>(f.column)] = f.value;
@@ -344,7 +346,7 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
     }
     if (stopped) break;
     if (prune) continue;
-    std::vector<double> xs(lp.solution(), lp.solution() + ncols);
+    xs.assign(lp.solution(), lp.solution() + ncols);
     // Reduced-cost fixing for the node's subtree: a column whose reduced cost alone takes
     // the bound to the best route (+ step) keeps its value below this node.
     if (state.best_weight > -kInfinity) {
