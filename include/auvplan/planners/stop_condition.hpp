@@ -59,10 +59,7 @@ class StopCondition {
     started_cpu_ = cpu_seconds();
   }
 
-  double elapsed() const {
-    if (cpu_clock_) return cpu_seconds() - started_cpu_;
-    return std::chrono::duration<double>(Clock::now() - started_).count();
-  }
+  double elapsed() const { return cpu_clock_ ? cpu_seconds() - started_cpu_ : wall_seconds(); }
   /// Seconds left before the time limit (+infinity without one).
   double remaining() const {
     return time_limit_ == kNone ? std::numeric_limits<double>::infinity() : time_limit_ - elapsed();
@@ -75,9 +72,16 @@ class StopCondition {
     if (max_iterations_ >= 0 && iteration >= max_iterations_) return true;
     if (stall_limit_ >= 0 && iterations_since_improvement >= stall_limit_) return true;
     if (best_weight >= target_weight_) return true;
-    return time_limit_ != kNone && elapsed() >= time_limit_;
+    return time_is_up();
   }
-  bool time_is_up() const { return time_limit_ != kNone && elapsed() >= time_limit_; }
+  bool time_is_up() const {
+    if (time_limit_ == kNone) return false;
+    // A thread's CPU seconds never exceed the wall seconds since the same moment, so the CPU
+    // clock (a system call, unlike the wall clock) is read only once the wall clock has
+    // passed the limit: the search checks the time often (G1: 8 % of a --cpu-time run).
+    if (cpu_clock_ && wall_seconds() < time_limit_) return false;
+    return elapsed() >= time_limit_;
+  }
   /// Within an iteration: cancelled or out of time (the iteration and stall limits and the
   /// target are judged between iterations, so that a limit of 0 still gets the first
   /// local search of a route).
@@ -92,6 +96,9 @@ class StopCondition {
 
  private:
   static constexpr double kNone = -1.0;
+  double wall_seconds() const {
+    return std::chrono::duration<double>(Clock::now() - started_).count();
+  }
   double cpu_seconds() const {
     timespec t{};
     if (!cpu_clock_ || clock_gettime(cpu_clock_id_, &t) != 0) return 0.0;
