@@ -49,6 +49,27 @@ TEST(StopCondition, ACpuClockCountsTheThreadThatSetItOnly) {
   EXPECT_LT(cpu.elapsed(), 0.02);
 }
 
+TEST(StopCondition, OnThisThreadCountsTheCallingThreadsCpu) {
+  StopCondition cpu;
+  cpu.with_time_limit(10.0).with_cpu_clock().with_target_weight(5.0);
+  // The creator waits in join(): its CPU clock stands still, the helper's runs.
+  std::thread helper([&cpu] {
+    const StopCondition own = cpu.on_this_thread(0.02);
+    EXPECT_TRUE(own.cpu_clock());
+    EXPECT_DOUBLE_EQ(own.time_limit(), 0.02);
+    EXPECT_TRUE(own.should_stop(0, 0, 5.0));  // the target weight carries over
+    EXPECT_FALSE(own.time_is_up());
+    spin_until_up(own, 10s);
+  });
+  helper.join();
+  EXPECT_LT(cpu.elapsed(), 0.02);
+  StopCondition wall;
+  wall.with_time_limit(1.0).with_max_iterations(3);
+  const StopCondition derived = wall.on_this_thread(0.5);
+  EXPECT_FALSE(derived.cpu_clock());
+  EXPECT_EQ(derived.max_iterations(), -1);  // only the time, the target and the cancel flag
+}
+
 TEST(StopCondition, RestartingTheClockRestartsTheCpuCount) {
   StopCondition cpu;
   cpu.with_time_limit(0.01).with_cpu_clock();

@@ -53,6 +53,19 @@ class StopCondition {
   }
   bool cpu_clock() const noexcept { return cpu_clock_; }
 
+  /// A condition for work the calling thread does on another's behalf: the same cancel flag
+  /// and target weight, no iteration or stall limit, `seconds` from now on a clock of the
+  /// same kind, this thread's own CPU clock when this one counts CPU time (another thread's
+  /// CPU clock stops while that thread waits).
+  StopCondition on_this_thread(double seconds) const {
+    StopCondition s;
+    s.with_time_limit(seconds);
+    s.target_weight_ = target_weight_;
+    s.cancel_ = cancel_;
+    if (cpu_clock_) s.with_cpu_clock();
+    return s;
+  }
+
   /// Restart the clock (when a planner's own set-up must not count).
   void restart_clock() {
     started_ = Clock::now();

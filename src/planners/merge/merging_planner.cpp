@@ -6,6 +6,8 @@
 #include <cmath>
 #include <iostream>
 #include <optional>
+#include <string>
+#include <thread>
 #include <vector>
 
 #include "auvplan/eval/validator.hpp"
@@ -38,6 +40,68 @@ double worth_per_second(const ValidationReport& best, const Mission& mission) {
   return mission.time_available() > 0.0 ? best.weight / mission.time_available() : 0.0;
 }
 
+// A chain of merges: the exact planner (lean tree, no `auto` start of its own) on the union
+// of `routes`, widened by `first_widen` edges a waypoint (0: the union itself), warm-started
+// with `start`; then, while each merge proves its union's optimum before `stop` ends, on the
+// union widened by `widen` edges a waypoint (after a first widened one: twice as many).
+struct MergeChain {
+  std::optional<Route> route;  ///< the best route a merge found, when better than `start`
+  ValidationReport report;     ///< its report (the start's when no merge beat it)
+  bool proven = false;         ///< a merge of every edge of the mission proved its optimum
+  int merges = 0;
+  std::vector<std::string> log;  ///< one line a merge, for --verbose
+};
+
+MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes, const Route& start,
+                       const ValidationReport& start_report, int first_widen, int widen, bool lean,
+                       const StopCondition& stop, const SolveOptions& options,
+                       const std::string& label) {
+  MergeChain chain;
+  chain.report = start_report;
+  Route best = start;
+  auto exact = make_exact_planner({{"warm_start", "false"}, {"lean", lean ? "true" : "false"}});
+  SolveOptions o = options;
+  o.verbose = false;
+  o.threads = 1;
+  std::size_t edges = 0;
+  for (int w = first_widen; !stop.interrupted(); w = w == 0 ? widen : 2 * w) {
+    const double built_from = stop.elapsed();
+    const std::vector<EdgeIndex> extra =
+        w == 0 ? std::vector<EdgeIndex>{}
+               : profitable_edges(mission, w, worth_per_second(chain.report, mission));
+    const Mission sub = union_mission(mission, routes, extra);
+    if (w > first_widen && sub.edges().size() == edges) break;  // nothing new
+    edges = sub.edges().size();
+    const double built = stop.elapsed();
+    o.warm_start = best;
+    const SolveResult merged = exact->solve(sub, stop, o);
+    ++chain.merges;
+    if (merged.found_feasible) {
+      const ValidationReport report = validate(mission, merged.route);
+      if (report.ok() && better(report, chain.report)) {
+        chain.report = report;
+        chain.route = merged.route;
+        best = merged.route;
+      }
+    }
+    const bool optimal = merged.status == SolveStatus::Optimal;
+    chain.proven = optimal && edges == mission.edges().size();
+    if (options.verbose) {
+      chain.log.push_back(fmt::format(
+          "auto: {}{}{} routes on {} of {} edges (built in {:.1f} ms): {} {:.4f} in {:.1f} ms "
+          "({:.3f} s){}",
+          label,
+          w == 0 ? std::string("merged ")
+                 : fmt::format("widened by {} edges a waypoint, merged ", w),
+          routes.size(), edges, mission.edges().size(), 1e3 * (built - built_from),
+          to_string(merged.status), chain.report.weight, 1e3 * (stop.elapsed() - built),
+          stop.elapsed(), chain.proven ? ": the mission's optimum" : ""));
+    }
+    if (!optimal || chain.proven || widen == 0) break;
+  }
+  return chain;
+}
+
 }  // namespace
 
 MergeParams MergeParams::parse(const PlannerParams& params) {
@@ -49,6 +113,7 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   p.merge_share = in.get_double("merge_share", p.merge_share, 0.01, 1.0);
   p.widen = static_cast<int>(in.get_int("widen", p.widen, 0, 100000));
   p.lean = in.get_int("lean", p.lean ? 1 : 0, 0, 1) != 0;
+  p.side = in.get_int("side", p.side ? 1 : 0, 0, 1) != 0;
   p.search = search::AutoParams::read(in);
   in.finish();
   return p;
@@ -142,49 +207,37 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
   const double after_starts = best_report->weight;
 
   // 2. The merge: the exact planner on the union of the routes' edges, warm-started with
-  // the best of them (its own `auto` start off: the routes are that start).
-  bool proven = false;  // the mission's optimum proven: the last merge had all its edges
+  // the best of them, then on wider unions while it proves them. With a second thread, a
+  // second chain beside it starts from the first widened union: the unions that lack the
+  // optimum mostly lack a few of their waypoints' most profitable edges.
+  bool proven = false;  // the mission's optimum proven: a merge had all its edges
   if (!stop.interrupted() && !stop.should_stop(0, 0, best_report->weight)) {
-    auto exact =
-        make_exact_planner({{"warm_start", "false"}, {"lean", params_.lean ? "true" : "false"}});
-    SolveOptions o = options;
-    o.verbose = false;
-    o.threads = 1;
     // At most `merge_share` of the budget, and at most kMergeShareOfRest of what the starts
     // left: a union too hard to solve in it still leaves the search time to improve on them.
     const double rest = budget - stop.elapsed();
     const double merge_end =
         stop.elapsed() + std::min(params_.merge_share * budget, kMergeShareOfRest * rest);
-    // Then, while each merge proves its union's optimum before that end, the union widened
-    // by every waypoint's `widen` (then twice, four times as many) most profitable edges.
-    std::size_t edges = 0;
-    for (int widen = 0; !stop.interrupted() && stop.elapsed() < merge_end;
-         widen = widen == 0 ? params_.widen : 2 * widen) {
-      const double built_from = stop.elapsed();
-      const std::vector<EdgeIndex> extra =
-          widen == 0 ? std::vector<EdgeIndex>{}
-                     : profitable_edges(mission, widen, worth_per_second(*best_report, mission));
-      const Mission sub = union_mission(mission, routes, extra);
-      if (widen > 0 && sub.edges().size() == edges) break;  // nothing new
-      edges = sub.edges().size();
-      const double built = stop.elapsed();
-      o.warm_start = result.route;
-      const SolveResult merged = exact->solve(sub, until(merge_end), o);
-      if (merged.found_feasible) consider(merged.route);
-      append_convergence(result.convergence, {-best_report->weight});  // a merge: one step
-      const bool optimal = merged.status == SolveStatus::Optimal;
-      proven = optimal && edges == mission.edges().size();
-      if (options.verbose) {
-        std::cerr << fmt::format(
-            "auto: {} {} routes on {} of {} edges (built in {:.1f} ms): {} {:.4f} in {:.1f} ms "
-            "({:.3f} s){}\n",
-            widen == 0 ? fmt::format("{} starts {:.4f}; merged", starts, after_starts)
-                       : fmt::format("widened by {} edges a waypoint, merged", widen),
-            routes.size(), edges, mission.edges().size(), 1e3 * (built - built_from),
-            to_string(merged.status), best_report->weight, 1e3 * (stop.elapsed() - built),
-            stop.elapsed(), proven ? ": the mission's optimum" : "");
-      }
-      if (!optimal || proven || params_.widen == 0) break;
+    const bool side = params_.side && params_.widen > 0 && options.threads >= 2;
+    const std::string label = fmt::format("{} starts {:.4f}; ", starts, after_starts);
+    MergeChain second;
+    std::jthread beside;
+    if (side) {
+      const double seconds = merge_end - stop.elapsed();
+      beside = std::jthread([&, seconds] {
+        const StopCondition own = stop.on_this_thread(seconds);
+        second = merge_chain(mission, routes, result.route, *best_report, params_.widen,
+                             params_.widen, params_.lean, own, options, "beside: ");
+      });
+    }
+    const MergeChain first =
+        merge_chain(mission, routes, result.route, *best_report, 0, params_.widen, params_.lean,
+                    until(merge_end), options, label);
+    if (beside.joinable()) beside.join();
+    for (const MergeChain* chain : {&first, static_cast<const MergeChain*>(&second)}) {
+      if (chain->route) consider(*chain->route);
+      if (chain->merges > 0) append_convergence(result.convergence, {-best_report->weight});
+      proven = proven || chain->proven;
+      for (const std::string& line : chain->log) std::cerr << line << '\n';
     }
   }
 

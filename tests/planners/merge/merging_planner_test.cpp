@@ -245,6 +245,39 @@ TEST(MergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
   EXPECT_GE(proofs, 5);  // most of them reach a merge of every edge in the time
 }
 
+TEST(MergingPlanner, TwoThreadsMergeTwoChainsBesideEachOther) {
+  // With two threads a second chain of merges (from the widened union) runs beside the
+  // first: valid routes, never above the optimum, `optimal` only at it; on wall and on CPU
+  // clocks (each thread counts its own CPU time: a chain that read the other's clock would
+  // not stop while that one waits).
+  RandomMissionOptions o;
+  o.waypoints = 9;
+  int proofs = 0;
+  for (std::uint64_t k = 0; k < 6; ++k) {
+    const Mission m = random_mission(7200 + k, o);
+    const double best = brute_force_weight(m);
+    if (best < 0.0) continue;
+    for (const bool cpu : {false, true}) {
+      StopCondition stop;
+      stop.with_time_limit(k < 3 ? 0.03 : 0.5);
+      if (cpu) stop.with_cpu_clock();
+      SolveOptions so;
+      so.seed = k + 1;
+      so.threads = 2;
+      const SolveResult r = make_planner("auto")->solve(m, stop, so);
+      ASSERT_TRUE(r.found_feasible) << "mission " << k;
+      const ValidationReport v = validate(m, r.route);
+      ASSERT_TRUE(v.ok()) << "mission " << k << ": " << v.summary();
+      EXPECT_LE(v.weight, best + 1e-6) << "mission " << k;
+      if (r.status == SolveStatus::Optimal) {
+        ++proofs;
+        EXPECT_NEAR(v.weight, best, 1e-6) << "mission " << k;
+      }
+    }
+  }
+  EXPECT_GE(proofs, 3);  // the 0.5 s runs widen to the whole mission
+}
+
 TEST(MergingPlanner, WithAnIterationLimitItIsTheSearchAlone) {
   // Deterministic runs (an iteration limit) are the ILS's: the same route as make_auto_planner.
   RandomMissionOptions twelve;
@@ -275,6 +308,7 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_THROW(make_planner("auto", {{"merge", "2"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"start_share", "1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"widen", "-1"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"side", "2"}}), InputError);
   try {
     make_planner("auto", {{"colour", "blue"}});
     FAIL() << "an unknown key was accepted";

@@ -51,6 +51,10 @@ struct MergeParams {
   /// "lean" [0, 1]: the merges' branch-and-cut tree: 1 the exact planner's lean tree (one LP
   /// solve a node, dense LPs on small unions), 0 CBC's
   bool lean = true;
+  /// "side" [0, 1]: 1: with two or more threads, a second chain of merges runs on another
+  /// thread beside the first, from the union widened by `widen` edges a waypoint (G2 at
+  /// 0.3 s, 2 threads: 59 / 100 optima against 42 without); 0: one chain.
+  bool side = true;
   search::AutoParams search;  ///< the ILS's own keys
 
   static MergeParams parse(const PlannerParams& params);
