@@ -20,54 +20,67 @@ constexpr double kSingular = 1e-11;        // the smallest pivot of a refactoriz
 constexpr double kConsistency = 1e-7;      // row and column pivot must agree this well
 constexpr int kMinRefactor = 50;           // pivots between refactorizations: 4 m, at least this
 
-// Two doubles in one SSE2 / NEON register (GCC's vector extension): the loops below keep
-// two such partial sums, where a plain running sum is bound by the latency of its additions
-// and strict floating point keeps the compiler from splitting it (a pivot of a G1 union's
-// inverse took about twice as long).
-using Twin = double __attribute__((vector_size(16)));
+// Four doubles in one vector (GCC's vector extension): the loops below keep their partial
+// sums in its lanes, where a plain running sum is bound by the latency of its additions and
+// strict floating point keeps the compiler from splitting it (a pivot of a G1 union's
+// inverse took about twice as long). On x86-64 each hot loop is compiled twice, for AVX2
+// (one 256-bit operation a vector) and for the baseline (two SSE2 operations), and the
+// loader picks one: both do the same operations in the same order, so every result is the
+// same to the bit (no FMA, which would round differently). Not under AddressSanitizer,
+// whose run-time would start after the loader's choice.
+using Quad = double __attribute__((vector_size(32)));
 
-inline Twin load(const double* p) {
-  Twin t;
-  std::memcpy(&t, p, sizeof t);
-  return t;
-}
-inline void store(double* p, Twin t) { std::memcpy(p, &t, sizeof t); }
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define AUVPLAN_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define AUVPLAN_VECTOR_CLONES
+#endif
+
+// No function takes or returns a Quad (that would be ABI-dependent without AVX): the
+// loops copy them in and out with memcpy, which compiles to vector loads and stores.
+#define AUVPLAN_LOAD(q, p) std::memcpy(&(q), (p), sizeof(Quad))
+#define AUVPLAN_STORE(p, q) std::memcpy((p), &(q), sizeof(Quad))
 
 // v -= f * u over m entries, returning the new |v|^2.
+AUVPLAN_VECTOR_CLONES
 double subtract_scaled(double* __restrict v, double f, const double* __restrict u, std::size_t m) {
-  const Twin ff = {f, f};
-  Twin s0 = {0.0, 0.0};
-  Twin s1 = {0.0, 0.0};
+  const Quad ff = {f, f, f, f};
+  Quad s = {0.0, 0.0, 0.0, 0.0};
   std::size_t c = 0;
   for (; c + 4 <= m; c += 4) {
-    const Twin a = load(v + c) - ff * load(u + c);
-    const Twin b = load(v + c + 2) - ff * load(u + c + 2);
-    store(v + c, a);
-    store(v + c + 2, b);
-    s0 += a * a;
-    s1 += b * b;
+    Quad a;
+    Quad b;
+    AUVPLAN_LOAD(a, v + c);
+    AUVPLAN_LOAD(b, u + c);
+    a -= ff * b;
+    AUVPLAN_STORE(v + c, a);
+    s += a * a;
   }
   double tail = 0.0;
   for (; c < m; ++c) {
     v[c] -= f * u[c];
     tail += v[c] * v[c];
   }
-  const Twin s = s0 + s1;
-  return s[0] + s[1] + tail;
+  // Lanes 0 + 2 and 1 + 3, then the two: the order these sums have always been added in.
+  return ((s[0] + s[2]) + (s[1] + s[3])) + tail;
 }
 
+AUVPLAN_VECTOR_CLONES
 double dot(const double* __restrict a, const double* __restrict b, std::size_t m) {
-  Twin s0 = {0.0, 0.0};
-  Twin s1 = {0.0, 0.0};
+  Quad s = {0.0, 0.0, 0.0, 0.0};
   std::size_t c = 0;
   for (; c + 4 <= m; c += 4) {
-    s0 += load(a + c) * load(b + c);
-    s1 += load(a + c + 2) * load(b + c + 2);
+    Quad x;
+    Quad y;
+    AUVPLAN_LOAD(x, a + c);
+    AUVPLAN_LOAD(y, b + c);
+    s += x * y;
   }
   double tail = 0.0;
   for (; c < m; ++c) tail += a[c] * b[c];
-  const Twin s = s0 + s1;
-  return s[0] + s[1] + tail;
+  // Lanes 0 + 2 and 1 + 3, then the two: the order these sums have always been added in.
+  return ((s[0] + s[2]) + (s[1] + s[3])) + tail;
 }
 
 }  // namespace
