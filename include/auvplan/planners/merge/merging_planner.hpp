@@ -29,10 +29,12 @@ inline constexpr double kStartWantedSecondsPerEdge = 7.5e-6;
 inline constexpr double kMaxStartShare = 0.5;
 
 /// The most of the time left after the starts that the merge takes, so that the search
-/// after it always has some (G2 at 0.3 s, whose merge mostly ends at its cap: 35 / 100
-/// optima and a mean gap of 0.59 % when it could take all that was left, 34 / 100 and
-/// 0.45 % so).
-inline constexpr double kMergeShareOfRest = 0.7;
+/// after it always has some. Session 12 (after the CPU clock stopped costing the search a
+/// third of its iterations): 0.9 with `merge_share` 0.9 against 0.7 and 0.5 gave G1 at
+/// 0.1 s 236 and 234 / 300 optima against 222-227 and 224 (two sets of seeds), G2 at 0.3 s
+/// 46 / 100 against 44-47 (session 9, when G2's merges mostly ended at this cap: 35 / 100
+/// optima and a mean gap of 0.59 % with all that was left, 34 and 0.45 % with 0.7).
+inline constexpr double kMergeShareOfRest = 0.9;
 
 /// Tour merging's keys (--param key=value); every other key is the ILS's (AutoParams).
 struct MergeParams {
@@ -42,7 +44,7 @@ struct MergeParams {
   int merge = -1;
   int starts = 4;            ///< "starts" [2, 64]: independent ILS runs before the merge
   double start_share = 0.3;  ///< "start_share" [0.01, 0.9]: the least share of the budget they take
-  double merge_share = 0.5;  ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
+  double merge_share = 0.9;  ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
   /// "widen" [0, 100000]: once a merge proves its union's optimum within its time, the
   /// union widened by every waypoint's `widen` most profitable edges is merged from that
   /// optimum, then by twice as many, ... (0: no widening). When the widened union is the
