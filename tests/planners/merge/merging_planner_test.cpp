@@ -322,26 +322,29 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
 
 TEST(PlanStarts, EachStartAsksForItsTimePerEdgeWithinTheShares) {
   const MergeParams p;  // 4 starts, start_share 0.3
-  // G1 (1197 edges) at 0.1 s: 7.5 us x 1197 = 8.9775 ms, inside [7.5, 12.5] ms.
+  // G1 (1197 edges) at 0.1 s: 4.5 us x 1197 = 5.39 ms, below the least share: 7.5 ms.
   StartPlan g1 = plan_starts(1197, 0.1, p);
   EXPECT_EQ(g1.count, 4);
-  EXPECT_NEAR(g1.slice, 8.9775e-3, 1e-12);
-  // G2 (4886 edges) at 0.3 s: 36.645 ms, inside [22.5, 37.5] ms.
+  EXPECT_NEAR(g1.slice, 7.5e-3, 1e-12);
+  // G2 (4886 edges) at 0.3 s: 21.99 ms, below 22.5 ms.
   StartPlan g2 = plan_starts(4886, 0.3, p);
   EXPECT_EQ(g2.count, 4);
-  EXPECT_NEAR(g2.slice, 36.645e-3, 1e-12);
-  // At 1 s the least share decides: 0.3 s / 4.
+  EXPECT_NEAR(g2.slice, 22.5e-3, 1e-12);
+  // At 1 s likewise: 0.3 s / 4.
   EXPECT_NEAR(plan_starts(4886, 1.0, p).slice, 0.075, 1e-12);
-  // Twice G2's edges at 0.3 s: 0.09 s holds two starts of 4 us x 9772 = 39 ms, and each
-  // gets its 7.5 us x 9772 = 73.29 ms, within half the budget for the two (75 ms each).
+  // Twice G2's edges at 0.3 s: 0.09 s holds two starts of 4 us x 9772 = 39 ms, each of at
+  // least 45 ms (their 4.5 us x 9772 = 43.97 ms is less).
   StartPlan big = plan_starts(9772, 0.3, p);
   EXPECT_EQ(big.count, 2);
-  EXPECT_NEAR(big.slice, 73.29e-3, 1e-12);
-  // G2 at 0.1 s: 30 ms holds one start of 19.5 ms: no merge; merge=1 forces two of 15 ms+.
+  EXPECT_NEAR(big.slice, 45e-3, 1e-12);
+  // G2 at 0.1 s: 30 ms holds one start of 19.5 ms: no merge; merge=1 forces two, each
+  // given its 4.5 us x 4886 = 21.987 ms (within 15 ms and half of 0.1 s / 2).
   EXPECT_EQ(plan_starts(4886, 0.1, p).count, 1);
   StartPlan forced = plan_starts(4886, 0.1, p, 2);
   EXPECT_EQ(forced.count, 2);
-  EXPECT_NEAR(forced.slice, 0.025, 1e-12);  // 36.6 ms capped at half of 0.1 s / 2
+  EXPECT_NEAR(forced.slice, 21.987e-3, 1e-12);
+  // At 0.04 s: two forced starts of 6 ms at least, 10 ms at most: 10 ms.
+  EXPECT_NEAR(plan_starts(4886, 0.04, p, 2).slice, 0.01, 1e-12);
   EXPECT_EQ(plan_starts(4886, 0.001, p).count, 0);
 }
 

@@ -21,11 +21,15 @@ inline constexpr std::size_t kMaxAutoMergeWaypoints = 300;
 /// merge: G2 at 0.1 s, 2e-6 here, mean gap 1.40 % against 1.27 % for the ILS alone).
 inline constexpr double kStartSecondsPerEdge = 4e-6;
 
-/// The time a start is given when the budget allows, per edge (G1: 9 ms, G2: 37 ms), within
-/// `start_share` to kMaxStartShare of the budget for all starts. A fixed share of 0.3 left
-/// G2's starts at 22.5 ms at 0.3 s: 25 / 100 optima, against 35 / 100 with 37 ms (G1 at 0.1 s
-/// is unchanged within noise: 54-59 / 100 with 7.5 ms, 57 with 9 ms, 47 with 12.5 ms).
-inline constexpr double kStartWantedSecondsPerEdge = 7.5e-6;
+/// The time a start is given when the budget allows, per edge, within `start_share` to
+/// kMaxStartShare of the budget for all starts. Session 9 had 7.5 us (G2 at 0.3 s: 37 ms
+/// starts, 35 / 100 optima against 25 with 22.5 ms). Since session 12 the search runs about
+/// 40 % more iterations in the same CPU time (a cheap clock) and the merges may take more of
+/// the budget, and shorter starts leave them more: G2 at 0.3 s 53 and 52 / 100 with 4.5 us
+/// (22.5 ms, the least share) against 46 and 48 with 7.5 us (seeds 1-10, 11-20), 68 against
+/// 63 with two threads; G1 at 0.1 s unchanged (231 against 234-236 / 300; 284 and 282 with
+/// two threads).
+inline constexpr double kStartWantedSecondsPerEdge = 4.5e-6;
 inline constexpr double kMaxStartShare = 0.5;
 
 /// The most of the time left after the starts that the merge takes, so that the search
