@@ -28,6 +28,7 @@ struct CommonArgs {
   double exact_time_limit = 60.0;
   bool cpu_time = false;
   int threads = 1;
+  int auto_threads = 1;
   std::string csv;
   std::string summary_csv;
   bool quiet = false;
@@ -75,6 +76,7 @@ std::vector<PlannerSetup> setups(const CommonArgs& a, const std::vector<PlannerS
     s.cpu_time = a.cpu_time;
     if (s.name == "auto") {
       s.time_limit = a.auto_time_limit;
+      s.threads = a.auto_threads;
     } else if (s.name == "exact") {
       s.time_limit = a.exact_time_limit;
     } else {
@@ -172,8 +174,10 @@ int table2_command(const ExperimentArgs& a) {
       }
       table.add_row(std::move(cells));
     };
+    // The planners' own seconds: CPU seconds of the calling thread with --cpu-time, else wall.
     row(
-        "CPU time (s)", [](const Aggregate& g) { return value(g.seconds.median, "{:.3f}"); },
+        a.common.cpu_time ? "CPU time (s)" : "time (s)",
+        [](const Aggregate& g) { return value(g.seconds.median, "{:.3f}"); },
         [](const PaperTable2Column& p) { return fmt::format("{}", p.cpu_seconds); });
     row(
         "best cost", [](const Aggregate& g) { return value(g.cost.median, "{:.4f}"); },
@@ -247,7 +251,7 @@ int montecarlo_command(const ExperimentArgs& a) {
     row("travel time (s)", g.travel_time, "{:.0f}");
     row("weight", g.weight, "{:.2f}");
     row("tasks", g.tasks, "{:.1f}");
-    row("CPU time (s)", g.seconds, "{:.3f}");
+    row(a.common.cpu_time ? "CPU time (s)" : "time (s)", g.seconds, "{:.3f}");
     table.add_row({display(g.planner) + " feasible", rate(g.feasible_rate, g.runs)});
     table.add_row(
         {display(g.planner) + " feasible, paper's rule", rate(g.best_cost_feasible_rate, g.runs)});
@@ -333,6 +337,11 @@ void add_common(CLI::App& app, CommonArgs& a, const std::string& default_planner
   add_cpu_time_flag(app, a.cpu_time);
   app.add_option("--threads", a.threads,
                  "independent runs in parallel (results do not depend on it; CPU times do)")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  app.add_option("--auto-threads", a.auto_threads,
+                 "threads of each auto run (--threads runs several runs at once: use one of the "
+                 "two, or the runs compete for the cores)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
   app.add_option("--csv", a.csv, "write one CSV line per run here");

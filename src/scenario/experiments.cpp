@@ -134,7 +134,7 @@ RunRecord run_planner_once(const Mission& mission, const PlannerSetup& setup, st
   auto planner = make_planner(setup.name, setup.params);
   SolveOptions options;
   options.seed = seed;
-  options.threads = 1;
+  options.threads = setup.threads;
   options.cost = cost;
   StopCondition stop;
   if (setup.time_limit >= 0.0) stop.with_time_limit(setup.time_limit);

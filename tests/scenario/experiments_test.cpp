@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "auvplan/model/errors.hpp"
+#include "auvplan/scenario/generator.hpp"
 #include "auvplan/scenario/report.hpp"
 
 namespace auvplan {
@@ -212,6 +213,24 @@ TEST(MonteCarlo, DeterministicAcrossThreadCountsAndValidated) {
       EXPECT_TRUE(a.valid) << a.planner << " run " << a.run << ": " << a.validation;
     }
   }
+}
+
+// A setup's own thread count reaches its planner: auto with 10 iterations a thread runs 10
+// iterations with one thread and 20 with two (experiments' --auto-threads).
+TEST(RunPlannerOnce, ThePlannersThreadsAreTheSetups) {
+  ScenarioSpec spec = scenario_preset("montecarlo");
+  spec.waypoints = 12;
+  spec.edges = 50;
+  const Mission m(generate_scenario(spec));
+  PlannerSetup one{.name = "auto", .iterations = 10};
+  PlannerSetup two = one;
+  two.threads = 2;
+  const RunRecord a = run_planner_once(m, one, 3, CostParams{});
+  const RunRecord b = run_planner_once(m, two, 3, CostParams{});
+  EXPECT_EQ(a.iterations, 10);
+  EXPECT_EQ(b.iterations, 20);
+  EXPECT_TRUE(a.valid) << a.validation;
+  EXPECT_TRUE(b.valid) << b.validation;
 }
 
 TEST(Convergence, CurvesNeverRiseAndFillTheCsv) {

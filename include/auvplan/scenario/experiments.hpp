@@ -40,6 +40,7 @@ struct PlannerSetup {
   double time_limit = -1.0;      ///< seconds per run, < 0: none
   std::int64_t iterations = -1;  ///< < 0: the planner's default
   bool cpu_time = false;         ///< the limit counts CPU seconds (StopCondition::with_cpu_clock)
+  int threads = 1;               ///< the planner's own threads (SolveOptions::threads)
   /// One run per scenario instead of one per seed (a deterministic planner: exact).
   bool once_per_scenario = false;
 };
