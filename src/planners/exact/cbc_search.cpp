@@ -25,8 +25,11 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+#include <optional>
 
 #include "auvplan/eval/validator.hpp"
+#include "clp_bridge.hpp"
+#include "dense_lp.hpp"
 #include "lean_search.hpp"
 #include "lp_rounding.hpp"
 #include "search_state.hpp"
@@ -40,6 +43,8 @@ constexpr double kProbeGap = 0.005;       // a "wide" relative root gap (probing
 constexpr std::int64_t kHardStrong = 10;  // strong-branching candidates after escalation
 constexpr double kZeroDual = 1e-9;        // a root cut with a smaller dual value leaves the LP
 constexpr std::int64_t kPurgeEvery = 10;  // root rounds between purges of slack cuts
+constexpr int kDenseRootRows = 600;       // the root's cut loop on DenseLp up to this many rows
+constexpr std::int64_t kDenseRootIterations = 5000;
 constexpr int kLostSearches = 3;  // searches again after one that may have lost a better route
 
 // Whether every weight is an integer (then so is every route's weight).
@@ -249,7 +254,50 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   };
   // Separates and re-solves until no cut is violated (true) or the clock stops it (false:
   // an interrupted loop may leave an integral non-route LP); `keep` collects the rows.
+  // The same loop on the dense dual simplex while the LP is small (params.lean_dense): a
+  // round adds a few cuts, and CLP's re-solve costs ~1 ms of start-up and refactorisation
+  // at 200 rows where the dense LP's few pivots cost ~0.1 ms (a G2 union's 112 rounds).
+  // Every row goes to CLP too, and CLP ends the loop from the dense LP's basis. nullopt when
+  // the dense LP hands over (too many rows, a failed solve): CLP's loop goes on.
+  auto dense_cut_loop = [&](std::vector<SparseRow>& keep) -> std::optional<bool> {
+    if (!params.lean_dense || !solver.isProvenOptimal() || solver.getNumRows() > kDenseRootRows) {
+      return std::nullopt;
+    }
+    std::unique_ptr<DenseLp> lp = dense_copy(solver);
+    if (!lp) return std::nullopt;
+    std::vector<SparseRow> pending;  // in the dense LP, not yet in CLP's
+    auto hand_over = [&] {
+      add_rows(solver, pending);
+      copy_basis(*lp, solver);
+      solver.resolve();
+    };
+    while (!stop.should_stop(0)) {
+      root_cuts.clear();
+      if (shared->separator.separate(lp->solution(), root_cuts) == 0) {
+        hand_over();
+        return solver.isProvenOptimal();
+      }
+      lp->add_rows(root_cuts);
+      shared->cuts += static_cast<std::int64_t>(root_cuts.size());
+      for (SparseRow& r : root_cuts) {
+        pending.push_back(r);
+        keep.push_back(std::move(r));
+      }
+      ++out.root_rounds;
+      const DenseLp::Status status = lp->solve(kDenseRootIterations);
+      if (status != DenseLp::Status::Optimal || lp->rows() > kDenseRootRows) {
+        hand_over();
+        if (status == DenseLp::Status::Infeasible || !solver.isProvenOptimal()) return false;
+        return std::nullopt;
+      }
+    }
+    hand_over();
+    return false;
+  };
   auto cut_loop = [&](std::vector<SparseRow>* keep) {
+    if (keep != nullptr) {
+      if (const std::optional<bool> done = dense_cut_loop(*keep)) return *done;
+    }
     while (solver.isProvenOptimal() && !stop.should_stop(0)) {
       root_cuts.clear();
       if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) return true;

@@ -49,6 +49,11 @@ class DenseLp {
   const double* reduced_costs() const noexcept { return d_.data(); }
   double row_activity(int row) const { return x_[static_cast<std::size_t>(n_ + row)]; }
   bool row_basic(int row) const { return pos_[static_cast<std::size_t>(n_ + row)] >= 0; }
+  /// Where variable v is (v < columns(): a column; columns() + r: row r's activity).
+  Place place(int v) const {
+    const auto u = static_cast<std::size_t>(v);
+    return pos_[u] >= 0 ? Place::Basic : (at_upper_[u] != 0 ? Place::AtUpper : Place::AtLower);
+  }
   double column_lower(int column) const { return lo_[static_cast<std::size_t>(column)]; }
   double column_upper(int column) const { return hi_[static_cast<std::size_t>(column)]; }
   std::int64_t iterations() const noexcept { return iterations_; }

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "auvplan/eval/validator.hpp"
+#include "clp_bridge.hpp"
 #include "dense_lp.hpp"
 #include "lp_rounding.hpp"
 
@@ -155,45 +156,10 @@ class NodeLp {
   double activity(int r) const {
     return from_dense_ ? dense_->row_activity(r) : solver_.getRowActivity()[r];
   }
-  // The dense LP from CLP's LP and its current basis (CLP's last solution decides the bound
-  // of each nonbasic variable).
+  // The dense LP from CLP's LP and its current basis.
   void reload() {
     from_dense_ = false;
-    const int n = solver_.getNumCols();
-    const int m = solver_.getNumRows();
-    const double* obj = solver_.getObjCoefficients();
-    const double* cl = solver_.getColLower();
-    const double* cu = solver_.getColUpper();
-    dense_ =
-        std::make_unique<DenseLp>(std::vector<double>(obj, obj + n),
-                                  std::vector<double>(cl, cl + n), std::vector<double>(cu, cu + n));
-    const CoinPackedMatrix* by_row = solver_.getMatrixByRow();
-    const double* rl = solver_.getRowLower();
-    const double* ru = solver_.getRowUpper();
-    std::vector<SparseRow> rows(static_cast<std::size_t>(m));
-    for (int r = 0; r < m; ++r) {
-      const CoinShallowPackedVector v = by_row->getVector(r);
-      SparseRow& row = rows[static_cast<std::size_t>(r)];
-      row.idx.assign(v.getIndices(), v.getIndices() + v.getNumElements());
-      row.val.assign(v.getElements(), v.getElements() + v.getNumElements());
-      row.lo = rl[r] <= -COIN_DBL_MAX ? -kInfinity : rl[r];
-      row.hi = ru[r] >= COIN_DBL_MAX ? kInfinity : ru[r];
-    }
-    dense_->add_rows(rows);
-    std::vector<int> cstat(static_cast<std::size_t>(n)), rstat(static_cast<std::size_t>(m));
-    solver_.getBasisStatus(cstat.data(), rstat.data());
-    const double* x = solver_.getColSolution();
-    const double* act = solver_.getRowActivity();
-    auto place = [](int status, double value, double upper) {
-      if (status == 1) return DenseLp::Place::Basic;
-      return value >= upper - 1e-9 ? DenseLp::Place::AtUpper : DenseLp::Place::AtLower;
-    };
-    std::vector<DenseLp::Place> cp(static_cast<std::size_t>(n)), rp(static_cast<std::size_t>(m));
-    for (int j = 0; j < n; ++j)
-      cp[static_cast<std::size_t>(j)] = place(cstat[static_cast<std::size_t>(j)], x[j], cu[j]);
-    for (int r = 0; r < m; ++r)
-      rp[static_cast<std::size_t>(r)] = place(rstat[static_cast<std::size_t>(r)], act[r], ru[r]);
-    if (!dense_->set_basis(cp, rp)) dense_.reset();
+    dense_ = dense_copy(solver_);
   }
 
   OsiClpSolverInterface& solver_;

@@ -10,11 +10,13 @@
 #include <OsiClpSolverInterface.hpp>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "auvplan/model/errors.hpp"
 #include "auvplan/model/rng.hpp"
+#include "planners/exact/clp_bridge.hpp"
 #include "planners/exact/search_state.hpp"
 
 namespace auvplan {
@@ -152,6 +154,53 @@ TEST(DenseLp, MatchesClpOnRandomBoundedLps) {
     }
   }
   EXPECT_GT(optimal, 30);  // most random LPs must have a solution
+}
+
+TEST(ClpBridge, BasesCrossBothWaysWithoutAPivot) {
+  // CLP's optimal LP copied to the dense LP is optimal there at once; rows added to both
+  // and solved by the dense LP, CLP re-solves from its basis without a pivot (the root's
+  // cut loop hands over so).
+  int crossed = 0;
+  for (std::uint64_t seed = 100; seed < 140; ++seed) {
+    Rng rng(seed);
+    const int n = static_cast<int>(rng.between(4, 30));
+    std::vector<double> cost(static_cast<std::size_t>(n)), lower(cost.size(), 0.0),
+        upper(cost.size(), 1.0), point(cost.size());
+    for (std::size_t j = 0; j < cost.size(); ++j) {
+      cost[j] = rng.uniform(-5.0, 3.0);
+      point[j] = rng.chance(0.5) ? 1.0 : 0.0;
+    }
+    std::vector<SparseRow> rows;
+    for (int r = 0; r < 10; ++r) rows.push_back(random_row(rng, n, point));
+    OsiClpSolverInterface clp;
+    clp.messageHandler()->setLogLevel(0);
+    clp.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
+    clp.setHintParam(OsiDoPresolveInResolve, false, OsiHintDo);
+    CoinPackedMatrix empty(false, 0, 0);
+    empty.setDimensions(0, n);
+    clp.loadProblem(empty, lower.data(), upper.data(), cost.data(), nullptr, nullptr);
+    add_rows_to_clp(clp, rows);
+    clp.initialSolve();
+    if (!clp.isProvenOptimal()) continue;
+    const std::unique_ptr<DenseLp> dense = exact::dense_copy(clp);
+    ASSERT_NE(dense, nullptr) << "seed " << seed;
+    const std::int64_t before = dense->iterations();
+    ASSERT_EQ(dense->solve(1000), DenseLp::Status::Optimal) << "seed " << seed;
+    EXPECT_EQ(dense->iterations(), before) << "seed " << seed << ": CLP's optimum was not";
+    EXPECT_NEAR(dense->objective(), clp.getObjValue(), 1e-7) << "seed " << seed;
+    std::vector<SparseRow> more;
+    for (int r = 0; r < 4; ++r) more.push_back(random_row(rng, n, point));
+    dense->add_rows(more);
+    if (dense->solve(100000) != DenseLp::Status::Optimal) continue;
+    add_rows_to_clp(clp, more);
+    exact::copy_basis(*dense, clp);
+    clp.resolve();
+    ASSERT_TRUE(clp.isProvenOptimal()) << "seed " << seed;
+    EXPECT_EQ(clp.getIterationCount(), 0) << "seed " << seed;
+    EXPECT_NEAR(clp.getObjValue(), dense->objective(), 1e-7) << "seed " << seed;
+    ++crossed;
+  }
+  EXPECT_GT(crossed, 15);
 }
 
 TEST(DenseLp, InfeasibleRowsAreInfeasible) {
