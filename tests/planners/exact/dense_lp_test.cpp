@@ -63,6 +63,21 @@ void add_rows_to_clp(OsiClpSolverInterface& clp, const std::vector<SparseRow>& r
   exact::add_rows(clp, rows);
 }
 
+// The LP min cost x, lower <= x <= upper, `rows`, loaded into CLP and solved from scratch.
+void load_and_solve(OsiClpSolverInterface& clp, const std::vector<double>& cost,
+                    const std::vector<double>& lower, const std::vector<double>& upper,
+                    const std::vector<SparseRow>& rows) {
+  clp.messageHandler()->setLogLevel(0);
+  // No presolve: CoinUtils' presolve leaks 16 bytes on some of these LPs (LeakSanitizer).
+  clp.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
+  clp.setHintParam(OsiDoPresolveInResolve, false, OsiHintDo);
+  CoinPackedMatrix empty(false, 0, 0);
+  empty.setDimensions(0, static_cast<int>(cost.size()));
+  clp.loadProblem(empty, lower.data(), upper.data(), cost.data(), nullptr, nullptr);
+  add_rows_to_clp(clp, rows);
+  clp.initialSolve();
+}
+
 // CLP's verdict and objective.
 bool clp_solve(OsiClpSolverInterface& clp, double& objective) {
   clp.resolve();
@@ -116,15 +131,7 @@ TEST(DenseLp, MatchesClpOnRandomBoundedLps) {
     DenseLp dense(cost, lower, upper);
     dense.add_rows(rows);
     OsiClpSolverInterface clp;
-    clp.messageHandler()->setLogLevel(0);
-    // No presolve: CoinUtils' presolve leaks 16 bytes on some of these LPs (LeakSanitizer).
-    clp.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
-    clp.setHintParam(OsiDoPresolveInResolve, false, OsiHintDo);
-    CoinPackedMatrix empty(false, 0, 0);
-    empty.setDimensions(0, n);
-    clp.loadProblem(empty, lower.data(), upper.data(), cost.data(), nullptr, nullptr);
-    add_rows_to_clp(clp, rows);
-    clp.initialSolve();
+    load_and_solve(clp, cost, lower, upper, rows);
     const std::string what = fmt::format("seed {} ({} x {})", seed, m, n);
     expect_same(dense, clp, what);
     if (clp.isProvenOptimal()) ++optimal;
@@ -173,14 +180,7 @@ TEST(ClpBridge, BasesCrossBothWaysWithoutAPivot) {
     std::vector<SparseRow> rows;
     for (int r = 0; r < 10; ++r) rows.push_back(random_row(rng, n, point));
     OsiClpSolverInterface clp;
-    clp.messageHandler()->setLogLevel(0);
-    clp.setHintParam(OsiDoPresolveInInitial, false, OsiHintDo);
-    clp.setHintParam(OsiDoPresolveInResolve, false, OsiHintDo);
-    CoinPackedMatrix empty(false, 0, 0);
-    empty.setDimensions(0, n);
-    clp.loadProblem(empty, lower.data(), upper.data(), cost.data(), nullptr, nullptr);
-    add_rows_to_clp(clp, rows);
-    clp.initialSolve();
+    load_and_solve(clp, cost, lower, upper, rows);
     if (!clp.isProvenOptimal()) continue;
     const std::unique_ptr<DenseLp> dense = exact::dense_copy(clp);
     ASSERT_NE(dense, nullptr) << "seed " << seed;
