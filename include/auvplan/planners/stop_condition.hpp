@@ -91,7 +91,8 @@ class StopCondition {
     if (time_limit_ == kNone) return false;
     // A thread's CPU seconds never exceed the wall seconds since the same moment, so the CPU
     // clock (a system call, unlike the wall clock) is read only once the wall clock has
-    // passed the limit: the search checks the time often (G1: 8 % of a --cpu-time run).
+    // passed the limit: the search checks the time often (G1, 0.5 s: 3100 iterations
+    // with a CPU clock read each time, 4700 so).
     if (cpu_clock_ && wall_seconds() < time_limit_) return false;
     return elapsed() >= time_limit_;
   }

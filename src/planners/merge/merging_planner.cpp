@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <iostream>
 #include <optional>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include "auvplan/eval/validator.hpp"
@@ -58,7 +60,6 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
                        const std::string& label) {
   MergeChain chain;
   chain.report = start_report;
-  Route best = start;
   auto exact = make_exact_planner({{"warm_start", "false"}, {"lean", lean ? "true" : "false"}});
   SolveOptions o = options;
   o.verbose = false;
@@ -73,7 +74,7 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
     if (w > first_widen && sub.edges().size() == edges) break;  // nothing new
     edges = sub.edges().size();
     const double built = stop.elapsed();
-    o.warm_start = best;
+    o.warm_start = chain.route ? *chain.route : start;
     const SolveResult merged = exact->solve(sub, stop, o);
     ++chain.merges;
     if (merged.found_feasible) {
@@ -81,7 +82,6 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
       if (report.ok() && better(report, chain.report)) {
         chain.report = report;
         chain.route = merged.route;
-        best = merged.route;
       }
     }
     const bool optimal = merged.status == SolveStatus::Optimal;
@@ -220,20 +220,26 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     const bool side = params_.side && params_.widen > 0 && options.threads >= 2;
     const std::string label = fmt::format("{} starts {:.4f}; ", starts, after_starts);
     MergeChain second;
+    std::exception_ptr second_failed;  // rethrown here: an escaping exception would terminate
     std::jthread beside;
     if (side) {
       const double seconds = merge_end - stop.elapsed();
       beside = std::jthread([&, seconds] {
-        const StopCondition own = stop.on_this_thread(seconds);
-        second = merge_chain(mission, routes, result.route, *best_report, params_.widen,
-                             params_.widen, params_.lean, own, options, "beside: ");
+        try {
+          const StopCondition own = stop.on_this_thread(seconds);
+          second = merge_chain(mission, routes, result.route, *best_report, params_.widen,
+                               params_.widen, params_.lean, own, options, "beside: ");
+        } catch (...) {
+          second_failed = std::current_exception();
+        }
       });
     }
     const MergeChain first =
         merge_chain(mission, routes, result.route, *best_report, 0, params_.widen, params_.lean,
                     until(merge_end), options, label);
     if (beside.joinable()) beside.join();
-    for (const MergeChain* chain : {&first, static_cast<const MergeChain*>(&second)}) {
+    if (second_failed) std::rethrow_exception(second_failed);
+    for (const MergeChain* chain : {&first, &std::as_const(second)}) {
       if (chain->route) consider(*chain->route);
       if (chain->merges > 0) append_convergence(result.convergence, {-best_report->weight});
       proven = proven || chain->proven;
