@@ -184,7 +184,8 @@ class LpRouteHeuristic final : public CbcHeuristic {
 }  // namespace
 
 CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double warm_weight,
-                   const StopCondition& stop, const ExactParams& params, bool verbose) {
+                   const StopCondition& stop, const ExactParams& params, bool verbose,
+                   int threads) {
   CbcOutcome out;
   const auto& cols = model.columns();
   const int ncols = static_cast<int>(cols.size());
@@ -611,7 +612,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
   Pass pass;
   if (params.lean) {
     const LeanOutcome lean =
-        lean_search(solver, *shared, step, params.y_first != 0, params.lean_dense);
+        lean_search(solver, *shared, step, params.y_first != 0, params.lean_dense, threads);
     out.nodes += lean.nodes;
     shared->node_offset += lean.nodes;
     pass.finished = lean.finished;

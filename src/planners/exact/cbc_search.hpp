@@ -43,8 +43,10 @@ struct CbcOutcome {
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within
-/// stop's time limit. `warm` is a 0/1 vector of a feasible route (may be empty).
+/// stop's time limit. `warm` is a 0/1 vector of a feasible route (may be empty). The lean
+/// tree (params.lean) runs on `threads` workers.
 CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double warm_weight,
-                   const StopCondition& stop, const ExactParams& params, bool verbose);
+                   const StopCondition& stop, const ExactParams& params, bool verbose,
+                   int threads = 1);
 
 }  // namespace auvplan::exact

@@ -26,12 +26,12 @@ constexpr int kMinRefactor = 50;           // pivots between refactorizations: 4
 // inverse took about twice as long). On x86-64 each hot loop is compiled twice, for AVX2
 // (one 256-bit operation a vector) and for the baseline (two SSE2 operations), and the
 // loader picks one: both do the same operations in the same order, so every result is the
-// same to the bit (no FMA, which would round differently). Not under AddressSanitizer,
-// whose run-time would start after the loader's choice.
+// same to the bit (no FMA, which would round differently). Not under Address- or
+// ThreadSanitizer, whose run-time would start after the loader's choice.
 using Quad = double __attribute__((vector_size(32)));
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
-    !defined(__SANITIZE_ADDRESS__)
+    !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define AUVPLAN_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define AUVPLAN_VECTOR_CLONES

@@ -124,7 +124,7 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   }
 
   const exact::CbcOutcome out =
-      exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose);
+      exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose, options.threads);
   if (!out.route.nodes.empty()) offer(mission, out.route, "branch-and-cut", best);
 
   result.iterations = out.nodes;

@@ -1,12 +1,18 @@
 #include "lean_search.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <thread>
 #include <utility>
 
 #include "auvplan/eval/validator.hpp"
+#include "auvplan/model/errors.hpp"
 #include "clp_bridge.hpp"
 #include "dense_lp.hpp"
 #include "lp_rounding.hpp"
@@ -170,24 +176,107 @@ class NodeLp {
   std::int64_t fallbacks_ = 0;
 };
 
-}  // namespace
+// The open nodes and the best route, shared by the tree's workers (one a thread). A
+// worker plunges on its own (its node's nearer child next) and takes the best-bound open
+// node between plunges; the search ends when no node is open and no worker holds one.
+struct SharedTree {
+  SharedTree(SearchState& s, double step_) : state(s), step(step_), best(s.best_weight) {}
+  SearchState& state;  // the best route (state.best, best_weight), the killed candidates
+  const double step;
+  std::mutex mutex;
+  std::condition_variable wake;
+  std::vector<OpenNode> open;
+  int busy = 1;  // workers holding a node: the first one holds the root
+  std::atomic<bool> stopped{false};
+  std::atomic<std::int64_t> nodes{0};
+  std::atomic<double> best;    // state.best_weight, for reads without the lock
+  double unsure = -kInfinity;  // bound of nodes whose LP ended neither optimal nor infeasible
 
-LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, double step,
-                        bool y_first, bool dense) {
-  const OpModel& model = *state.model;
-  const StopCondition& stop = *state.stop;
-  const int ncols = state.lp_columns();
+  double pruned_at() const {
+    const double b = best.load(std::memory_order_relaxed);
+    return b + step + 1e-9 * std::max(1.0, std::abs(b));
+  }
+  bool offer(Route route) {
+    const OpModel& model = *state.model;
+    if (route.nodes.empty() || !validate(model.mission(), route).ok()) return false;
+    const std::vector<double> v = model.encode(route);
+    if (v.empty()) return false;
+    const double w = model.weight_of(v.data());
+    const std::lock_guard lock(mutex);
+    if (w <= state.best_weight) return false;
+    state.best_weight = w;
+    state.best = std::move(route);
+    best.store(w, std::memory_order_relaxed);
+    return true;
+  }
+  void kill(double objective) {
+    const std::lock_guard lock(mutex);
+    if (objective <= state.best_weight) return;
+    ++state.rejected;
+    state.killed_bound = std::max(state.killed_bound, objective);
+  }
+  void give_up(double bound) {
+    const std::lock_guard lock(mutex);
+    unsure = std::max(unsure, bound);
+  }
+  void push(OpenNode node) {
+    {
+      const std::lock_guard lock(mutex);
+      open.push_back(std::move(node));
+    }
+    wake.notify_one();
+  }
+  /// The best-bound open node for a worker that held one (`held`) or not; nullopt when the
+  /// search is over (no node open, no worker busy) or stopped.
+  std::optional<OpenNode> take(bool held) {
+    std::unique_lock lock(mutex);
+    if (held) --busy;
+    if (busy == 0 && open.empty()) wake.notify_all();
+    wake.wait(lock, [&] { return stopped.load() || !open.empty() || busy == 0; });
+    if (stopped.load() || open.empty()) return std::nullopt;
+    std::size_t pick = 0;
+    for (std::size_t k = 1; k < open.size(); ++k) {
+      if (open[k].bound > open[pick].bound) pick = k;
+    }
+    OpenNode node = std::move(open[pick]);
+    open[pick] = std::move(open.back());
+    open.pop_back();
+    ++busy;
+    return node;
+  }
+  /// Stops every worker; `node`, unsearched, stays open (its bound is the search's bound).
+  void stop_with(OpenNode node) {
+    {
+      const std::lock_guard lock(mutex);
+      open.push_back(std::move(node));
+      stopped.store(true);
+    }
+    wake.notify_all();
+  }
+};
+
+struct WorkerCounts {
+  std::int64_t cuts = 0;
+  std::int64_t fallbacks = 0;
+  bool dense = false;
+};
+
+// One worker of the tree on its own LP (`solver`: the root LP, or a copy of it) and its
+// own separator (in `local`, a copy of the search state but for the best route), from
+// `plunge` (the root for the first worker, nothing for the others).
+WorkerCounts run_worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchState& local,
+                        std::optional<OpenNode> plunge, bool y_first, bool dense) {
+  const OpModel& model = *local.model;
+  const StopCondition& stop = *local.stop;
+  const int ncols = local.lp_columns();
   const std::vector<double> lo0(solver.getColLower(), solver.getColLower() + ncols);
   const std::vector<double> hi0(solver.getColUpper(), solver.getColUpper() + ncols);
   std::vector<std::uint8_t> is_node(static_cast<std::size_t>(ncols), 0);
   for (int k = 0; k < ncols; ++k) {
     const Column& c =
-        model.columns()[static_cast<std::size_t>(state.core[static_cast<std::size_t>(k)])];
+        model.columns()[static_cast<std::size_t>(local.core[static_cast<std::size_t>(k)])];
     is_node[static_cast<std::size_t>(k)] = c.kind == ColumnKind::Node ? 1 : 0;
   }
-
-  // Exact (Gomory-Hu) blossoms cost more than they save in a tree, as in CBC's first search.
-  state.separator.set_exact_blossoms(false);
   const int base_rows = solver.getNumRows();
   NodeLp lp(solver, dense);
   // The tree's cuts that are slack at a node's LP solution leave when there are more than
@@ -196,7 +285,7 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
   auto purge = [&] {
     if (lp.rows() - base_rows > kMinTreeCuts) lp.purge_slack_rows(base_rows);
   };
-  LeanOutcome out;
+  WorkerCounts counts;
   PseudoCosts costs(ncols);
   LpRounding rounding;
   std::vector<SparseRow> cuts;
@@ -205,49 +294,34 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
   std::vector<int> changed;  // scratch, per node: columns whose bounds may differ
   std::vector<double> xs;    // scratch, per node: its LP solution
   std::vector<double> have_lo = lo0, have_hi = hi0, want_lo = lo0, want_hi = hi0;
-  std::vector<OpenNode> open;
-  // The root, bounded by the LP as it stands (its cuts so far: a relaxation even when the
-  // root loop was cut short).
-  std::optional<OpenNode> plunge = OpenNode{};
-  if (solver.isProvenOptimal()) plunge->bound = -solver.getObjValue();
-  double unsure = -kInfinity;  // bound of nodes whose LP ended neither optimal nor infeasible
-  auto pruned_at = [&] {
-    return state.best_weight + step + 1e-9 * std::max(1.0, std::abs(state.best_weight));
-  };
-  auto offer = [&](Route route) {
-    if (route.nodes.empty() || !validate(model.mission(), route).ok()) return false;
-    const std::vector<double> v = model.encode(route);
-    if (v.empty()) return false;
-    const double w = model.weight_of(v.data());
-    if (w <= state.best_weight) return false;
-    state.best_weight = w;
-    state.best = std::move(route);
-    return true;
+  auto pruned_at = [&] { return tree.pruned_at(); };
+  auto should_stop = [&] {
+    return tree.stopped.load(std::memory_order_relaxed) ||
+           stop.should_stop(local.node_offset + tree.nodes.load(std::memory_order_relaxed), 0,
+                            tree.best.load(std::memory_order_relaxed));
   };
 
-  bool stopped = false;
-  while (plunge || !open.empty()) {
+  bool held = plunge.has_value();
+  for (;;) {
     OpenNode node;
     if (plunge) {
       node = std::move(*plunge);
       plunge.reset();
     } else {
-      // Best bound first between plunges.
-      std::size_t pick = 0;
-      for (std::size_t k = 1; k < open.size(); ++k) {
-        if (open[k].bound > open[pick].bound) pick = k;
-      }
-      node = std::move(open[pick]);
-      open[pick] = std::move(open.back());
-      open.pop_back();
+      std::optional<OpenNode> next = tree.take(held);
+      held = next.has_value();
+      if (!next) break;
+      node = std::move(*next);
     }
     if (node.bound <= pruned_at()) continue;
-    if (stop.should_stop(state.node_offset + out.nodes, 0, state.best_weight)) {
-      open.push_back(std::move(node));
-      stopped = true;
+    // The node counts before the stop is asked, so that workers never pass a node limit.
+    const std::int64_t before = tree.nodes.fetch_add(1);
+    if (tree.stopped.load() || stop.should_stop(local.node_offset + before, 0,
+                                                tree.best.load(std::memory_order_relaxed))) {
+      tree.nodes.fetch_sub(1);
+      tree.stop_with(std::move(node));
       break;
     }
-    ++out.nodes;
     // The node's bounds: only those that differ from the LP's change.
     for (const int c : applied) {
       want_lo[static_cast<std::size_t>(c)] = lo0[static_cast<std::size_t>(c)];
@@ -273,11 +347,12 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
     // one for kCutRounds re-solves at most).
     bool prune = false;
     bool integral = false;
+    bool stopped = false;
     double objective = 0.0;
     for (int round = 0;; ++round) {
       const NodeLp::Result result = lp.solve();
       if (result != NodeLp::Result::Optimal) {
-        if (result == NodeLp::Result::Unsure) unsure = std::max(unsure, node.bound);
+        if (result == NodeLp::Result::Unsure) tree.give_up(node.bound);
         prune = true;
         break;
       }
@@ -294,18 +369,18 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
           std::all_of(x, x + ncols, [](double v) { return v < kIntegral || v > 1.0 - kIntegral; });
       if (!integral && round >= kCutRounds) break;
       cuts.clear();
-      if (state.separator.separate(state.expand(x, full), cuts) == 0) break;
+      if (local.separator.separate(local.expand(x, full), cuts) == 0) break;
       if (round >= kIntegralRounds) {
-        unsure = std::max(unsure, node.bound);
+        tree.give_up(node.bound);
         prune = true;
         break;
       }
-      for (SparseRow& r : cuts) state.to_lp(r);
+      for (SparseRow& r : cuts) local.to_lp(r);
       lp.add_rows(cuts);
-      state.cuts += static_cast<std::int64_t>(cuts.size());
-      if (stop.should_stop(state.node_offset + out.nodes, 0, state.best_weight)) {
-        unsure = std::max(unsure, node.bound);
-        prune = true;
+      counts.cuts += static_cast<std::int64_t>(cuts.size());
+      if (should_stop()) {
+        tree.give_up(node.bound);
+        tree.stop_with(OpenNode{-kInfinity, {}, 0.0});  // nothing more to search: stop all
         stopped = true;
         break;
       }
@@ -315,7 +390,7 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
     xs.assign(lp.solution(), lp.solution() + ncols);
     // Reduced-cost fixing for the node's subtree: a column whose reduced cost alone takes
     // the bound to the best route (+ step) keeps its value below this node.
-    if (state.best_weight > -kInfinity) {
+    if (tree.best.load(std::memory_order_relaxed) > -kInfinity) {
       const double gap = objective - pruned_at();
       const double* rc = lp.reduced_costs();
       for (int k = 0; k < ncols; ++k) {
@@ -329,23 +404,18 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
     }
     purge();
     const double* x = xs.data();
-    const double* xf = state.expand(x, full);
+    const double* xf = local.expand(x, full);
     if (integral) {
       // No cut is violated, so this is a route (the separator cuts off every other
       // integral point); one that is not is a killed candidate, as in CBC's guard.
-      if (!offer(model.extract_route(xf))) {
-        if (objective > state.best_weight) {
-          ++state.rejected;
-          state.killed_bound = std::max(state.killed_bound, objective);
-        }
-      }
+      if (!tree.offer(model.extract_route(xf))) tree.kill(objective);
       continue;
     }
     // The rounding, throttled like CBC's heuristic after many calls without a better route.
-    const std::int64_t interval = 1 + std::min<std::int64_t>(199, state.heuristic_fails / 10);
-    if (++state.heuristic_ticks % interval == 0) {
-      const bool better = offer(rounding.round(model, xf));
-      state.heuristic_fails = better ? 0 : state.heuristic_fails + 1;
+    const std::int64_t interval = 1 + std::min<std::int64_t>(199, local.heuristic_fails / 10);
+    if (++local.heuristic_ticks % interval == 0) {
+      const bool better = tree.offer(rounding.round(model, xf));
+      local.heuristic_fails = better ? 0 : local.heuristic_fails + 1;
       if (better && objective <= pruned_at()) continue;
     }
     // Branch on the fractional waypoint (y_first) or column of the best pseudo-cost score;
@@ -368,23 +438,85 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
     const double nearer = v >= 0.5 ? 1.0 : 0.0;
     OpenNode other{objective, node.fixes, nearer > 0.5 ? v : 1.0 - v};
     other.fixes.push_back({column, 1.0 - nearer});
-    open.push_back(std::move(other));
+    tree.push(std::move(other));
     node.fixes.push_back({column, nearer});
     node.bound = objective;
     node.moved = nearer > 0.5 ? 1.0 - v : v;
     plunge = std::move(node);
   }
+  if (held) {
+    // Stopped while holding a node (it is open again): no longer busy.
+    const std::lock_guard lock(tree.mutex);
+    --tree.busy;
+  }
   for (const int c : applied) {
     lp.set_bounds(c, lo0[static_cast<std::size_t>(c)], hi0[static_cast<std::size_t>(c)]);
   }
+  counts.fallbacks = lp.fallbacks();
+  counts.dense = lp.dense();
+  return counts;
+}
 
-  out.fallbacks = lp.fallbacks();
-  out.dense = lp.dense();
-  out.finished = !stopped && unsure == -kInfinity;
-  out.bound = std::max(state.best_weight, unsure);
-  if (plunge) out.bound = std::max(out.bound, plunge->bound);
-  for (const OpenNode& n : open) {
-    if (n.bound > pruned_at()) out.bound = std::max(out.bound, n.bound);
+}  // namespace
+
+LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, double step,
+                        bool y_first, bool dense, int threads) {
+  // Exact (Gomory-Hu) blossoms cost more than they save in a tree, as in CBC's first search.
+  state.separator.set_exact_blossoms(false);
+  SharedTree tree(state, step);
+  // The root, bounded by the LP as it stands (its cuts so far: a relaxation even when the
+  // root loop was cut short).
+  OpenNode root;
+  if (solver.isProvenOptimal()) root.bound = -solver.getObjValue();
+
+  // The other workers' LPs and separators: copies of the root's, made before any worker
+  // changes them.
+  const int helpers = std::max(0, threads - 1);
+  std::vector<std::unique_ptr<OsiClpSolverInterface>> lps;
+  std::vector<std::unique_ptr<SearchState>> locals;
+  for (int k = 0; k < helpers; ++k) {
+    lps.emplace_back(dynamic_cast<OsiClpSolverInterface*>(solver.clone()));
+    if (!lps.back()) throw InternalError("lean tree: a copy of the LP is not a CLP LP");
+    locals.push_back(std::make_unique<SearchState>(state));
+  }
+  std::vector<WorkerCounts> counts(static_cast<std::size_t>(helpers) + 1);
+  std::vector<std::exception_ptr> failed(static_cast<std::size_t>(helpers) + 1);
+  {
+    std::vector<std::jthread> workers;
+    for (int k = 0; k < helpers; ++k) {
+      workers.emplace_back([&, k] {
+        try {
+          counts[static_cast<std::size_t>(k) + 1] =
+              run_worker(tree, *lps[static_cast<std::size_t>(k)],
+                         *locals[static_cast<std::size_t>(k)], std::nullopt, y_first, dense);
+        } catch (...) {
+          failed[static_cast<std::size_t>(k) + 1] = std::current_exception();
+          tree.stop_with(OpenNode{-kInfinity, {}, 0.0});
+        }
+      });
+    }
+    try {
+      counts[0] = run_worker(tree, solver, state, std::move(root), y_first, dense);
+    } catch (...) {
+      failed[0] = std::current_exception();
+      tree.stop_with(OpenNode{-kInfinity, {}, 0.0});
+    }
+  }
+  for (const std::exception_ptr& e : failed) {
+    if (e) std::rethrow_exception(e);
+  }
+
+  LeanOutcome out;
+  out.nodes = tree.nodes.load();
+  for (const WorkerCounts& c : counts) {
+    state.cuts += c.cuts;
+    out.fallbacks += c.fallbacks;
+  }
+  out.dense = counts[0].dense;
+  out.finished = !tree.stopped.load() && tree.unsure == -kInfinity;
+  out.bound = std::max(state.best_weight, tree.unsure);
+  for (const OpenNode& n : tree.open) {
+    if (n.bound > tree.pruned_at()) out.bound = std::max(out.bound, n.bound);
   }
   return out;
 }

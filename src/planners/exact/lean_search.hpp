@@ -23,7 +23,9 @@ struct LeanOutcome {
 /// of `state`) until every node is pruned by `state.best_weight + step` or the stop
 /// condition ends it. Better routes go to `state.best`. `y_first`: branch on waypoints
 /// before travel columns. `dense`: node LPs on DenseLp (dense_lp.hpp), else on CLP.
+/// `threads` > 1: as many workers share the open nodes, each on its own copy of the LP
+/// (the node order, and so the route among equals, then depends on timing).
 LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, double step,
-                        bool y_first, bool dense);
+                        bool y_first, bool dense, int threads = 1);
 
 }  // namespace auvplan::exact

@@ -56,14 +56,14 @@ struct MergeChain {
 
 MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes, const Route& start,
                        const ValidationReport& start_report, int first_widen, int widen, bool lean,
-                       const StopCondition& stop, const SolveOptions& options,
+                       int threads, const StopCondition& stop, const SolveOptions& options,
                        const std::string& label) {
   MergeChain chain;
   chain.report = start_report;
   auto exact = make_exact_planner({{"warm_start", "false"}, {"lean", lean ? "true" : "false"}});
   SolveOptions o = options;
   o.verbose = false;
-  o.threads = 1;
+  o.threads = threads;
   std::size_t edges = 0;
   for (int w = first_widen; !stop.interrupted(); w = w == 0 ? widen : 2 * w) {
     const double built_from = stop.elapsed();
@@ -114,6 +114,8 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   p.widen = static_cast<int>(in.get_int("widen", p.widen, 0, 100000));
   p.lean = in.get_int("lean", p.lean ? 1 : 0, 0, 1) != 0;
   p.side = in.get_int("side", p.side ? 1 : 0, 0, 1) != 0;
+  p.tree = in.get_int("tree", p.tree ? 1 : 0, 0, 1) != 0;
+  p.first_widen = static_cast<int>(in.get_int("first_widen", p.first_widen, -1, 100000));
   p.search = search::AutoParams::read(in);
   in.finish();
   return p;
@@ -217,7 +219,13 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     const double rest = budget - stop.elapsed();
     const double merge_end =
         stop.elapsed() + std::min(params_.merge_share * budget, kMergeShareOfRest * rest);
-    const bool side = params_.side && params_.widen > 0 && options.threads >= 2;
+    // Both threads in one tree, or a tree on each of two chains.
+    const bool one_tree = params_.tree && params_.lean && options.threads >= 2;
+    const bool side = !one_tree && params_.side && params_.widen > 0 && options.threads >= 2;
+    // The one tree of two threads proves a wider first union in the time (G2, 0.3 s: 142 /
+    // 200 optima widened by 5, 128 by none; docs/planner-auto.md).
+    const int first_widen =
+        params_.first_widen >= 0 ? params_.first_widen : (one_tree ? params_.widen : 0);
     const std::string label = fmt::format("{} starts {:.4f}; ", starts, after_starts);
     MergeChain second;
     std::exception_ptr second_failed;  // rethrown here: an escaping exception would terminate
@@ -228,15 +236,15 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
         try {
           const StopCondition own = stop.on_this_thread(seconds);
           second = merge_chain(mission, routes, result.route, *best_report, params_.widen,
-                               params_.widen, params_.lean, own, options, "beside: ");
+                               params_.widen, params_.lean, 1, own, options, "beside: ");
         } catch (...) {
           second_failed = std::current_exception();
         }
       });
     }
     const MergeChain first =
-        merge_chain(mission, routes, result.route, *best_report, 0, params_.widen, params_.lean,
-                    until(merge_end), options, label);
+        merge_chain(mission, routes, result.route, *best_report, first_widen, params_.widen,
+                    params_.lean, one_tree ? options.threads : 1, until(merge_end), options, label);
     if (beside.joinable()) beside.join();
     if (second_failed) std::rethrow_exception(second_failed);
     for (const MergeChain* chain : {&first, &std::as_const(second)}) {

@@ -40,13 +40,13 @@ Route berlin52_route_of_2085(const Mission& m) {
 
 // Compares the exact planner with brute force on `count` random missions of one kind.
 void check_against_brute_force(const RandomKind& kind, std::uint64_t first_seed, int count,
-                               const PlannerParams& params = {}) {
+                               const PlannerParams& params = {}, const SolveOptions& options = {}) {
   int feasible = 0;
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
     const Mission m(test_exact::random_spec(kind, seed));
     const double optimum = BruteForce(m).solve();
-    const SolveResult r = solve_exact(m, StopCondition{}, params);
+    const SolveResult r = solve_exact(m, StopCondition{}, params, options);
     SCOPED_TRACE(fmt::format("seed {} n {} closed {} transit {} asymmetric {} nodes {}", seed,
                              kind.n, kind.closed, kind.allow_transit, kind.asymmetric,
                              kind.node_tasks));
@@ -177,6 +177,20 @@ TEST(ExactPlanner, LeanTreeMatchesBruteForce) {
   }
 }
 
+// Two workers sharing the lean tree's open nodes (tour merging on two threads) keep it exact.
+TEST(ExactPlanner, LeanTreeOnTwoThreadsMatchesBruteForce) {
+  SolveOptions two;
+  two.threads = 2;
+  for (const char* dense : {"true", "false"}) {
+    SCOPED_TRACE(fmt::format("lean_dense {}", dense));
+    const PlannerParams cold = {
+        {"lean", "true"}, {"lean_dense", dense}, {"warm_start", "false"}, {"y_first", "0"}};
+    check_against_brute_force({.n = 8, .node_tasks = true}, 3800, 15, cold, two);
+    check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 3900, 15, cold, two);
+    check_against_brute_force({.n = 8, .edge_probability = 0.4}, 4000, 15, cold, two);
+  }
+}
+
 // A larger tree: OPLib berlin52-gen4-60 from a warm start of 2085 (optimum 2089), whose
 // LPs gain and lose many cuts on the way.
 TEST(ExactPlanner, LeanTreeProvesAnOplibOptimum) {
@@ -184,14 +198,17 @@ TEST(ExactPlanner, LeanTreeProvesAnOplibOptimum) {
   const Route warm = berlin52_route_of_2085(m);
   SolveOptions options;
   options.warm_start = warm;
-  for (const char* dense : {"true", "false"}) {
-    SCOPED_TRACE(fmt::format("lean_dense {}", dense));
-    const SolveResult r =
-        solve_exact(m, StopCondition{},
-                    {{"warm_start", "false"}, {"lean", "true"}, {"lean_dense", dense}}, options);
-    EXPECT_EQ(r.status, SolveStatus::Optimal);
-    EXPECT_NEAR(validate(m, r.route).weight, 2089.0, 1e-9);
-    EXPECT_NEAR(r.bound, 2089.0, 1e-9);
+  for (const int threads : {1, 2}) {
+    for (const char* dense : {"true", "false"}) {
+      SCOPED_TRACE(fmt::format("lean_dense {}, {} threads", dense, threads));
+      options.threads = threads;
+      const SolveResult r =
+          solve_exact(m, StopCondition{},
+                      {{"warm_start", "false"}, {"lean", "true"}, {"lean_dense", dense}}, options);
+      EXPECT_EQ(r.status, SolveStatus::Optimal);
+      EXPECT_NEAR(validate(m, r.route).weight, 2089.0, 1e-9);
+      EXPECT_NEAR(r.bound, 2089.0, 1e-9);
+    }
   }
 }
 
@@ -201,25 +218,27 @@ TEST(ExactPlanner, LeanTreeStoppedEarlyKeepsAValidBound) {
   const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
   SolveOptions options;
   options.warm_start = berlin52_route_of_2085(m);
-  for (const char* dense : {"true", "false"}) {
-    SCOPED_TRACE(fmt::format("lean_dense {}", dense));
-    const PlannerParams lean = {{"warm_start", "false"}, {"lean", "true"}, {"lean_dense", dense}};
-    StopCondition nodes;
-    nodes.with_max_iterations(5);
-    StopCondition clock;
-    clock.with_time_limit(0.02);
-    for (const StopCondition& stop : {nodes, clock}) {
-      const SolveResult r = solve_exact(m, stop, lean, options);
-      ASSERT_TRUE(r.found_feasible);
-      const ValidationReport report = validate(m, r.route);
-      ASSERT_TRUE(report.ok()) << report.summary();
-      EXPECT_GE(report.weight, 2085.0 - 1e-9);
-      EXPECT_EQ(r.status, SolveStatus::Feasible);
-      EXPECT_GE(r.bound, 2089.0 - 1e-9);
-      EXPECT_TRUE(std::isfinite(r.bound));
+  for (const int threads : {1, 2})
+    for (const char* dense : {"true", "false"}) {
+      SCOPED_TRACE(fmt::format("lean_dense {}, {} threads", dense, threads));
+      options.threads = threads;
+      const PlannerParams lean = {{"warm_start", "false"}, {"lean", "true"}, {"lean_dense", dense}};
+      StopCondition nodes;
+      nodes.with_max_iterations(5);
+      StopCondition clock;
+      clock.with_time_limit(0.02);
+      for (const StopCondition& stop : {nodes, clock}) {
+        const SolveResult r = solve_exact(m, stop, lean, options);
+        ASSERT_TRUE(r.found_feasible);
+        const ValidationReport report = validate(m, r.route);
+        ASSERT_TRUE(report.ok()) << report.summary();
+        EXPECT_GE(report.weight, 2085.0 - 1e-9);
+        EXPECT_EQ(r.status, SolveStatus::Feasible);
+        EXPECT_GE(r.bound, 2089.0 - 1e-9);
+        EXPECT_TRUE(std::isfinite(r.bound));
+      }
+      EXPECT_LE(solve_exact(m, nodes, lean, options).iterations, 5);
     }
-    EXPECT_LE(solve_exact(m, nodes, lean, options).iterations, 5);
-  }
 }
 
 // Integral weights: root fixing and CBC's cutoff use "a better route is worth at least one

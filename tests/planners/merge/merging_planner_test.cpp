@@ -4,6 +4,7 @@
 // infeasible missions, parameters.
 #include "auvplan/planners/merge/merging_planner.hpp"
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -245,37 +246,41 @@ TEST(MergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
   EXPECT_GE(proofs, 5);  // most of them reach a merge of every edge in the time
 }
 
-TEST(MergingPlanner, TwoThreadsMergeTwoChainsBesideEachOther) {
-  // With two threads a second chain of merges (from the widened union) runs beside the
-  // first: valid routes, never above the optimum, `optimal` only at it; on wall and on CPU
-  // clocks (each thread counts its own CPU time: a chain that read the other's clock would
-  // not stop while that one waits).
+TEST(MergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
+  // With two threads the merges' tree runs on both (`tree` 1, the default), or a second
+  // chain of merges (from the widened union) runs beside the first (`tree` 0): valid routes,
+  // never above the optimum, `optimal` only at it; on wall and on CPU clocks (a chain
+  // counts its own thread's CPU time: one that read the other's clock would not stop while
+  // that one waits; the tree's second worker reads the first's).
   RandomMissionOptions o;
   o.waypoints = 9;
-  int proofs = 0;
-  for (std::uint64_t k = 0; k < 6; ++k) {
-    const Mission m = random_mission(7200 + k, o);
-    const double best = brute_force_weight(m);
-    if (best < 0.0) continue;
-    for (const bool cpu : {false, true}) {
-      StopCondition stop;
-      stop.with_time_limit(k < 3 ? 0.03 : 0.5);
-      if (cpu) stop.with_cpu_clock();
-      SolveOptions so;
-      so.seed = k + 1;
-      so.threads = 2;
-      const SolveResult r = make_planner("auto")->solve(m, stop, so);
-      ASSERT_TRUE(r.found_feasible) << "mission " << k;
-      const ValidationReport v = validate(m, r.route);
-      ASSERT_TRUE(v.ok()) << "mission " << k << ": " << v.summary();
-      EXPECT_LE(v.weight, best + 1e-6) << "mission " << k;
-      if (r.status == SolveStatus::Optimal) {
-        ++proofs;
-        EXPECT_NEAR(v.weight, best, 1e-6) << "mission " << k;
+  for (const char* tree : {"1", "0"}) {
+    SCOPED_TRACE(fmt::format("tree {}", tree));
+    int proofs = 0;
+    for (std::uint64_t k = 0; k < 6; ++k) {
+      const Mission m = random_mission(7200 + k, o);
+      const double best = brute_force_weight(m);
+      if (best < 0.0) continue;
+      for (const bool cpu : {false, true}) {
+        StopCondition stop;
+        stop.with_time_limit(k < 3 ? 0.03 : 0.5);
+        if (cpu) stop.with_cpu_clock();
+        SolveOptions so;
+        so.seed = k + 1;
+        so.threads = 2;
+        const SolveResult r = make_planner("auto", {{"tree", tree}})->solve(m, stop, so);
+        ASSERT_TRUE(r.found_feasible) << "mission " << k;
+        const ValidationReport v = validate(m, r.route);
+        ASSERT_TRUE(v.ok()) << "mission " << k << ": " << v.summary();
+        EXPECT_LE(v.weight, best + 1e-6) << "mission " << k;
+        if (r.status == SolveStatus::Optimal) {
+          ++proofs;
+          EXPECT_NEAR(v.weight, best, 1e-6) << "mission " << k;
+        }
       }
     }
+    EXPECT_GE(proofs, 3);  // the 0.5 s runs widen to the whole mission
   }
-  EXPECT_GE(proofs, 3);  // the 0.5 s runs widen to the whole mission
 }
 
 TEST(MergingPlanner, WithAnIterationLimitItIsTheSearchAlone) {
@@ -309,6 +314,9 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_THROW(make_planner("auto", {{"start_share", "1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"widen", "-1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"side", "2"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"tree", "-1"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"first_widen", "-2"}}), InputError);
+  EXPECT_NO_THROW(make_planner("auto", {{"tree", "0"}, {"first_widen", "3"}}));
   try {
     make_planner("auto", {{"colour", "blue"}});
     FAIL() << "an unknown key was accepted";

@@ -57,10 +57,17 @@ struct MergeParams {
   /// "lean" [0, 1]: the merges' branch-and-cut tree: 1 the exact planner's lean tree (one LP
   /// solve a node, dense LPs on small unions), 0 CBC's
   bool lean = true;
-  /// "side" [0, 1]: 1: with two or more threads, a second chain of merges runs on another
-  /// thread beside the first, from the union widened by `widen` edges a waypoint (G2 at
-  /// 0.3 s, 2 threads: 59 / 100 optima against 42 without); 0: one chain.
+  /// "tree" [0, 1]: 1: with two or more threads, the merges' lean tree runs on all of them
+  /// (workers sharing the open nodes; G2 at 0.3 s, 2 threads: 142 / 200 optima against 120
+  /// with `side`); 0: one thread a tree (and `side` decides on a second chain).
+  bool tree = true;
+  /// "side" [0, 1]: with `tree` 0 and two or more threads, 1: a second chain of merges runs
+  /// on another thread beside the first, from the union widened by `widen` edges a waypoint
+  /// (G2 at 0.3 s, 2 threads: 59 / 100 optima against 42 without); 0: one chain.
   bool side = true;
+  /// "first_widen" [-1, 100000]: the first merge's union widened by this many edges a
+  /// waypoint; -1: `widen` when the merges' tree runs on two or more threads, else 0.
+  int first_widen = -1;
   search::AutoParams search;  ///< the ILS's own keys
 
   static MergeParams parse(const PlannerParams& params);
