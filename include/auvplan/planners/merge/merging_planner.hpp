@@ -47,7 +47,7 @@ struct MergeParams {
   /// budget (a time limit, or no limit at all: then `default_time`) and no iteration limit.
   int merge = -1;
   int starts = 4;            ///< "starts" [2, 64]: independent ILS runs before the merge
-  double start_share = 0.3;  ///< "start_share" [0.01, 0.9]: the least share of the budget they take
+  double start_share = 0.2;  ///< "start_share" [0.01, 0.9]: the least share of the budget they take
   double merge_share = 0.9;  ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
   /// "widen" [0, 100000]: once a merge proves its union's optimum within its time, the
   /// union widened by every waypoint's `widen` most profitable edges is merged from that
