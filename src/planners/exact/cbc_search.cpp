@@ -181,6 +181,37 @@ class LpRouteHeuristic final : public CbcHeuristic {
   std::vector<double> full_;
 };
 
+// Drops from the dense root LP the cuts of this loop (`pending`, the last rows of `lp`; the
+// same rows end `keep`) that are slack at its solution, in both lists alike: the inverse's
+// cost a pivot grows with the square of the rows, and a long root loop of blossoms would
+// otherwise reach the dense LP's limit and go on in CLP (G2 mission 3's widened union: root
+// loop 0.28 -> 0.17 s). A dropped cut that is violated again is separated again.
+void purge_slack(DenseLp& lp, std::vector<SparseRow>& pending, std::vector<SparseRow>& keep) {
+  const int base = lp.rows() - static_cast<int>(pending.size());
+  std::vector<int> slack;
+  for (int k = 0; k < static_cast<int>(pending.size()); ++k) {
+    const int r = base + k;
+    const double a = lp.row_activity(r);
+    const SparseRow& row = pending[static_cast<std::size_t>(k)];
+    if (lp.row_basic(r) && a < row.hi - 1e-6 && a > row.lo + 1e-6) slack.push_back(r);
+  }
+  if (slack.empty() || !lp.delete_rows(slack)) return;
+  std::vector<std::uint8_t> gone(pending.size(), 0);
+  for (const int r : slack) gone[static_cast<std::size_t>(r - base)] = 1;
+  const std::size_t off = keep.size() - pending.size();
+  std::size_t w = 0;
+  for (std::size_t k = 0; k < pending.size(); ++k) {
+    if (gone[k] != 0) continue;
+    if (w != k) {  // a vector moved onto itself would be left empty
+      pending[w] = std::move(pending[k]);
+      keep[off + w] = std::move(keep[off + k]);
+    }
+    ++w;
+  }
+  pending.resize(w);
+  keep.resize(off + w);
+}
+
 }  // namespace
 
 CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double warm_weight,
@@ -286,6 +317,10 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
       }
       ++out.root_rounds;
       const DenseLp::Status status = lp->solve(kDenseRootIterations);
+      if (status == DenseLp::Status::Optimal && params.dense_purge > 0 &&
+          lp->rows() > params.dense_purge) {
+        purge_slack(*lp, pending, keep);
+      }
       if (status != DenseLp::Status::Optimal || lp->rows() > kDenseRootRows) {
         hand_over();
         if (status == DenseLp::Status::Infeasible || !solver.isProvenOptimal()) return false;

@@ -87,6 +87,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.escalate = r.get_int("escalate", p.escalate, 1, 1000000000);
   p.blossom_exact_tree = r.get_int("blossom_exact_tree", p.blossom_exact_tree, 0, 1000);
   p.purge_from = r.get_int("purge_from", p.purge_from, 1, 1000000000);
+  p.dense_purge = r.get_int("dense_purge", p.dense_purge, 0, 1000000000);
   p.lean = r.get_bool("lean", p.lean);
   p.lean_dense = r.get_bool("lean_dense", p.lean_dense);
   r.finish();

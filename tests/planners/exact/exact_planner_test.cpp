@@ -150,6 +150,12 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
   check_against_brute_force({.n = 8, .node_tasks = true}, 2800, 15, purge);
   check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 2850,
                             15, purge);
+  // Slack cuts dropped from the dense root loop after every round (above 1 row), and never.
+  for (const char* rows : {"1", "0"}) {
+    const PlannerParams dense_purge = {{"dense_purge", rows}, {"warm_start", "false"}};
+    check_against_brute_force({.n = 8, .node_tasks = true}, 2870, 15, dense_purge);
+    check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 2890, 10, dense_purge);
+  }
   // The warm route only as CBC's cutoff (as when root fixing removed one of its columns).
   const PlannerParams cutoff_only = {{"warm_incumbent", "false"}};
   check_against_brute_force({.n = 8, .node_tasks = true}, 1900, 15, cutoff_only);

@@ -39,6 +39,9 @@ struct ExactParams {
       2;  ///< blossom_exact_tree: tree-node passes with exact blossoms
   /// purge_from: root rounds after which the slack cuts leave the LP every 10 rounds
   std::int64_t purge_from = 100;
+  /// dense_purge: rows above which the root loop on the dense LP drops its slack cuts after
+  /// each round (0: never)
+  std::int64_t dense_purge = 300;
   /// lean: the lean tree (one LP solve a node, no strong branching) instead of CBC's; for
   /// small models such as tour merging's unions (docs/planner-exact.md)
   bool lean = false;
