@@ -2,6 +2,7 @@
 // The one interface every planner implements: solve(mission, stop, options) -> result.
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <memory>
@@ -32,6 +33,10 @@ struct SolveOptions {
   CostParams cost;                  ///< for planners that optimise the paper's cost
   std::optional<Route> warm_start;  ///< a route to start from (re-planning, exact)
   bool verbose = false;             ///< progress lines on stderr
+  /// exact: called once, when the root's cut loop ends; a better route it returns becomes
+  /// the incumbent before root fixing (tour merging runs the search on the core the root
+  /// loop leaves idle, docs/planner-auto.md).
+  std::function<std::optional<Route>()> root_incumbent;
 };
 
 struct SolveResult {

@@ -214,9 +214,9 @@ void purge_slack(DenseLp& lp, std::vector<SparseRow>& pending, std::vector<Spars
 
 }  // namespace
 
-CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double warm_weight,
-                   const StopCondition& stop, const ExactParams& params, bool verbose,
-                   int threads) {
+CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_weight,
+                   const StopCondition& stop, const ExactParams& params, bool verbose, int threads,
+                   const std::function<void(std::vector<double>&, double&)>& improve_warm) {
   CbcOutcome out;
   const auto& cols = model.columns();
   const int ncols = static_cast<int>(cols.size());
@@ -355,6 +355,7 @@ CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double
     return false;
   };
   bool root_complete = cut_loop(&all_root_cuts);
+  if (improve_warm) improve_warm(warm, warm_weight);
   out.root_seconds = stop.elapsed();
   out.root_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   // Integral weights (OPLib, Tsiligirides): a better route is worth at least one more, so

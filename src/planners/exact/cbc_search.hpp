@@ -4,6 +4,7 @@
 // and strong-branching solutions only against the rows already in the LP).
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "auvplan/planners/exact/exact_planner.hpp"
@@ -45,8 +46,11 @@ struct CbcOutcome {
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within
 /// stop's time limit. `warm` is a 0/1 vector of a feasible route (may be empty). The lean
 /// tree (params.lean) runs on `threads` workers.
-CbcOutcome run_cbc(const OpModel& model, const std::vector<double>& warm, double warm_weight,
+/// `improve_warm`, when set, is called once when the root's cut loop ends and may replace
+/// `warm` and its weight by a better route's.
+CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_weight,
                    const StopCondition& stop, const ExactParams& params, bool verbose,
-                   int threads = 1);
+                   int threads = 1,
+                   const std::function<void(std::vector<double>&, double&)>& improve_warm = {});
 
 }  // namespace auvplan::exact

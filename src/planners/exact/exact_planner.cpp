@@ -25,10 +25,13 @@ struct Candidate {
   std::string source;
 };
 
-void offer(const Mission& mission, const Route& route, const std::string& source, Candidate& best) {
-  if (route.nodes.empty()) return;
+// Whether `route` became the best.
+bool offer(const Mission& mission, const Route& route, const std::string& source, Candidate& best) {
+  if (route.nodes.empty()) return false;
   const ValidationReport report = validate(mission, route);
-  if (report.ok() && report.weight > best.weight) best = {route, report.weight, source};
+  if (!report.ok() || report.weight <= best.weight) return false;
+  best = {route, report.weight, source};
+  return true;
 }
 
 // The heuristic start: `auto` when this build has it, otherwise the greedy insertion.
@@ -48,6 +51,7 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
       if (stop.has_time_limit()) limit = std::min(limit, 0.2 * std::max(0.0, stop.remaining()));
       sub.with_time_limit(limit);
       SolveOptions o = options;
+      o.root_incumbent = {};
       o.warm_start.reset();
       o.verbose = false;
       const SolveResult r = planner->solve(mission, sub, o);
@@ -124,8 +128,24 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
         best.source.empty() ? "none" : best.source);
   }
 
-  const exact::CbcOutcome out =
-      exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose, options.threads);
+  // A route found beside the root loop (SolveOptions::root_incumbent) joins as the warm
+  // start when it is better.
+  std::function<void(std::vector<double>&, double&)> late_warm;
+  if (options.root_incumbent) {
+    late_warm = [&](std::vector<double>& vector, double& weight) {
+      const std::optional<Route> route = options.root_incumbent();
+      if (!route || !offer(mission, *route, "beside the root", best)) return;
+      std::vector<double> v = model.encode(best.route);
+      if (v.empty()) return;
+      const double w = std::max(best.weight, model.weight_of(v.data()));
+      if (w <= weight) return;
+      vector = std::move(v);
+      weight = w;
+      best.weight = w;
+    };
+  }
+  const exact::CbcOutcome out = exact::run_cbc(model, warm, best.weight, stop, params_,
+                                               options.verbose, options.threads, late_warm);
   if (!out.route.nodes.empty()) offer(mission, out.route, "branch-and-cut", best);
 
   result.iterations = out.nodes;

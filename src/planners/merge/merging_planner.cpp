@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <exception>
 #include <iostream>
@@ -54,10 +55,53 @@ struct MergeChain {
   std::vector<std::string> log;  ///< one line a merge, for --verbose
 };
 
+// The search on the union while a merge's root loop leaves the other cores idle: from the
+// chain's best route, until the exact planner asks for its route (at the root loop's end)
+// or the merge ends.
+class SearchBesideRoot {
+ public:
+  SearchBesideRoot(search::AutoPlanner& ils, const Mission& sub, const Route& from,
+                   const StopCondition& stop, std::uint64_t seed) {
+    const double seconds = stop.has_time_limit() ? std::max(0.0, stop.remaining()) : 1.0;
+    thread_ = std::jthread([this, &ils, &sub, from, &stop, seconds, seed] {
+      try {
+        StopCondition own = stop.on_this_thread(seconds);
+        own.with_cancel_flag(&cancel_);
+        SolveOptions o;
+        o.seed = seed;
+        o.warm_start = from;
+        const SolveResult r = ils.solve(sub, own, o);
+        if (r.found_feasible) route_ = r.route;
+      } catch (...) {
+        failed_ = std::current_exception();
+      }
+    });
+  }
+  SearchBesideRoot(const SearchBesideRoot&) = delete;
+  SearchBesideRoot& operator=(const SearchBesideRoot&) = delete;
+  ~SearchBesideRoot() { stop(); }
+  /// Stops the search and returns its best route (once; nullopt afterwards).
+  std::optional<Route> take() {
+    stop();
+    if (failed_) std::rethrow_exception(std::exchange(failed_, nullptr));
+    return std::exchange(route_, std::nullopt);
+  }
+
+ private:
+  void stop() {
+    cancel_.store(true);
+    if (thread_.joinable()) thread_.join();
+  }
+  std::atomic<bool> cancel_{false};
+  std::optional<Route> route_;
+  std::exception_ptr failed_;
+  std::jthread thread_;
+};
+
 MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes, const Route& start,
                        const ValidationReport& start_report, int first_widen, int widen, bool lean,
-                       int threads, const StopCondition& stop, const SolveOptions& options,
-                       const std::string& label) {
+                       int threads, search::AutoPlanner* beside_root, const StopCondition& stop,
+                       const SolveOptions& options, const std::string& label) {
   MergeChain chain;
   chain.report = start_report;
   auto exact = make_exact_planner({{"warm_start", "false"}, {"lean", lean ? "true" : "false"}});
@@ -75,7 +119,15 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
     edges = sub.edges().size();
     const double built = stop.elapsed();
     o.warm_start = chain.route ? *chain.route : start;
+    std::optional<SearchBesideRoot> beside;
+    if (beside_root != nullptr && threads >= 2) {
+      beside.emplace(*beside_root, sub, *o.warm_start, stop,
+                     options.seed + static_cast<std::uint64_t>(chain.merges));
+      o.root_incumbent = [&beside] { return beside->take(); };
+    }
     const SolveResult merged = exact->solve(sub, stop, o);
+    if (beside) beside->take();  // stopped, if the merge never asked
+    o.root_incumbent = {};
     ++chain.merges;
     if (merged.found_feasible) {
       const ValidationReport report = validate(mission, merged.route);
@@ -116,6 +168,7 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   p.side = in.get_int("side", p.side ? 1 : 0, 0, 1) != 0;
   p.tree = in.get_int("tree", p.tree ? 1 : 0, 0, 1) != 0;
   p.first_widen = static_cast<int>(in.get_int("first_widen", p.first_widen, -1, 100000));
+  p.root_search = in.get_int("root_search", p.root_search ? 1 : 0, 0, 1) != 0;
   p.search = search::AutoParams::read(in);
   in.finish();
   return p;
@@ -236,15 +289,16 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
         try {
           const StopCondition own = stop.on_this_thread(seconds);
           second = merge_chain(mission, routes, result.route, *best_report, params_.widen,
-                               params_.widen, params_.lean, 1, own, options, "beside: ");
+                               params_.widen, params_.lean, 1, nullptr, own, options, "beside: ");
         } catch (...) {
           second_failed = std::current_exception();
         }
       });
     }
-    const MergeChain first =
-        merge_chain(mission, routes, result.route, *best_report, first_widen, params_.widen,
-                    params_.lean, one_tree ? options.threads : 1, until(merge_end), options, label);
+    const MergeChain first = merge_chain(
+        mission, routes, result.route, *best_report, first_widen, params_.widen, params_.lean,
+        one_tree ? options.threads : 1, one_tree && params_.root_search ? &ils_ : nullptr,
+        until(merge_end), options, label);
     if (beside.joinable()) beside.join();
     if (second_failed) std::rethrow_exception(second_failed);
     for (const MergeChain* chain : {&first, &std::as_const(second)}) {

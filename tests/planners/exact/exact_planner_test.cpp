@@ -197,6 +197,44 @@ TEST(ExactPlanner, LeanTreeOnTwoThreadsMatchesBruteForce) {
   }
 }
 
+// A route handed in when the root loop ends (SolveOptions::root_incumbent, tour merging's
+// search beside the root) is asked for once; an optimal one, an invalid one or none leaves
+// the search exact.
+TEST(ExactPlanner, RootIncumbentIsAskedOnceAndKeepsTheSearchExact) {
+  int feasible = 0;
+  for (std::uint64_t seed = 4100; seed < 4115; ++seed) {
+    const Mission m(test_exact::random_spec({.n = 8, .node_tasks = true}, seed));
+    const double optimum = BruteForce(m).solve();
+    if (optimum == -kInfinity) continue;
+    ++feasible;
+    const SolveResult first = solve_exact(m, StopCondition{}, {{"warm_start", "false"}});
+    ASSERT_EQ(first.status, SolveStatus::Optimal);
+    Route invalid = first.route;
+    invalid.nodes.push_back(invalid.nodes.front());  // revisits the start: not a route
+    for (const std::optional<Route>& handed :
+         {std::optional<Route>(first.route), std::optional<Route>(invalid),
+          std::optional<Route>()}) {
+      for (const char* lean : {"false", "true"}) {
+        SCOPED_TRACE(fmt::format("seed {} lean {} handed {}", seed, lean, handed.has_value()));
+        int asked = 0;
+        SolveOptions options;
+        options.root_incumbent = [&] {
+          ++asked;
+          return handed;
+        };
+        const SolveResult r =
+            solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"lean", lean}}, options);
+        EXPECT_EQ(asked, 1);
+        ASSERT_EQ(r.status, SolveStatus::Optimal);
+        const ValidationReport report = validate(m, r.route);
+        ASSERT_TRUE(report.ok()) << report.summary();
+        EXPECT_NEAR(report.weight, optimum, 1e-6);
+      }
+    }
+  }
+  EXPECT_GT(feasible, 3);
+}
+
 // A larger tree: OPLib berlin52-gen4-60 from a warm start of 2085 (optimum 2089), whose
 // LPs gain and lose many cuts on the way.
 TEST(ExactPlanner, LeanTreeProvesAnOplibOptimum) {

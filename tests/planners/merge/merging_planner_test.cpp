@@ -247,15 +247,20 @@ TEST(MergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
 }
 
 TEST(MergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
-  // With two threads the merges' tree runs on both (`tree` 1, the default), or a second
-  // chain of merges (from the widened union) runs beside the first (`tree` 0): valid routes,
+  // With two threads the merges' tree runs on both (`tree` 1, the default; the search on
+  // the union beside each root loop, `root_search`, or not), or a second chain of merges
+  // (from the widened union) runs beside the first (`tree` 0): valid routes,
   // never above the optimum, `optimal` only at it; on wall and on CPU clocks (a chain
   // counts its own thread's CPU time: one that read the other's clock would not stop while
   // that one waits; the tree's second worker reads the first's).
   RandomMissionOptions o;
   o.waypoints = 9;
-  for (const char* tree : {"1", "0"}) {
-    SCOPED_TRACE(fmt::format("tree {}", tree));
+  const std::vector<std::pair<std::string, PlannerParams>> variants = {
+      {"one tree, the search beside its root loops", {{"tree", "1"}}},
+      {"one tree alone", {{"tree", "1"}, {"root_search", "0"}}},
+      {"two chains", {{"tree", "0"}}}};
+  for (const auto& [name, params] : variants) {
+    SCOPED_TRACE(name);
     int proofs = 0;
     for (std::uint64_t k = 0; k < 6; ++k) {
       const Mission m = random_mission(7200 + k, o);
@@ -268,7 +273,7 @@ TEST(MergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
         SolveOptions so;
         so.seed = k + 1;
         so.threads = 2;
-        const SolveResult r = make_planner("auto", {{"tree", tree}})->solve(m, stop, so);
+        const SolveResult r = make_planner("auto", params)->solve(m, stop, so);
         ASSERT_TRUE(r.found_feasible) << "mission " << k;
         const ValidationReport v = validate(m, r.route);
         ASSERT_TRUE(v.ok()) << "mission " << k << ": " << v.summary();
@@ -317,6 +322,7 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_THROW(make_planner("auto", {{"tree", "-1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"first_widen", "-2"}}), InputError);
   EXPECT_NO_THROW(make_planner("auto", {{"tree", "0"}, {"first_widen", "3"}}));
+  EXPECT_THROW(make_planner("auto", {{"root_search", "2"}}), InputError);
   try {
     make_planner("auto", {{"colour", "blue"}});
     FAIL() << "an unknown key was accepted";

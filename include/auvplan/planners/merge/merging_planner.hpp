@@ -68,6 +68,11 @@ struct MergeParams {
   /// "first_widen" [-1, 100000]: the first merge's union widened by this many edges a
   /// waypoint; -1: `widen` when the merges' tree runs on two or more threads, else 0.
   int first_widen = -1;
+  /// "root_search" [0, 1]: 1: with the merges' tree on two or more threads, the ILS searches
+  /// the union on another thread while a merge's root loop runs on one, from the chain's
+  /// best route; its route is the tree's incumbent when better (G2 at 0.3 s, 2 threads: mean
+  /// gap 0.15 % against 0.27 %, 218 / 300 optima against 209); 0: the other cores wait.
+  bool root_search = true;
   search::AutoParams search;  ///< the ILS's own keys
 
   static MergeParams parse(const PlannerParams& params);
