@@ -161,7 +161,8 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   MergeParams p;
   p.merge = static_cast<int>(in.get_int("merge", p.merge, -1, 1));
   p.starts = static_cast<int>(in.get_int("starts", p.starts, 2, 64));
-  p.start_share = in.get_double("start_share", p.start_share, 0.01, 0.9);
+  p.start_share = in.get_double("start_share", p.start_share, -1.0, 0.9);
+  if (p.start_share < 0.0) p.start_share = -1.0;  // automatic
   p.merge_share = in.get_double("merge_share", p.merge_share, 0.01, 1.0);
   p.widen = static_cast<int>(in.get_int("widen", p.widen, 0, 100000));
   p.lean = in.get_int("lean", p.lean ? 1 : 0, 0, 1) != 0;
@@ -174,18 +175,19 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   return p;
 }
 
-StartPlan plan_starts(std::size_t edges, double budget, const MergeParams& params,
-                      int least_count) {
+StartPlan plan_starts(std::size_t edges, double budget, const MergeParams& params, int least_count,
+                      int threads) {
+  const double share = params.starts_share(threads);
   // A start shorter than a few first local searches returns the start route barely
   // searched: fewer starts then, each of at least kStartSecondsPerEdge per edge.
   const double n = static_cast<double>(edges);
-  const double fit = params.start_share * budget / (kStartSecondsPerEdge * n);
+  const double fit = share * budget / (kStartSecondsPerEdge * n);
   StartPlan plan;
   plan.count = std::max(
       least_count,
       static_cast<int>(std::clamp(std::floor(fit), 0.0, static_cast<double>(params.starts))));
   if (plan.count == 0) return plan;
-  const double least = params.start_share * budget / plan.count;
+  const double least = share * budget / plan.count;
   const double most = std::max(least, kMaxStartShare * budget / plan.count);
   plan.slice = std::clamp(kStartWantedSecondsPerEdge * n, least, most);
   return plan;
@@ -202,7 +204,9 @@ bool MergingPlanner::merges(const Mission& mission, const StopCondition& stop,
   // Without a time limit but with a stall limit the ILS alone decides when to stop.
   if (!stop.has_time_limit() && stop.stall_limit() >= 0) return false;
   // Too little time to merge anything:
-  if (plan_starts(mission.edges().size(), budget(stop), params_).count < 2) return false;
+  if (plan_starts(mission.edges().size(), budget(stop), params_, 0, options.threads).count < 2) {
+    return false;
+  }
   return !options.warm_start && mission.size() <= kMaxAutoMergeWaypoints &&
          search::has_edge_profits(mission);
 }
@@ -238,7 +242,8 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
   };
 
   // 1. Independent short runs: the same start route, different random streams.
-  const StartPlan plan = plan_starts(mission.edges().size(), budget, params_, 2);  // merge=1
+  // At least two starts: merge=1 forces them.
+  const StartPlan plan = plan_starts(mission.edges().size(), budget, params_, 2, options.threads);
   const int starts = plan.count;
   const double slice = plan.slice;
   for (int k = 0; k < starts; ++k) {

@@ -335,16 +335,21 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
 }
 
 TEST(PlanStarts, EachStartAsksForItsTimePerEdgeWithinTheShares) {
-  // The default share, 0.2: G1 (1197 edges) at 0.1 s holds 4 starts of 4 us x 1197 = 4.79 ms
-  // in 20 ms, each given its 4.5 us x 1197 = 5.39 ms (at least 5 ms, at most 12.5 ms);
-  // G2 (4886 edges) at 0.3 s holds 3 of 19.5 ms in 60 ms, each given 21.99 ms.
+  // The automatic share on two threads (the merges' tree on both), 0.2: G1 (1197 edges) at
+  // 0.1 s holds 4 starts of 4 us x 1197 = 4.79 ms in 20 ms, each given its 4.5 us x 1197 =
+  // 5.39 ms (at least 5 ms, at most 12.5 ms); G2 (4886 edges) at 0.3 s holds 3 of 19.5 ms
+  // in 60 ms, each given 21.99 ms. On one thread, or with tree=0, it is 0.3 (below).
   const MergeParams defaults;
-  const StartPlan g1_default = plan_starts(1197, 0.1, defaults);
+  const StartPlan g1_default = plan_starts(1197, 0.1, defaults, 0, 2);
   EXPECT_EQ(g1_default.count, 4);
   EXPECT_NEAR(g1_default.slice, 4.5e-6 * 1197, 1e-12);
-  const StartPlan g2_default = plan_starts(4886, 0.3, defaults);
+  const StartPlan g2_default = plan_starts(4886, 0.3, defaults, 0, 2);
   EXPECT_EQ(g2_default.count, 3);
   EXPECT_NEAR(g2_default.slice, 4.5e-6 * 4886, 1e-12);
+  EXPECT_EQ(plan_starts(4886, 0.3, defaults, 0, 1).count, 4);
+  MergeParams chains;
+  chains.tree = false;
+  EXPECT_EQ(plan_starts(4886, 0.3, chains, 0, 2).count, 4);
 
   MergeParams p;  // 4 starts, start_share 0.3
   p.start_share = 0.3;

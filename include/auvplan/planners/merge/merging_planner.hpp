@@ -46,8 +46,16 @@ struct MergeParams {
   /// edges (the paper's), at most kMaxAutoMergeWaypoints waypoints, no warm start, a time
   /// budget (a time limit, or no limit at all: then `default_time`) and no iteration limit.
   int merge = -1;
-  int starts = 4;            ///< "starts" [2, 64]: independent ILS runs before the merge
-  double start_share = 0.2;  ///< "start_share" [0.01, 0.9]: the least share of the budget they take
+  int starts = 4;  ///< "starts" [2, 64]: independent ILS runs before the merge
+  /// "start_share" [0.01, 0.9], or -1: the least share of the budget the starts take; -1:
+  /// 0.2 when the merges' tree runs on two or more threads (G2 at 0.3 s: 143 / 200 optima
+  /// against 124 with 0.3), else 0.3 (one thread: 42 / 100 against 30 with 0.2)
+  double start_share = -1.0;
+  /// The share the starts take on `threads` threads (start_share, or its automatic value).
+  double starts_share(int threads) const {
+    if (start_share >= 0.0) return start_share;
+    return tree && threads >= 2 ? 0.2 : 0.3;
+  }
   double merge_share = 0.9;  ///< "merge_share" [0.01, 1]: the most of the budget the merge takes
   /// "widen" [0, 100000]: once a merge proves its union's optimum within its time, the
   /// union widened by every waypoint's `widen` most profitable edges is merged from that
@@ -82,13 +90,14 @@ struct MergeParams {
 /// starts of at least kStartSecondsPerEdge per edge `start_share` of the budget holds (at
 /// most `starts`; below two there is no merge); each asks for kStartWantedSecondsPerEdge
 /// per edge, within `start_share` to kMaxStartShare of the budget in all. `least_count`:
-/// at least this many starts however short they are (merge=1 forces two).
+/// at least this many starts however short they are (merge=1 forces two). `threads`: the
+/// run's (for the automatic start_share).
 struct StartPlan {
   int count = 0;
   double slice = 0.0;
 };
 StartPlan plan_starts(std::size_t edges, double budget, const MergeParams& params,
-                      int least_count = 0);
+                      int least_count = 0, int threads = 1);
 
 class MergingPlanner final : public Planner {
  public:
