@@ -34,6 +34,16 @@ bool offer(const Mission& mission, const Route& route, const std::string& source
   return true;
 }
 
+// The best route as the model's 0/1 vector (empty when there is none or it cannot be
+// encoded); the model's weight of it may exceed the route's (a free task done), and then
+// becomes the best's weight.
+std::vector<double> encode_best(const exact::OpModel& model, Candidate& best) {
+  if (best.route.nodes.empty()) return {};
+  std::vector<double> v = model.encode(best.route);
+  if (!v.empty()) best.weight = std::max(best.weight, model.weight_of(v.data()));
+  return v;
+}
+
 // The heuristic start: `auto` when this build has it, otherwise the greedy insertion.
 void heuristic_start(const Mission& mission, const exact::OpModel& model, const StopCondition& stop,
                      const SolveOptions& options, const ExactParams& params, Candidate& best) {
@@ -114,12 +124,7 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   if (options.warm_start) offer(mission, *options.warm_start, "warm start", best);
   offer(mission, model.shortest_route(), "shortest path", best);
   heuristic_start(mission, model, stop, options, params_, best);
-  std::vector<double> warm;
-  if (!best.route.nodes.empty()) {
-    warm = model.encode(best.route);
-    // The model's weight of the encoded vector may exceed the route's (a free task done).
-    if (!warm.empty()) best.weight = std::max(best.weight, model.weight_of(warm.data()));
-  }
+  std::vector<double> warm = encode_best(model, best);
   if (options.verbose) {
     std::cerr << fmt::format(
         "exact: {} columns ({} edges kept of {}), {} rows, {} model; start {:.4f} ({})\n",
@@ -135,13 +140,10 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     late_warm = [&](std::vector<double>& vector, double& weight) {
       const std::optional<Route> route = options.root_incumbent();
       if (!route || !offer(mission, *route, "beside the root", best)) return;
-      std::vector<double> v = model.encode(best.route);
-      if (v.empty()) return;
-      const double w = std::max(best.weight, model.weight_of(v.data()));
-      if (w <= weight) return;
+      std::vector<double> v = encode_best(model, best);
+      if (v.empty() || best.weight <= weight) return;
       vector = std::move(v);
-      weight = w;
-      best.weight = w;
+      weight = best.weight;
     };
   }
   const exact::CbcOutcome out = exact::run_cbc(model, warm, best.weight, stop, params_,

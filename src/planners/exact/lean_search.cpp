@@ -249,6 +249,12 @@ struct SharedTree {
     {
       const std::lock_guard lock(mutex);
       open.push_back(std::move(node));
+    }
+    stop_all();
+  }
+  void stop_all() {
+    {
+      const std::lock_guard lock(mutex);
       stopped.store(true);
     }
     wake.notify_all();
@@ -380,7 +386,7 @@ WorkerCounts run_worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchS
       counts.cuts += static_cast<std::int64_t>(cuts.size());
       if (should_stop()) {
         tree.give_up(node.bound);
-        tree.stop_with(OpenNode{-kInfinity, {}, 0.0});  // nothing more to search: stop all
+        tree.stop_all();
         stopped = true;
         break;
       }
@@ -491,7 +497,7 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
                          *locals[static_cast<std::size_t>(k)], std::nullopt, y_first, dense);
         } catch (...) {
           failed[static_cast<std::size_t>(k) + 1] = std::current_exception();
-          tree.stop_with(OpenNode{-kInfinity, {}, 0.0});
+          tree.stop_all();
         }
       });
     }
@@ -499,7 +505,7 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
       counts[0] = run_worker(tree, solver, state, std::move(root), y_first, dense);
     } catch (...) {
       failed[0] = std::current_exception();
-      tree.stop_with(OpenNode{-kInfinity, {}, 0.0});
+      tree.stop_all();
     }
   }
   for (const std::exception_ptr& e : failed) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "auvplan/eval/validator.hpp"
+#include "auvplan/model/errors.hpp"
 #include "auvplan/model/rng.hpp"
 #include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/merge/union_mission.hpp"
@@ -162,7 +163,11 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   p.merge = static_cast<int>(in.get_int("merge", p.merge, -1, 1));
   p.starts = static_cast<int>(in.get_int("starts", p.starts, 2, 64));
   p.start_share = in.get_double("start_share", p.start_share, -1.0, 0.9);
-  if (p.start_share < 0.0) p.start_share = -1.0;  // automatic
+  if (p.start_share != -1.0 && p.start_share < 0.01) {
+    throw PlannerOptionError(
+        "auto", "start_share",
+        fmt::format("must be -1 (automatic) or in [0.01, 0.9], got {}", p.start_share));
+  }
   p.merge_share = in.get_double("merge_share", p.merge_share, 0.01, 1.0);
   p.widen = static_cast<int>(in.get_int("widen", p.widen, 0, 100000));
   p.lean = in.get_int("lean", p.lean ? 1 : 0, 0, 1) != 0;

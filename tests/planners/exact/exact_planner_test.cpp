@@ -211,6 +211,7 @@ TEST(ExactPlanner, RootIncumbentIsAskedOnceAndKeepsTheSearchExact) {
     ASSERT_EQ(first.status, SolveStatus::Optimal);
     Route invalid = first.route;
     invalid.nodes.push_back(invalid.nodes.front());  // revisits the start: not a route
+    ASSERT_FALSE(validate(m, invalid).ok());
     for (const std::optional<Route>& handed :
          {std::optional<Route>(first.route), std::optional<Route>(invalid),
           std::optional<Route>()}) {

@@ -317,6 +317,9 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_THROW(make_planner("auto", {{"starts", "1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"merge", "2"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"start_share", "1"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"start_share", "0.005"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"start_share", "-0.5"}}), InputError);
+  EXPECT_NO_THROW(make_planner("auto", {{"start_share", "-1"}}));
   EXPECT_THROW(make_planner("auto", {{"widen", "-1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"side", "2"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"tree", "-1"}}), InputError);
