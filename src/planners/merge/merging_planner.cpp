@@ -99,16 +99,30 @@ class SearchBesideRoot {
   std::jthread thread_;
 };
 
+// How a chain of merges runs.
+struct ChainPlan {
+  int first_widen = 0;  ///< the first union widened by this many edges a waypoint (0: none)
+  int widen = 0;        ///< then by this many, doubling while proven (0: no widening)
+  bool lean = true;     ///< the exact planner's lean tree (else CBC's)
+  int threads = 1;      ///< the lean tree's threads
+  /// The ILS that searches the union beside each root loop (with threads >= 2), or none.
+  search::AutoPlanner* beside_root = nullptr;
+  std::string label;  ///< the start of its --verbose lines
+};
+
 MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes, const Route& start,
-                       const ValidationReport& start_report, int first_widen, int widen, bool lean,
-                       int threads, search::AutoPlanner* beside_root, const StopCondition& stop,
-                       const SolveOptions& options, const std::string& label) {
+                       const ValidationReport& start_report, const ChainPlan& plan,
+                       const StopCondition& stop, const SolveOptions& options) {
+  const int first_widen = plan.first_widen;
+  const int widen = plan.widen;
+  search::AutoPlanner* const beside_root = plan.beside_root;
   MergeChain chain;
   chain.report = start_report;
-  auto exact = make_exact_planner({{"warm_start", "false"}, {"lean", lean ? "true" : "false"}});
+  auto exact =
+      make_exact_planner({{"warm_start", "false"}, {"lean", plan.lean ? "true" : "false"}});
   SolveOptions o = options;
   o.verbose = false;
-  o.threads = threads;
+  o.threads = plan.threads;
   std::size_t edges = 0;
   for (int w = first_widen; !stop.interrupted(); w = w == 0 ? widen : 2 * w) {
     const double built_from = stop.elapsed();
@@ -121,7 +135,7 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
     const double built = stop.elapsed();
     o.warm_start = chain.route ? *chain.route : start;
     std::optional<SearchBesideRoot> beside;
-    if (beside_root != nullptr && threads >= 2) {
+    if (beside_root != nullptr && plan.threads >= 2) {
       beside.emplace(*beside_root, sub, *o.warm_start, stop,
                      options.seed + static_cast<std::uint64_t>(chain.merges));
       o.root_incumbent = [&beside] { return beside->take(); };
@@ -143,7 +157,7 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
       chain.log.push_back(fmt::format(
           "auto: {}{}{} routes on {} of {} edges (built in {:.1f} ms): {} {:.4f} in {:.1f} ms "
           "({:.3f} s){}",
-          label,
+          plan.label,
           w == 0 ? std::string("merged ")
                  : fmt::format("widened by {} edges a waypoint, merged ", w),
           routes.size(), edges, mission.edges().size(), 1e3 * (built - built_from),
@@ -287,9 +301,14 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     const bool side = !one_tree && params_.side && params_.widen > 0 && options.threads >= 2;
     // The one tree of two threads proves a wider first union in the time (G2, 0.3 s: 142 /
     // 200 optima widened by 5, 128 by none; docs/planner-auto.md).
-    const int first_widen =
+    ChainPlan plan;
+    plan.first_widen =
         params_.first_widen >= 0 ? params_.first_widen : (one_tree ? params_.widen : 0);
-    const std::string label = fmt::format("{} starts {:.4f}; ", starts, after_starts);
+    plan.widen = params_.widen;
+    plan.lean = params_.lean;
+    plan.threads = one_tree ? options.threads : 1;
+    plan.beside_root = one_tree && params_.root_search ? &ils_ : nullptr;
+    plan.label = fmt::format("{} starts {:.4f}; ", starts, after_starts);
     MergeChain second;
     std::exception_ptr second_failed;  // rethrown here: an escaping exception would terminate
     std::jthread beside;
@@ -298,17 +317,15 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
       beside = std::jthread([&, seconds] {
         try {
           const StopCondition own = stop.on_this_thread(seconds);
-          second = merge_chain(mission, routes, result.route, *best_report, params_.widen,
-                               params_.widen, params_.lean, 1, nullptr, own, options, "beside: ");
+          const ChainPlan wide{params_.widen, params_.widen, params_.lean, 1, nullptr, "beside: "};
+          second = merge_chain(mission, routes, result.route, *best_report, wide, own, options);
         } catch (...) {
           second_failed = std::current_exception();
         }
       });
     }
-    const MergeChain first = merge_chain(
-        mission, routes, result.route, *best_report, first_widen, params_.widen, params_.lean,
-        one_tree ? options.threads : 1, one_tree && params_.root_search ? &ils_ : nullptr,
-        until(merge_end), options, label);
+    const MergeChain first =
+        merge_chain(mission, routes, result.route, *best_report, plan, until(merge_end), options);
     if (beside.joinable()) beside.join();
     if (second_failed) std::rethrow_exception(second_failed);
     for (const MergeChain* chain : {&first, &std::as_const(second)}) {
