@@ -113,9 +113,6 @@ struct ChainPlan {
 MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes, const Route& start,
                        const ValidationReport& start_report, const ChainPlan& plan,
                        const StopCondition& stop, const SolveOptions& options) {
-  const int first_widen = plan.first_widen;
-  const int widen = plan.widen;
-  search::AutoPlanner* const beside_root = plan.beside_root;
   MergeChain chain;
   chain.report = start_report;
   auto exact =
@@ -124,19 +121,19 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
   o.verbose = false;
   o.threads = plan.threads;
   std::size_t edges = 0;
-  for (int w = first_widen; !stop.interrupted(); w = w == 0 ? widen : 2 * w) {
+  for (int w = plan.first_widen; !stop.interrupted(); w = w == 0 ? plan.widen : 2 * w) {
     const double built_from = stop.elapsed();
     const std::vector<EdgeIndex> extra =
         w == 0 ? std::vector<EdgeIndex>{}
                : profitable_edges(mission, w, worth_per_second(chain.report, mission));
     const Mission sub = union_mission(mission, routes, extra);
-    if (w > first_widen && sub.edges().size() == edges) break;  // nothing new
+    if (w > plan.first_widen && sub.edges().size() == edges) break;  // nothing new
     edges = sub.edges().size();
     const double built = stop.elapsed();
     o.warm_start = chain.route ? *chain.route : start;
     std::optional<SearchBesideRoot> beside;
-    if (beside_root != nullptr && plan.threads >= 2) {
-      beside.emplace(*beside_root, sub, *o.warm_start, stop,
+    if (plan.beside_root != nullptr && plan.threads >= 2) {
+      beside.emplace(*plan.beside_root, sub, *o.warm_start, stop,
                      options.seed + static_cast<std::uint64_t>(chain.merges));
       o.root_incumbent = [&beside] { return beside->take(); };
     }
@@ -164,7 +161,7 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
           to_string(merged.status), chain.report.weight, 1e3 * (stop.elapsed() - built),
           stop.elapsed(), chain.proven ? ": the mission's optimum" : ""));
     }
-    if (!optimal || chain.proven || widen == 0) break;
+    if (!optimal || chain.proven || plan.widen == 0) break;
   }
   return chain;
 }
@@ -301,14 +298,13 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     const bool side = !one_tree && params_.side && params_.widen > 0 && options.threads >= 2;
     // The one tree of two threads proves a wider first union in the time (G2, 0.3 s: 142 /
     // 200 optima widened by 5, 128 by none; docs/planner-auto.md).
-    ChainPlan plan;
-    plan.first_widen =
-        params_.first_widen >= 0 ? params_.first_widen : (one_tree ? params_.widen : 0);
-    plan.widen = params_.widen;
-    plan.lean = params_.lean;
-    plan.threads = one_tree ? options.threads : 1;
-    plan.beside_root = one_tree && params_.root_search ? &ils_ : nullptr;
-    plan.label = fmt::format("{} starts {:.4f}; ", starts, after_starts);
+    const ChainPlan plan{.first_widen = params_.first_widen >= 0 ? params_.first_widen
+                                                                 : (one_tree ? params_.widen : 0),
+                         .widen = params_.widen,
+                         .lean = params_.lean,
+                         .threads = one_tree ? options.threads : 1,
+                         .beside_root = one_tree && params_.root_search ? &ils_ : nullptr,
+                         .label = fmt::format("{} starts {:.4f}; ", starts, after_starts)};
     MergeChain second;
     std::exception_ptr second_failed;  // rethrown here: an escaping exception would terminate
     std::jthread beside;
@@ -317,7 +313,10 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
       beside = std::jthread([&, seconds] {
         try {
           const StopCondition own = stop.on_this_thread(seconds);
-          const ChainPlan wide{params_.widen, params_.widen, params_.lean, 1, nullptr, "beside: "};
+          const ChainPlan wide{.first_widen = params_.widen,
+                               .widen = params_.widen,
+                               .lean = params_.lean,
+                               .label = "beside: "};
           second = merge_chain(mission, routes, result.route, *best_report, wide, own, options);
         } catch (...) {
           second_failed = std::current_exception();
