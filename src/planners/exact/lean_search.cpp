@@ -155,9 +155,11 @@ class NodeLp {
 
  private:
   static constexpr std::int64_t kDenseIterations = 5000;
-  // Above this many rows the explicit inverse outgrows the cache and CLP's sparse LU is
-  // faster (G2 unions, about 230 rows: 50 us a pivot against CLP's ~20 us).
-  static constexpr int kDenseRows = 150;
+  // Root LPs of up to this many rows (G2 unions: 190-230 with their root cuts) run on the
+  // dense LP: on G2 mission 10's union (353 edges, 191 rows) 1.10 ms a node (19 us a pivot,
+  // no start-up cost a solve) against CLP's 1.56 ms. Beyond this the inverse (m^2 doubles)
+  // outgrows the cache.
+  static constexpr int kDenseRows = 300;
 
   double activity(int r) const {
     return from_dense_ ? dense_->row_activity(r) : solver_.getRowActivity()[r];

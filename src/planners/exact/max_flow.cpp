@@ -27,7 +27,9 @@ void MaxFlow::add_edge(int a, int b, double c) {
   }
 }
 
-bool MaxFlow::bfs(int src, int sink) {
+// The level graph from src; with `to_sink`, only as far as the sink's level (nodes no
+// nearer the source than the sink lie on no shortest augmenting path).
+bool MaxFlow::bfs(int src, int sink, bool to_sink) {
   std::fill(level_.begin(), level_.end(), -1);
   queue_.clear();
   queue_.push_back(src);
@@ -40,6 +42,7 @@ bool MaxFlow::bfs(int src, int sink) {
       if (res_[static_cast<std::size_t>(a)] > kResidual &&
           level_[static_cast<std::size_t>(v)] < 0) {
         level_[static_cast<std::size_t>(v)] = level_[static_cast<std::size_t>(u)] + 1;
+        if (to_sink && v == sink) return true;
         queue_.push_back(v);
       }
     }
@@ -90,7 +93,7 @@ double MaxFlow::run(int src, int sink, double limit) {
   res_ = cap_;
   level_.assign(first_.size(), -1);
   double total = 0.0;
-  while (total < limit && bfs(src, sink)) {
+  while (total < limit && bfs(src, sink, true)) {
     iter_ = first_;
     while (total < limit) {
       const double f = augment(src, sink);
@@ -98,7 +101,7 @@ double MaxFlow::run(int src, int sink, double limit) {
       total += f;
     }
   }
-  bfs(src, sink);  // the source side for the caller
+  bfs(src, sink, false);  // the whole source side for the caller
   return total;
 }
 

@@ -19,7 +19,7 @@ class MaxFlow {
   bool source_side(int i) const { return level_[static_cast<std::size_t>(i)] >= 0; }
 
  private:
-  bool bfs(int src, int sink);
+  bool bfs(int src, int sink, bool to_sink);
   double augment(int src, int sink);
 
   std::vector<int> first_, head_, next_, level_, iter_, queue_, path_;

@@ -257,6 +257,35 @@ TEST(ExactPlanner, LeanTreeProvesAnOplibOptimum) {
   }
 }
 
+// A paper-style union graph (100 waypoints, about 7 % of G2's edges, as tour merging's
+// unions): its root LP has 154 and 168 rows, which the lean tree's nodes solve on the dense LP
+// (up to 300 rows), on one and two threads, to CBC's optimum.
+TEST(ExactPlanner, LeanTreeOnDenseLpsOfUnionSizeMatchesCbc) {
+  for (const std::uint64_t seed : {6U, 9U}) {
+    MissionSpec spec = test_exact::paper_spec(100, seed);
+    Rng rng(seed + 100);
+    std::erase_if(spec.edges, [&](const EdgeSpec&) { return !rng.chance(0.07); });
+    const Mission m(spec);
+    const SolveResult cbc = solve_exact(m, StopCondition{}, {{"warm_start", "false"}});
+    ASSERT_EQ(cbc.status, SolveStatus::Optimal);
+    for (const int threads : {1, 2}) {
+      SCOPED_TRACE(fmt::format("seed {}, {} threads", seed, threads));
+      SolveOptions options;
+      options.threads = threads;
+      options.verbose = true;
+      testing::internal::CaptureStderr();
+      const SolveResult lean =
+          solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"lean", "true"}}, options);
+      const std::string log = testing::internal::GetCapturedStderr();
+      EXPECT_NE(log.find("lean tree on dense LPs"), std::string::npos) << log;
+      ASSERT_EQ(lean.status, SolveStatus::Optimal);
+      const ValidationReport report = validate(m, lean.route);
+      ASSERT_TRUE(report.ok()) << report.summary();
+      EXPECT_NEAR(report.weight, validate(m, cbc.route).weight, 1e-6);
+    }
+  }
+}
+
 // Stopped by a node limit, the lean tree returns its best route and a valid bound (the
 // optimum, 2089, is never above it), on both LPs; a time limit alike.
 TEST(ExactPlanner, LeanTreeStoppedEarlyKeepsAValidBound) {
