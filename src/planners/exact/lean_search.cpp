@@ -29,6 +29,12 @@ constexpr int kCutRounds = 1;
 // Re-solves at an integral point whose cuts do not change the LP (numerical trouble): then
 // the node is left unresolved, its bound kept, rather than looping.
 constexpr int kIntegralRounds = 100;
+// A worker between plunges takes, among the open nodes whose bound is within this share of
+// the gap (best bound - best route) below the best bound, the one nearest its last node:
+// G2 tour merging at 0.3 s on two threads, missions 3, 6, 10, runs back to back: 68 / 120
+// optima against 60 (0: the best bound alone), 0.2: 58 / 80 against 49, 0.5: 38 / 80
+// against 55 for 0.2; the other G2 missions and G1 at 0.1 s unchanged.
+constexpr double kNearShare = 0.1;
 
 struct Fix {
   int column = 0;
@@ -228,9 +234,12 @@ struct SharedTree {
     }
     wake.notify_one();
   }
-  /// The best-bound open node for a worker that held one (`held`) or not; nullopt when the
-  /// search is over (no node open, no worker busy) or stopped.
-  std::optional<OpenNode> take(bool held) {
+  /// The open node a worker takes next, having held one (`held`) or not: the best-bound
+  /// node, or among the nodes within kNearShare of the gap below its bound the one nearest
+  /// in the tree to the worker's last node (`last`: the longest common prefix of fixings),
+  /// whose LP is the fewest pivots from the basis the worker holds. nullopt when the search
+  /// is over (no node open, no worker busy) or stopped.
+  std::optional<OpenNode> take(bool held, const std::vector<Fix>& last) {
     std::unique_lock lock(mutex);
     if (held) --busy;
     if (busy == 0 && open.empty()) wake.notify_all();
@@ -239,6 +248,26 @@ struct SharedTree {
     std::size_t pick = 0;
     for (std::size_t k = 1; k < open.size(); ++k) {
       if (open[k].bound > open[pick].bound) pick = k;
+    }
+    if (state.best_weight > -kInfinity && !last.empty()) {
+      const double floor = open[pick].bound - kNearShare * (open[pick].bound - state.best_weight);
+      auto common = [&](const std::vector<Fix>& fixes) {
+        std::size_t c = 0;
+        while (c < fixes.size() && c < last.size() && fixes[c].column == last[c].column &&
+               fixes[c].value == last[c].value) {
+          ++c;
+        }
+        return c;
+      };
+      std::size_t nearest = common(open[pick].fixes);
+      for (std::size_t k = 0; k < open.size(); ++k) {
+        if (open[k].bound < floor) continue;
+        const std::size_t c = common(open[k].fixes);
+        if (c > nearest || (c == nearest && open[k].bound > open[pick].bound)) {
+          nearest = c;
+          pick = k;
+        }
+      }
     }
     OpenNode node = std::move(open[pick]);
     open[pick] = std::move(open.back());
@@ -310,18 +339,20 @@ WorkerCounts run_worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchS
   };
 
   bool held = plunge.has_value();
+  std::vector<Fix> last_fixes;
   for (;;) {
     OpenNode node;
     if (plunge) {
       node = std::move(*plunge);
       plunge.reset();
     } else {
-      std::optional<OpenNode> next = tree.take(held);
+      std::optional<OpenNode> next = tree.take(held, last_fixes);
       held = next.has_value();
       if (!next) break;
       node = std::move(*next);
     }
     if (node.bound <= pruned_at()) continue;
+    last_fixes = node.fixes;
     // The node counts before the stop is asked, so that workers never pass a node limit.
     const std::int64_t before = tree.nodes.fetch_add(1);
     if (tree.stopped.load() || stop.should_stop(local.node_offset + before, 0,
