@@ -471,11 +471,16 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
       if (at_upper_[j] != 0 && s < -kPivotTolerance) return (std::max(-d_[j], 0.0) + slack) / -s;
       return -1.0;
     };
+    // The first pass keeps the variables with a ratio (in index order, as the second pass
+    // takes the first of equal pivots): the second runs over those alone.
     double max_step = -1.0;
+    candidates_.clear();
     for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
       if (pos_[j] >= 0 || lo_[j] == hi_[j]) continue;
       const double t = ratio_of(j, kHarrisTolerance);
-      if (t >= 0.0 && (max_step < 0.0 || t < max_step)) max_step = t;
+      if (t < 0.0) continue;
+      candidates_.push_back(static_cast<int>(j));
+      if (max_step < 0.0 || t < max_step) max_step = t;
     }
     if (max_step < 0.0) {
       // Dual unbounded: the LP is infeasible, unless the updates drifted.
@@ -486,8 +491,8 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     }
     int q = -1;
     double largest = 0.0;
-    for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
-      if (pos_[j] >= 0 || lo_[j] == hi_[j]) continue;
+    for (const int jc : candidates_) {
+      const auto j = static_cast<std::size_t>(jc);
       const double t = ratio_of(j, 0.0);
       if (t < 0.0 || t > max_step) continue;
       if (std::abs(row_alpha_[j]) > largest) {

@@ -90,6 +90,7 @@ class DenseLp {
   bool has_pending_ = false;
   // Scratch.
   std::vector<double> row_alpha_, column_alpha_, work_;
+  std::vector<int> candidates_;  // the ratio test's eligible variables
 };
 
 }  // namespace auvplan::exact
