@@ -39,6 +39,7 @@ constexpr double kNearShare = 0.1;
 struct Fix {
   int column = 0;
   double value = 0.0;
+  bool operator==(const Fix&) const = default;
 };
 
 // An open node: the fixings from the root, its parent's LP bound, and how far its last
@@ -252,12 +253,9 @@ struct SharedTree {
     if (state.best_weight > -kInfinity && !last.empty()) {
       const double floor = open[pick].bound - kNearShare * (open[pick].bound - state.best_weight);
       auto common = [&](const std::vector<Fix>& fixes) {
-        std::size_t c = 0;
-        while (c < fixes.size() && c < last.size() && fixes[c].column == last[c].column &&
-               fixes[c].value == last[c].value) {
-          ++c;
-        }
-        return c;
+        return static_cast<std::size_t>(
+            std::mismatch(fixes.begin(), fixes.end(), last.begin(), last.end()).first -
+            fixes.begin());
       };
       std::size_t nearest = common(open[pick].fixes);
       for (std::size_t k = 0; k < open.size(); ++k) {
