@@ -37,6 +37,10 @@ struct SolveOptions {
   /// the incumbent before root fixing (tour merging runs the search on the core the root
   /// loop leaves idle, docs/planner-auto.md).
   std::function<std::optional<Route>()> root_incumbent;
+  /// exact: the edges its root LP starts from (with the warm start's); the others join by
+  /// pricing, so the result is still the whole mission's (tour merging's unions,
+  /// docs/planner-exact.md). Empty: every edge.
+  std::vector<EdgeIndex> core_edges;
 };
 
 struct SolveResult {

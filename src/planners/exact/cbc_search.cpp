@@ -32,6 +32,7 @@
 #include "dense_lp.hpp"
 #include "lean_search.hpp"
 #include "lp_rounding.hpp"
+#include "pricing.hpp"
 #include "search_state.hpp"
 #include "separation.hpp"
 
@@ -46,6 +47,8 @@ constexpr std::int64_t kPurgeEvery = 10;  // root rounds between purges of slack
 constexpr int kDenseRootRows = 600;       // the root's cut loop on DenseLp up to this many rows
 constexpr std::int64_t kDenseRootIterations = 5000;
 constexpr int kLostSearches = 3;  // searches again after one that may have lost a better route
+constexpr double kPriceTolerance = 1e-7;  // a pair joins the core below this reduced cost
+constexpr std::size_t kPriceBatch = 100;  // pairs that join a round of pricing, at most
 
 // Whether every weight is an integer (then so is every route's weight).
 bool integral_objective(const OpModel& model) {
@@ -216,20 +219,45 @@ void purge_slack(DenseLp& lp, std::vector<SparseRow>& pending, std::vector<Spars
 
 CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_weight,
                    const StopCondition& stop, const ExactParams& params, bool verbose, int threads,
-                   const std::function<void(std::vector<double>&, double&)>& improve_warm) {
+                   const std::function<void(std::vector<double>&, double&)>& improve_warm,
+                   const std::vector<std::uint8_t>& start_core) {
   CbcOutcome out;
   const auto& cols = model.columns();
   const int ncols = static_cast<int>(cols.size());
-  std::vector<double> obj(cols.size()), lb(cols.size()), ub(cols.size());
-  for (std::size_t c = 0; c < cols.size(); ++c) {
-    obj[c] = -cols[c].weight;  // CBC minimises
-    lb[c] = cols[c].lb;
-    ub[c] = cols[c].ub;
+  auto shared = std::make_shared<SearchState>(model);
+  shared->stop = &stop;
+  shared->separator.set_blossoms(params.blossom);
+  shared->separator.set_exact_blossoms(params.blossom_exact);
+  shared->separator.set_recording(true);
+  // With a start core, the LP starts on its columns and the root prices the others in
+  // (pricing.hpp); the separator writes its cuts on the core until then.
+  std::optional<CorePricing> pricing;
+  if (!start_core.empty()) {
+    pricing.emplace(model, start_core);
+    if (pricing->complete()) {
+      pricing.reset();
+    } else {
+      shared->core = pricing->core();
+      std::fill(shared->to_core.begin(), shared->to_core.end(), -1);
+      for (std::size_t k = 0; k < shared->core.size(); ++k) {
+        shared->to_core[static_cast<std::size_t>(shared->core[k])] = static_cast<int>(k);
+      }
+      shared->separator.set_fixed(pricing->outside());
+    }
+  }
+  const std::size_t lp_n = shared->core.size();
+  std::vector<double> obj(lp_n), lb(lp_n), ub(lp_n);
+  for (std::size_t k = 0; k < lp_n; ++k) {
+    const Column& c = cols[static_cast<std::size_t>(shared->core[k])];
+    obj[k] = -c.weight;  // CBC minimises
+    lb[k] = c.lb;
+    ub[k] = c.ub;
   }
   CoinPackedMatrix matrix(false, 0, 0);
-  matrix.setDimensions(0, ncols);
+  matrix.setDimensions(0, static_cast<int>(lp_n));
   std::vector<double> rlo, rhi;
-  for (const SparseRow& r : model.rows()) {
+  for (SparseRow r : model.rows()) {
+    shared->to_lp(r);
     matrix.appendRow(CoinPackedVector(static_cast<int>(r.idx.size()), r.idx.data(), r.val.data()));
     rlo.push_back(std::isinf(r.lo) ? -COIN_DBL_MAX : r.lo);
     rhi.push_back(std::isinf(r.hi) ? COIN_DBL_MAX : r.hi);
@@ -237,16 +265,18 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   OsiClpSolverInterface solver;
   solver.messageHandler()->setLogLevel(0);
   solver.loadProblem(matrix, lb.data(), ub.data(), obj.data(), rlo.data(), rhi.data());
-  for (int c = 0; c < ncols; ++c) solver.setInteger(c);
+  for (int k = 0; k < static_cast<int>(lp_n); ++k) solver.setInteger(k);
+  // A cut of the model's columns as the LP's row (the same row while the LP has them all).
+  auto lp_row = [&](const SparseRow& r) {
+    SparseRow copy = r;
+    if (pricing) shared->to_lp(copy);
+    return copy;
+  };
+  std::vector<double> full_x;  // the LP's solution expanded to the model's columns
 
   // The root cutting-plane loop runs here on plain CLP, before CBC: CBC accepts an integral
   // first LP solution without calling the lazy-cut generator (only the guard would see it,
   // and a killed root solution ends CBC's search), and a tight root LP helps its heuristics.
-  auto shared = std::make_shared<SearchState>(model);
-  shared->stop = &stop;
-  shared->separator.set_blossoms(params.blossom);
-  shared->separator.set_exact_blossoms(params.blossom_exact);
-  shared->separator.set_recording(true);
   solver.initialSolve();
   out.lp_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
   std::vector<SparseRow> root_cuts;
@@ -303,17 +333,20 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
       copy_basis(*lp, solver);
       solver.resolve();
     };
+    std::vector<SparseRow> lp_cuts;
     while (!stop.should_stop(0)) {
       root_cuts.clear();
-      if (shared->separator.separate(lp->solution(), root_cuts) == 0) {
+      if (shared->separator.separate(shared->expand(lp->solution(), full_x), root_cuts) == 0) {
         hand_over();
         return solver.isProvenOptimal();
       }
-      lp->add_rows(root_cuts);
+      lp_cuts.clear();
+      for (const SparseRow& r : root_cuts) lp_cuts.push_back(lp_row(r));
+      lp->add_rows(lp_cuts);
       shared->cuts += static_cast<std::int64_t>(root_cuts.size());
-      for (SparseRow& r : root_cuts) {
-        pending.push_back(r);
-        keep.push_back(std::move(r));
+      for (std::size_t k = 0; k < root_cuts.size(); ++k) {
+        pending.push_back(std::move(lp_cuts[k]));
+        keep.push_back(std::move(root_cuts[k]));
       }
       ++out.root_rounds;
       const DenseLp::Status status = lp->solve(kDenseRootIterations);
@@ -336,8 +369,13 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     }
     while (solver.isProvenOptimal() && !stop.should_stop(0)) {
       root_cuts.clear();
-      if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) return true;
-      add_rows(solver, root_cuts);
+      if (shared->separator.separate(shared->expand(solver.getColSolution(), full_x), root_cuts) ==
+          0) {
+        return true;
+      }
+      std::vector<SparseRow> lp_cuts;
+      for (const SparseRow& r : root_cuts) lp_cuts.push_back(lp_row(r));
+      add_rows(solver, lp_cuts);
       shared->cuts += static_cast<std::int64_t>(root_cuts.size());
       if (keep != nullptr) {
         for (SparseRow& r : root_cuts) keep->push_back(std::move(r));
@@ -355,27 +393,77 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     return false;
   };
   bool root_complete = cut_loop(&all_root_cuts);
+  // Pricing: while a pair outside the core would raise the LP bound, the most promising join
+  // and the cut loop goes on. `priced`: the root LP is that of the whole model.
+  bool priced = !pricing;
+  double priced_bound = kInfinity;  // with a start core: a bound on every route (Lagrangian)
+  auto cut_tags = [&] {
+    std::vector<int> tags(all_root_cuts.size());
+    for (std::size_t k = 0; k < tags.size(); ++k) tags[k] = all_root_cuts[k].tag;
+    return tags;
+  };
+  auto lp_rows_aligned = [&] {
+    return solver.getNumRows() == static_cast<int>(model.rows().size() + all_root_cuts.size());
+  };
+  while (pricing && root_complete && solver.isProvenOptimal() && lp_rows_aligned()) {
+    const std::vector<int> tags = cut_tags();
+    pricing->price(solver.getRowPrice(), tags, shared->separator);
+    priced_bound = -solver.getObjValue() + pricing->bound_gap();
+    const std::vector<int> join = pricing->pairs_below(-kPriceTolerance, kPriceBatch);
+    if (join.empty()) {
+      priced = true;
+      break;
+    }
+    out.priced += static_cast<std::int64_t>(join.size());
+    pricing->join(join, tags, solver, *shared);
+    solver.resolve();
+    if (stop.should_stop(0)) {
+      root_complete = false;
+      break;
+    }
+    root_complete = cut_loop(&all_root_cuts);
+  }
   if (improve_warm) improve_warm(warm, warm_weight);
   out.root_seconds = stop.elapsed();
   out.root_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
+  if (pricing && !priced) out.root_bound = priced_bound;
   // Integral weights (OPLib, Tsiligirides): a better route is worth at least one more, so
   // anything bounded below incumbent + 1 is pruned.
   const double step = integral_objective(model) ? 1.0 - kStepTolerance : 0.0;
   // Root reduced-cost fixing: a column whose reduced cost alone takes the root bound below
   // the incumbent (+ step) can never be in a better route. This empties most of a dense graph.
+  const bool can_fix = params.rc_fixing && !warm.empty();
+  // A priced root LP is the whole model's: the pairs outside the core whose reduced cost
+  // alone takes the bound below the incumbent (+ step) stay out, as fixed; the rest join.
+  // Unpriced (stopped), the search is over the core only and proves nothing.
+  if (pricing && priced) {
+    const double slack = out.root_bound - warm_weight - step;
+    const std::vector<int> join =
+        pricing->pairs_below(can_fix ? slack + 1e-6 : kInfinity, model.pairs().size());
+    out.priced += static_cast<std::int64_t>(join.size());
+    pricing->join(join, cut_tags(), solver, *shared);
+    if (!join.empty()) solver.resolve();
+  }
   std::vector<std::uint8_t> fixed;
+  if (pricing) {
+    fixed = pricing->outside();
+    out.fixed += std::count(fixed.begin(), fixed.end(), std::uint8_t{1});
+  }
+  // The LP's column of a model column (-1 outside the core).
+  auto lp_col = [&](int c) { return shared->to_core[static_cast<std::size_t>(c)]; };
   std::vector<int> fixed_one;  // columns at 1 whose removal costs more than the slack
-  if (params.rc_fixing && !warm.empty() && solver.isProvenOptimal()) {
+  if (can_fix && solver.isProvenOptimal()) {
     const double* rc = solver.getReducedCost();
     const double* x = solver.getColSolution();
     const double slack = out.root_bound - warm_weight - step;
-    fixed.assign(cols.size(), 0);
-    for (int c = 0; c < ncols; ++c) {
-      if (x[c] < 1e-9 && cols[static_cast<std::size_t>(c)].lb == 0.0 && rc[c] > slack + 1e-6) {
+    if (fixed.empty()) fixed.assign(cols.size(), 0);
+    for (int k = 0; k < shared->lp_columns(); ++k) {
+      const int c = shared->core[static_cast<std::size_t>(k)];
+      if (x[k] < 1e-9 && cols[static_cast<std::size_t>(c)].lb == 0.0 && rc[k] > slack + 1e-6) {
         fixed[static_cast<std::size_t>(c)] = 1;
         ++out.fixed;
-      } else if (x[c] > 1.0 - 1e-9 && cols[static_cast<std::size_t>(c)].lb == 0.0 &&
-                 -rc[c] > slack + 1e-6) {
+      } else if (x[k] > 1.0 - 1e-9 && cols[static_cast<std::size_t>(c)].lb == 0.0 &&
+                 -rc[k] > slack + 1e-6) {
         fixed_one.push_back(c);
       }
     }
@@ -389,9 +477,11 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
       out.root_bound - warm_weight - step > kProbeGap * std::max(1.0, std::abs(warm_weight));
   if (params.probe && wide_gap && !fixed.empty() && root_complete && solver.isProvenOptimal()) {
     for (int c = 0; c < ncols; ++c) {
-      if (fixed[static_cast<std::size_t>(c)] != 0) solver.setColUpper(c, 0.0);
+      if (fixed[static_cast<std::size_t>(c)] != 0 && lp_col(c) >= 0) {
+        solver.setColUpper(lp_col(c), 0.0);
+      }
     }
-    for (const int c : fixed_one) solver.setColLower(c, 1.0);
+    for (const int c : fixed_one) solver.setColLower(lp_col(c), 1.0);
     const double target = warm_weight + step - 1e-6;
     // Probing gets at most twice the time to the end of the root loop, a tenth of the time
     // left and 5 s; its cuts help the later probes but leave the LP at the end (kept, they
@@ -404,29 +494,34 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     std::vector<int> extra;
     for (NodeIndex i = 0; i < static_cast<NodeIndex>(model.nodes()); ++i) {
       const int c = model.node_col(i);
-      if (c < 0 || cols[static_cast<std::size_t>(c)].lb != 0.0) continue;
-      if (fixed[static_cast<std::size_t>(c)] != 0 || solver.getColLower()[c] > 0.5) continue;
+      if (c < 0 || cols[static_cast<std::size_t>(c)].lb != 0.0 || lp_col(c) < 0) continue;
+      const int lc = lp_col(c);
+      if (fixed[static_cast<std::size_t>(c)] != 0 || solver.getColLower()[lc] > 0.5) continue;
       if (stop.should_stop(0) || stop.elapsed() > probe_end) break;
       for (const double v : {0.0, 1.0}) {
-        solver.setColBounds(c, v, v);
+        solver.setColBounds(lc, v, v);
         solver.resolve();
         for (int round = 0;
              round < 8 && solver.isProvenOptimal() && -solver.getObjValue() >= target; ++round) {
           root_cuts.clear();
-          if (shared->separator.separate(solver.getColSolution(), root_cuts) == 0) break;
+          if (shared->separator.separate(shared->expand(solver.getColSolution(), full_x),
+                                         root_cuts) == 0) {
+            break;
+          }
+          for (SparseRow& r : root_cuts) shared->to_lp(r);
           add_rows(solver, root_cuts);
           shared->cuts += static_cast<std::int64_t>(root_cuts.size());
           solver.resolve();
         }
         const bool pruned = !solver.isProvenOptimal() || -solver.getObjValue() < target;
-        solver.setColBounds(c, 0.0, 1.0);
+        solver.setColBounds(lc, 0.0, 1.0);
         if (!pruned) continue;
         ++out.probed;
         if (v == 0.0) {
-          solver.setColLower(c, 1.0);
+          solver.setColLower(lc, 1.0);
           fixed_one.push_back(c);
         } else {
-          solver.setColUpper(c, 0.0);
+          solver.setColUpper(lc, 0.0);
           fixed[static_cast<std::size_t>(c)] = 1;
           ++out.fixed;
         }
@@ -459,15 +554,18 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     solver.deleteRows(static_cast<int>(del.size()), del.data());
     for (SparseRow& r : binding) {
       shared->separator.reform(r);
+      shared->to_lp(r);
       out.root_cut_elements += static_cast<std::int64_t>(r.idx.size());
     }
     add_rows(solver, binding);
   }
   if (!fixed.empty()) {
     for (int c = 0; c < ncols; ++c) {
-      if (fixed[static_cast<std::size_t>(c)] != 0) solver.setColUpper(c, 0.0);
+      if (fixed[static_cast<std::size_t>(c)] != 0 && lp_col(c) >= 0) {
+        solver.setColUpper(lp_col(c), 0.0);
+      }
     }
-    for (const int c : fixed_one) solver.setColLower(c, 1.0);
+    for (const int c : fixed_one) solver.setColLower(lp_col(c), 1.0);
   }
   if (!fixed.empty() || !all_root_cuts.empty()) solver.resolve();
   // The fixings may leave an integral LP that is not a route: cut until it is a route or
@@ -489,16 +587,18 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   // Drop the fixed columns from the LP: CBC's per-node work scales with the columns.
   if (!fixed.empty() && out.fixed > 0) {
     std::vector<int> del;
-    shared->core.clear();
-    for (int c = 0; c < ncols; ++c) {
+    std::vector<int> kept;
+    for (int k = 0; k < shared->lp_columns(); ++k) {
+      const int c = shared->core[static_cast<std::size_t>(k)];
       if (fixed[static_cast<std::size_t>(c)] != 0) {
-        del.push_back(c);
+        del.push_back(k);
         shared->to_core[static_cast<std::size_t>(c)] = -1;
       } else {
-        shared->to_core[static_cast<std::size_t>(c)] = static_cast<int>(shared->core.size());
-        shared->core.push_back(c);
+        shared->to_core[static_cast<std::size_t>(c)] = static_cast<int>(kept.size());
+        kept.push_back(c);
       }
     }
+    shared->core = std::move(kept);
     solver.deleteCols(static_cast<int>(del.size()), del.data());
     for (int k = 0; k < shared->lp_columns(); ++k) solver.setInteger(k);
     solver.resolve();
@@ -645,17 +745,22 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   // "optimal" 2085, the optimum is 2089): it searches again, from the best route so far. A
   // search that still loses one, or is stopped, keeps the kill in its bound.
   auto lost_better = [&] { return shared->killed_bound > shared->best_weight + step + 1e-9; };
-  Pass pass;
-  if (params.lean) {
+  auto lean_pass = [&] {
     const LeanOutcome lean =
         lean_search(solver, *shared, step, params.y_first != 0, params.lean_dense, threads);
     out.nodes += lean.nodes;
     shared->node_offset += lean.nodes;
-    pass.finished = lean.finished;
-    pass.bound = lean.bound;
     out.lean = true;
     out.lean_dense = lean.dense;
     out.lean_fallbacks = lean.fallbacks;
+    Pass p;
+    p.finished = lean.finished;
+    p.bound = lean.bound;
+    return p;
+  };
+  Pass pass;
+  if (params.lean) {
+    pass = lean_pass();
   } else {
     pass = search(false, automatic && !stop.should_stop(0) ? params.escalate : -1);
     if (automatic && pass.node_limit && !stop.should_stop(0)) {
@@ -670,10 +775,21 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
       ++out.searched_again;
       pass = search(out.escalated, -1);
     }
+    // CBC still losing a heavier candidate: the lean tree, which cuts off an integral
+    // non-route instead of fathoming its node, ends the proof (OPLib berlin52-gen4-60: three
+    // searches again, each killing a 2090, left the bound at 2090; the optimum is 2089).
+    if (pass.finished && lost_better() && !stop.should_stop(0)) {
+      learn_lost();
+      pass = lean_pass();
+    }
   }
   if (lost_better()) {
     pass.finished = false;
     pass.bound = std::max(pass.bound, shared->killed_bound);
+  }
+  if (!priced) {  // the tree searched the core only: the routes outside keep the root's bound
+    pass.finished = false;
+    pass.bound = std::max(pass.bound, priced_bound);
   }
   out.cuts = shared->cuts;
   out.blossoms = shared->separator.stats().blossom;

@@ -41,16 +41,20 @@ struct CbcOutcome {
   bool lean = false;                ///< the lean tree searched (lean_search.hpp), not CBC
   bool lean_dense = false;          ///< its node LPs on DenseLp
   std::int64_t lean_fallbacks = 0;  ///< DenseLp solves re-solved by CLP
+  std::int64_t priced = 0;          ///< pairs that joined the start core (pricing.hpp)
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within
 /// stop's time limit. `warm` is a 0/1 vector of a feasible route (may be empty). The lean
 /// tree (params.lean) runs on `threads` workers.
 /// `improve_warm`, when set, is called once when the root's cut loop ends and may replace
-/// `warm` and its weight by a better route's.
+/// `warm` and its weight by a better route's. `start_core` (a mask over the model's columns;
+/// empty: all) is where the root LP starts: the other edges join it as pricing asks
+/// (pricing.hpp), so the result is still the whole model's.
 CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_weight,
                    const StopCondition& stop, const ExactParams& params, bool verbose,
                    int threads = 1,
-                   const std::function<void(std::vector<double>&, double&)>& improve_warm = {});
+                   const std::function<void(std::vector<double>&, double&)>& improve_warm = {},
+                   const std::vector<std::uint8_t>& start_core = {});
 
 }  // namespace auvplan::exact

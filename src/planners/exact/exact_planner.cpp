@@ -8,6 +8,7 @@
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
+#include "auvplan/model/profitable_edges.hpp"
 #include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/params.hpp"
 #include "cbc_search.hpp"
@@ -18,6 +19,11 @@ namespace auvplan {
 namespace {
 
 constexpr double kOptimalityTolerance = 1e-6;
+// The automatic core (ExactParams::core = -1): G2 (4886 edges) proved in a median 0.68 s
+// from 5 edges a waypoint against 0.83 s from every edge; G1 (1197 edges) the same either
+// way; OPLib n <= 100 in 51 s against 53 s (docs/planner-exact.md, "Pricing").
+constexpr int kAutoCoreEdges = 5;
+constexpr std::size_t kAutoCoreFrom = 2000;
 
 struct Candidate {
   Route route;
@@ -75,6 +81,32 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
     offer(mission, exact::greedy_route(mission, model.shortest_route()), "greedy", best);
 }
 
+// The model's columns of `edges` and of the route's legs, as run_cbc's start core (empty
+// when `edges` is: every column).
+std::vector<std::uint8_t> start_core(const Mission& mission, const exact::OpModel& model,
+                                     const std::vector<EdgeIndex>& edges, const Route& route) {
+  if (edges.empty()) return {};
+  std::vector<std::uint8_t> wanted(mission.edges().size(), 0);
+  for (const EdgeIndex e : edges) {
+    if (e < 0 || static_cast<std::size_t>(e) >= wanted.size()) {
+      throw InternalError(fmt::format("exact: core edge {} is not an edge of the mission", e));
+    }
+    wanted[static_cast<std::size_t>(e)] = 1;
+  }
+  for (std::size_t k = 0; k + 1 < route.nodes.size(); ++k) {
+    const EdgeIndex e = mission.edge_index(route.nodes[k], route.nodes[k + 1]);
+    if (e != kNoEdge) wanted[static_cast<std::size_t>(e)] = 1;
+  }
+  std::vector<std::uint8_t> core(model.columns().size(), 0);
+  for (const exact::Pair& p : model.pairs()) {
+    if (p.edge == kNoEdge || wanted[static_cast<std::size_t>(p.edge)] == 0) continue;
+    for (const int c : p.travel) {
+      if (c >= 0) core[static_cast<std::size_t>(c)] = 1;
+    }
+  }
+  return core;
+}
+
 }  // namespace
 
 ExactParams parse_exact_params(const PlannerParams& params) {
@@ -104,6 +136,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.dense_purge = r.get_int("dense_purge", p.dense_purge, 0, 1000000000);
   p.lean = r.get_bool("lean", p.lean);
   p.lean_dense = r.get_bool("lean_dense", p.lean_dense);
+  p.core = r.get_int("core", p.core, -1, 1000000);
   r.finish();
   return p;
 }
@@ -125,6 +158,14 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   offer(mission, model.shortest_route(), "shortest path", best);
   heuristic_start(mission, model, stop, options, params_, best);
   std::vector<double> warm = encode_best(model, best);
+  std::vector<EdgeIndex> core_edges = options.core_edges;
+  const std::int64_t per_waypoint =
+      params_.core >= 0 ? params_.core
+                        : (mission.edges().size() > kAutoCoreFrom ? kAutoCoreEdges : 0);
+  if (core_edges.empty() && per_waypoint > 0 && mission.time_available() > 0.0) {
+    core_edges = profitable_edges(mission, static_cast<int>(per_waypoint),
+                                  std::max(0.0, best.weight) / mission.time_available());
+  }
   if (options.verbose) {
     std::cerr << fmt::format(
         "exact: {} columns ({} edges kept of {}), {} rows, {} model; start {:.4f} ({})\n",
@@ -146,8 +187,9 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
       weight = best.weight;
     };
   }
-  const exact::CbcOutcome out = exact::run_cbc(model, warm, best.weight, stop, params_,
-                                               options.verbose, options.threads, late_warm);
+  const exact::CbcOutcome out =
+      exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose, options.threads,
+                     late_warm, start_core(mission, model, core_edges, best.route));
   if (!out.route.nodes.empty()) offer(mission, out.route, "branch-and-cut", best);
 
   result.iterations = out.nodes;
@@ -169,7 +211,7 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), "
         "{} candidates rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at "
         "the root ({} waypoints by probing in {:.2f} s), {} root cuts kept ({} non-zeros), root "
-        "loop {} rounds to {:.2f} s{}{}{}\n",
+        "loop {} rounds to {:.2f} s{}{}{}{}\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
         out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.fixed_one,
         out.probed, out.probe_seconds, out.root_cuts_kept, out.root_cut_elements, out.root_rounds,
@@ -180,7 +222,10 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
         out.searched_again > 0
             ? fmt::format(", searched again {} times (a rejected candidate outweighed the best)",
                           out.searched_again)
-            : "");
+            : "",
+        core_edges.empty() ? std::string()
+                           : fmt::format(", root LP from {} core edges, {} edges priced in",
+                                         core_edges.size(), out.priced));
   }
   return result;
 }

@@ -24,6 +24,7 @@ struct Scored {
 Separator::Separator(const OpModel& model) : model_(model) {
   y_.assign(model.nodes(), 0.0);
   parent_.assign(model.nodes(), 0);
+  set_fixed({});
 }
 
 double Separator::travel_value(const Pair& p) const {
@@ -52,7 +53,16 @@ int Separator::separate(const double* x, std::vector<SparseRow>& out) {
   return found;
 }
 
-void Separator::set_fixed(std::vector<std::uint8_t> fixed) { fixed_ = std::move(fixed); }
+void Separator::set_fixed(std::vector<std::uint8_t> fixed) {
+  fixed_ = std::move(fixed);
+  live_pairs_.clear();
+  const auto& pairs = model_.pairs();
+  for (std::size_t pi = 0; pi < pairs.size(); ++pi) {
+    if (live(pairs[pi].travel[0]) || live(pairs[pi].travel[1])) {
+      live_pairs_.push_back(static_cast<int>(pi));
+    }
+  }
+}
 
 void Separator::strip_fixed(SparseRow& row) const {
   if (fixed_.empty()) return;
@@ -79,10 +89,15 @@ int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
     y_[static_cast<std::size_t>(i)] = c >= 0 ? x[c] : 0.0;
   }
 
-  // 1. Logical, edge-once and task-implies-travel cuts: cheap, checked on every pair.
+  // 1. Logical, edge-once and task-implies-travel cuts: cheap, checked on every pair. The
+  // pairs with a travel value above 0 are the support: the later steps look at no other.
   std::vector<Scored> logical;
-  for (const Pair& p : model_.pairs()) {
+  support_.clear();
+  const auto& pairs = model_.pairs();
+  for (std::size_t pi = 0; pi < pairs.size(); ++pi) {
+    const Pair& p = pairs[pi];
     const double v = travel_value(p);
+    if (v > 0.0) support_.push_back(static_cast<int>(pi));
     auto travel_row = [&](double hi) {
       SparseRow row;
       for (const int c : p.travel) {
@@ -130,7 +145,8 @@ int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
     if (ra != rb) parent_[static_cast<std::size_t>(ra)] = rb;
   };
   if (!model_.closed()) unite(s, d);
-  for (const Pair& p : model_.pairs()) {
+  for (const int pi : support_) {
+    const Pair& p = pairs[static_cast<std::size_t>(pi)];
     if (travel_value(p) > kSupport) unite(p.a, p.b);
   }
   const int root_s = find(s);
@@ -161,7 +177,8 @@ int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
   // On tree-node LPs (mostly tours with a few fractional edges) the graph shrinks to a few
   // super-nodes.
   for (NodeIndex i = 0; i < n; ++i) parent_[static_cast<std::size_t>(i)] = i;
-  for (const Pair& p : model_.pairs()) {
+  for (const int pi : support_) {
+    const Pair& p = pairs[static_cast<std::size_t>(pi)];
     if (p.a == s || p.b == s || travel_value(p) < 1.0 - kSupport) continue;
     const int ra = find(p.a);
     const int rb = find(p.b);
@@ -183,7 +200,8 @@ int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
   const int ns = super[static_cast<std::size_t>(s)];
   flow_.reset(static_cast<int>(rep.size()));
   if (!model_.closed()) flow_.add_edge(ns, super[static_cast<std::size_t>(d)], 1.0);
-  for (const Pair& p : model_.pairs()) {
+  for (const int pi : support_) {
+    const Pair& p = pairs[static_cast<std::size_t>(pi)];
     const int sa = super[static_cast<std::size_t>(p.a)];
     const int sb = super[static_cast<std::size_t>(p.b)];
     if (sa == sb) continue;
@@ -253,7 +271,9 @@ int Separator::separate_blossoms(std::vector<SparseRow>& out) {
   constexpr double kOne = 1.0 - 1e-6;
   for (NodeIndex i = 0; i < n; ++i) parent_[static_cast<std::size_t>(i)] = i;
   std::vector<std::uint8_t> touched(static_cast<std::size_t>(n), 0);
-  for (const Pair& p : model_.pairs()) {
+  const auto& pairs = model_.pairs();
+  for (const int pi : support_) {
+    const Pair& p = pairs[static_cast<std::size_t>(pi)];
     const double v = travel_value(p);
     if (v > kSupport && v < kOne) {
       const int ra = find(p.a);
@@ -276,8 +296,7 @@ int Separator::separate_blossoms(std::vector<SparseRow>& out) {
       ++ends[static_cast<std::size_t>(r)];
     }
   }
-  const auto& pairs = model_.pairs();
-  for (int pi = 0; pi < static_cast<int>(pairs.size()); ++pi) {
+  for (const int pi : support_) {
     const Pair& p = pairs[static_cast<std::size_t>(pi)];
     const int ra = root[static_cast<std::size_t>(p.a)];
     const int rb = root[static_cast<std::size_t>(p.b)];
@@ -363,7 +382,7 @@ int Separator::separate_blossoms_exact(std::vector<SparseRow>& out) {
   std::vector<double> xv;
   MaxFlow flow;
   flow.reset(m);
-  for (int pi = 0; pi < static_cast<int>(pairs.size()); ++pi) {
+  for (const int pi : support_) {
     const Pair& p = pairs[static_cast<std::size_t>(pi)];
     const int a = local[static_cast<std::size_t>(p.a)];
     const int b = local[static_cast<std::size_t>(p.b)];
@@ -499,7 +518,8 @@ void Separator::add_blossom(const std::vector<std::uint8_t>& in_h, const std::ve
   const int ends_out = model_.closed() ? 0 : 2 - ends_in;
   // Non-zeros: 0 on H, 1 crossing, 2 on V \ H.
   std::size_t nz[3] = {0, 0, 0};
-  for (std::size_t pi = 0; pi < pairs.size(); ++pi) {
+  for (const int live_pi : live_pairs_) {
+    const auto pi = static_cast<std::size_t>(live_pi);
     const Pair& p = pairs[pi];
     const bool ha = in_h[static_cast<std::size_t>(p.a)] != 0;
     const bool hb = in_h[static_cast<std::size_t>(p.b)] != 0;
@@ -522,7 +542,8 @@ void Separator::add_blossom(const std::vector<std::uint8_t>& in_h, const std::ve
   const int form = static_cast<int>(std::min_element(nz, nz + 3) - nz);
   const auto t = static_cast<int>(teeth.size());
   SparseRow row;
-  for (std::size_t pi = 0; pi < pairs.size(); ++pi) {
+  for (const int live_pi : live_pairs_) {
+    const auto pi = static_cast<std::size_t>(live_pi);
     const Pair& p = pairs[pi];
     const bool ha = in_h[static_cast<std::size_t>(p.a)] != 0;
     const bool hb = in_h[static_cast<std::size_t>(p.b)] != 0;
@@ -541,7 +562,7 @@ void Separator::add_blossom(const std::vector<std::uint8_t>& in_h, const std::ve
   for (const int pi : teeth) tooth_[static_cast<std::size_t>(pi)] = 0;
   if (recording_) {
     row.tag = static_cast<int>(records_.size());
-    records_.push_back({true, in_h, teeth, -1});
+    records_.push_back({true, in_h, teeth, -1, form});
   }
   if (form == 1) {
     row.lo = 1.0 - t;
@@ -571,22 +592,24 @@ void Separator::add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k,
     if (model_.node_col(v) < 0 || y_[i] <= kSupport) continue;
     side_[i] = in_s[i] != 0 ? 1 : 2;
   }
-  write_gsec(side_, k, out);
+  const int form = write_gsec(side_, k, out);
   if (recording_) {
     out.back().tag = static_cast<int>(records_.size());
-    records_.push_back({false, side_, {}, k});
+    records_.push_back({false, side_, {}, k, form});
   }
 }
 
-void Separator::write_gsec(const std::vector<std::uint8_t>& side, NodeIndex k,
-                           std::vector<SparseRow>& out) const {
+int Separator::write_gsec(const std::vector<std::uint8_t>& side, NodeIndex k,
+                          std::vector<SparseRow>& out) const {
   const std::size_t n = model_.nodes();
   const bool path = !model_.closed();
   const bool d_in_s = side[static_cast<std::size_t>(model_.destination())] == 1;
   // Forms: 0 cut x(delta(S)) with S = side 1; 1 inner on S; 2 inner on the rest; 3 cut
   // with S = everything but side 2 (the same cut on the LP's support).
   std::size_t nz[4] = {1, 0, 1, 1};
-  for (const Pair& p : model_.pairs()) {
+  const auto& pairs = model_.pairs();
+  for (const int pi : live_pairs_) {
+    const Pair& p = pairs[static_cast<std::size_t>(pi)];
     const int sa = side[static_cast<std::size_t>(p.a)];
     const int sb = side[static_cast<std::size_t>(p.b)];
     const std::size_t cols = (live(p.travel[0]) ? 1U : 0U) + (live(p.travel[1]) ? 1U : 0U);
@@ -603,7 +626,8 @@ void Separator::write_gsec(const std::vector<std::uint8_t>& side, NodeIndex k,
   const int form = static_cast<int>(std::min_element(nz, nz + 4) - nz);
   const bool cut_form = form == 0 || form == 3;
   SparseRow row;
-  for (const Pair& p : model_.pairs()) {
+  for (const int pi : live_pairs_) {
+    const Pair& p = pairs[static_cast<std::size_t>(pi)];
     const int sa = side[static_cast<std::size_t>(p.a)];
     const int sb = side[static_cast<std::size_t>(p.b)];
     bool take = false;
@@ -641,6 +665,49 @@ void Separator::write_gsec(const std::vector<std::uint8_t>& side, NodeIndex k,
     }
   }
   out.push_back(std::move(row));
+  return form;
+}
+
+double Separator::pair_coefficient(const Record& rec, std::size_t pi) const {
+  const Pair& p = model_.pairs()[pi];
+  if (rec.blossom) {
+    const bool ha = rec.set[static_cast<std::size_t>(p.a)] != 0;
+    const bool hb = rec.set[static_cast<std::size_t>(p.b)] != 0;
+    const bool tooth =
+        std::find(rec.teeth.begin(), rec.teeth.end(), static_cast<int>(pi)) != rec.teeth.end();
+    if (rec.form == 0) return (ha && hb) || tooth ? 1.0 : 0.0;
+    if (rec.form == 2) return (!ha && !hb) || tooth ? 1.0 : 0.0;
+    if (ha == hb) return 0.0;
+    return tooth ? -1.0 : 1.0;
+  }
+  const int sa = rec.set[static_cast<std::size_t>(p.a)];
+  const int sb = rec.set[static_cast<std::size_t>(p.b)];
+  bool take = false;
+  if (rec.form == 0) take = (sa == 1) != (sb == 1);
+  if (rec.form == 3) take = (sa == 2) != (sb == 2);
+  if (rec.form == 1 || rec.form == 2) take = sa == rec.form && sb == rec.form;
+  return take ? 1.0 : 0.0;
+}
+
+double Separator::coefficient(int tag, int column) const {
+  if (tag < 0 || tag >= static_cast<int>(records_.size())) return 0.0;
+  const Column& c = model_.columns()[static_cast<std::size_t>(column)];
+  if (c.kind != ColumnKind::Travel) return 0.0;  // node columns are never priced
+  return pair_coefficient(records_[static_cast<std::size_t>(tag)],
+                          static_cast<std::size_t>(c.pair));
+}
+
+void Separator::add_dual(int tag, double dual, std::vector<double>& into) const {
+  if (tag < 0 || tag >= static_cast<int>(records_.size()) || dual == 0.0) return;
+  const Record& rec = records_[static_cast<std::size_t>(tag)];
+  const auto& pairs = model_.pairs();
+  for (std::size_t pi = 0; pi < pairs.size(); ++pi) {
+    const double a = pair_coefficient(rec, pi);
+    if (a == 0.0) continue;
+    for (const int c : pairs[pi].travel) {
+      if (c >= 0) into[static_cast<std::size_t>(c)] += dual * a;
+    }
+  }
 }
 
 }  // namespace auvplan::exact

@@ -42,6 +42,13 @@ class Separator {
   /// Rewrites a tagged row in its sparsest form on the columns not fixed (then strips the
   /// fixed columns); an untagged row is only stripped.
   void reform(SparseRow& row);
+  /// The coefficient of model column `column` in the row written with tag `tag`, in the form
+  /// it was written in (also for a column it was stripped of): what the column brings to
+  /// that row when it joins the LP. 0 for an untagged row (tag < 0): those rows hold only
+  /// the columns of one edge and its waypoints.
+  double coefficient(int tag, int column) const;
+  /// Adds `dual` times coefficient(tag, c) to into[c] for every travel column c.
+  void add_dual(int tag, double dual, std::vector<double>& into) const;
 
   const SeparationStats& stats() const noexcept { return stats_; }
   /// Whether blossom inequalities are separated (on by default).
@@ -54,8 +61,9 @@ class Separator {
   int separate_all(const double* x, std::vector<SparseRow>& out);
   void add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k, std::vector<SparseRow>& out);
   // The GSEC of `side` (1 = S with k, 2 = the start's side, 0 = neither) in its sparsest form.
-  void write_gsec(const std::vector<std::uint8_t>& side, NodeIndex k,
-                  std::vector<SparseRow>& out) const;
+  // Returns the form written (see coefficient()).
+  int write_gsec(const std::vector<std::uint8_t>& side, NodeIndex k,
+                 std::vector<SparseRow>& out) const;
   bool live(int c) const;  // a column not fixed
   // Fast 2-matching (blossom) inequalities: handles from the fractional support.
   int separate_blossoms(std::vector<SparseRow>& out);
@@ -75,6 +83,8 @@ class Separator {
   bool blossoms_ = true;
   bool exact_blossoms_ = false;
   std::vector<std::uint8_t> fixed_;
+  std::vector<int> live_pairs_;  // pairs with a travel column not fixed (all when none is)
+  std::vector<int> support_;     // pairs with a travel value above 0 in this call's x
 
   MaxFlow flow_;  ///< the support graph of the GSEC min-cut search
   std::vector<std::uint8_t> side_;
@@ -84,7 +94,10 @@ class Separator {
     std::vector<std::uint8_t> set;  // blossom: the handle; GSEC: the sides
     std::vector<int> teeth;         // blossom: pair indices
     NodeIndex k = -1;               // GSEC: its node
+    int form = 0;                   // the form written (write_gsec's, add_blossom's)
   };
+  // The coefficient of a travel column of pair `pi` in the recorded row.
+  double pair_coefficient(const Record& rec, std::size_t pi) const;
   bool recording_ = false;
   std::vector<Record> records_;
 };

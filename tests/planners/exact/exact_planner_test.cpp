@@ -197,6 +197,31 @@ TEST(ExactPlanner, LeanTreeOnTwoThreadsMatchesBruteForce) {
   }
 }
 
+// The root LP started on a small core (each waypoint's most profitable edge, or one given
+// edge) prices the other edges in: still the optimum and its proof, on every kind of mission,
+// on CBC's tree and on the lean one (one and two threads).
+TEST(ExactPlanner, RootLpFromACoreMatchesBruteForce) {
+  for (const char* lean : {"false", "true"}) {
+    SCOPED_TRACE(fmt::format("lean {}", lean));
+    const PlannerParams core = {{"core", "1"}, {"lean", lean}};
+    check_against_brute_force({.n = 7}, 4300, 20, core);
+    check_against_brute_force({.n = 8, .node_tasks = true}, 4400, 15, core);
+    check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 4500, 15, core);
+    check_against_brute_force({.n = 6, .node_tasks = true, .allow_transit = true}, 4600, 15, core);
+    check_against_brute_force({.n = 8, .edge_probability = 0.5}, 4700, 15, core);
+    const PlannerParams cold = {
+        {"core", "1"}, {"lean", lean}, {"warm_start", "false"}, {"y_first", "0"}};
+    check_against_brute_force({.n = 8, .node_tasks = true}, 4800, 15, cold);
+    SolveOptions two;
+    two.threads = 2;
+    check_against_brute_force({.n = 7, .closed = true}, 4900, 15, cold, two);
+    SolveOptions one_edge;
+    one_edge.core_edges = {0};
+    check_against_brute_force({.n = 8}, 5000, 15, {{"lean", lean}, {"warm_start", "false"}},
+                              one_edge);
+  }
+}
+
 // A route handed in when the root loop ends (SolveOptions::root_incumbent, tour merging's
 // search beside the root) is asked for once; an optimal one, an invalid one or none leaves
 // the search exact.
@@ -432,6 +457,30 @@ TEST(ExactPlanner, KilledCandidateDoesNotLoseTheOptimum) {
   EXPECT_NEAR(r.bound, 2089.0, 1e-9);
 }
 
+// From berlin52-gen4-60's optimum (2089) as the warm start, CBC's searches keep killing an
+// integral non-route of 2090, fathoming its node each time; after three searches again the
+// lean tree, which cuts such a point off instead, ends the proof (before: "feasible", bound
+// 2090).
+TEST(ExactPlanner, CbcLosingHeavierCandidatesHandsTheProofToTheLeanTree) {
+  const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
+  Route warm;
+  for (const int id : {1,  22, 18, 3,  21, 30, 23, 20, 50, 16, 47, 26, 27, 28, 25, 4,  6,  5, 24,
+                       37, 44, 34, 35, 36, 39, 40, 38, 15, 43, 10, 8,  41, 19, 45, 32, 49, 1}) {
+    warm.nodes.push_back(m.find(std::to_string(id)));
+  }
+  ASSERT_NEAR(validate(m, warm).weight, 2089.0, 1e-9);
+  SolveOptions options;
+  options.warm_start = warm;
+  options.verbose = true;
+  testing::internal::CaptureStderr();
+  const SolveResult r = solve_exact(m, StopCondition{}, {{"warm_start", "false"}}, options);
+  const std::string log = testing::internal::GetCapturedStderr();
+  EXPECT_NE(log.find("searched again 3 times"), std::string::npos) << log;
+  EXPECT_EQ(r.status, SolveStatus::Optimal) << log;
+  EXPECT_NEAR(validate(m, r.route).weight, 2089.0, 1e-9);
+  EXPECT_NEAR(r.bound, 2089.0, 1e-9);
+}
+
 TEST(ExactPlanner, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(make_planner("exact", {{"no_such_key", "1"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"gap", "2"}}), InputError);
@@ -439,6 +488,8 @@ TEST(ExactPlanner, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(make_planner("exact", {{"y_first", "2"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"escalate", "0"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"purge_from", "0"}}), InputError);
+  EXPECT_THROW(make_planner("exact", {{"core", "-2"}}), InputError);
+  EXPECT_NO_THROW(make_planner("exact", {{"core", "-1"}}));
   EXPECT_NO_THROW(make_planner("exact", {{"gap", "0.01"}, {"log", "0"}}));
 }
 

@@ -18,6 +18,19 @@
 namespace auvplan {
 namespace {
 
+using EdgeValues = std::vector<std::tuple<int, int, double>>;
+
+// Two half triangles joined by a matching, a point a blossom cuts off: a closed tour
+// through 0..5, or a path 0 -> `dest` (its ends at degree 1).
+EdgeValues half_triangles(bool closed, int dest) {
+  if (closed) {
+    return {{0, 1, 0.5}, {1, 2, 0.5}, {0, 2, 0.5}, {3, 4, 0.5}, {4, 5, 0.5},
+            {3, 5, 0.5}, {0, 3, 1.0}, {1, 4, 1.0}, {2, 5, 1.0}};
+  }
+  return {{0, 1, 0.5}, {0, 2, 0.5}, {1, 2, 0.5},    {1, 3, 1.0},
+          {2, 4, 1.0}, {3, 4, 0.5}, {3, dest, 0.5}, {4, dest, 0.5}};
+}
+
 // Every feasible simple route of a mission without transit legs.
 class RouteEnumerator {
  public:
@@ -53,6 +66,16 @@ class RouteEnumerator {
   std::vector<Route> routes_;
 };
 
+// The 0/1 vector of every route of `m` the model can encode.
+std::vector<std::vector<double>> route_vectors(const Mission& m, const exact::OpModel& model) {
+  std::vector<std::vector<double>> out;
+  for (const Route& r : RouteEnumerator(m).all()) {
+    std::vector<double> x = model.encode(r);
+    if (!x.empty()) out.push_back(std::move(x));
+  }
+  return out;
+}
+
 void check_convex_combinations(const test_exact::RandomKind& kind, std::uint64_t first_seed,
                                int missions) {
   int checked = 0;
@@ -61,11 +84,7 @@ void check_convex_combinations(const test_exact::RandomKind& kind, std::uint64_t
     const Mission m(test_exact::random_spec(kind, seed));
     const exact::OpModel model(m);
     if (model.trivially_infeasible()) continue;
-    std::vector<std::vector<double>> points;
-    for (const Route& r : RouteEnumerator(m).all()) {
-      std::vector<double> x = model.encode(r);
-      if (!x.empty()) points.push_back(std::move(x));
-    }
+    const std::vector<std::vector<double>> points = route_vectors(m, model);
     if (points.size() < 2) continue;
     exact::Separator separator(model);
     separator.set_exact_blossoms(true);
@@ -144,16 +163,12 @@ TEST(ExactSeparation, ReformedCutsStayViolatedAndValid) {
     spec.time_available = 1e9;
     const Mission m(spec);
     const exact::OpModel model(m);
-    std::vector<std::vector<double>> routes;
-    for (const Route& r : RouteEnumerator(m).all()) {
-      std::vector<double> x = model.encode(r);
-      if (!x.empty()) routes.push_back(std::move(x));
-    }
+    const std::vector<std::vector<double>> routes = route_vectors(m, model);
     ASSERT_GT(routes.size(), 10U);
     // Points: (a) closed: two half-triangles joined by a matching (blossom); path 0 -> 5:
     // 0-3, 3-4-5 path with the triangle 0..2 at 1/2 ... (b) a subtour on {2, 3, 4} (GSEC).
     std::vector<std::vector<double>> points;
-    auto point = [&](std::initializer_list<std::tuple<int, int, double>> edges) {
+    auto point = [&](const EdgeValues& edges) {
       std::vector<double> x(model.columns().size(), 0.0);
       for (const auto& [a, b, v] : edges) {
         const int pi = model.pair_of(a, b);
@@ -169,27 +184,10 @@ TEST(ExactSeparation, ReformedCutsStayViolatedAndValid) {
       }
       points.push_back(std::move(x));
     };
+    point(half_triangles(closed, 5));
     if (closed) {
-      point({{0, 1, 0.5},
-             {1, 2, 0.5},
-             {0, 2, 0.5},
-             {3, 4, 0.5},
-             {4, 5, 0.5},
-             {3, 5, 0.5},
-             {0, 3, 1.0},
-             {1, 4, 1.0},
-             {2, 5, 1.0}});
       point({{0, 1, 1.0}, {1, 5, 1.0}, {0, 5, 1.0}, {2, 3, 1.0}, {3, 4, 1.0}, {2, 4, 1.0}});
     } else {
-      // Path 0 -> 5: the ends have degree 1; 1, 2 fractional around a half triangle.
-      point({{0, 1, 0.5},
-             {0, 2, 0.5},
-             {1, 2, 0.5},
-             {1, 3, 1.0},
-             {2, 4, 1.0},
-             {3, 4, 0.5},
-             {3, 5, 0.5},
-             {4, 5, 0.5}});
       point({{0, 5, 1.0}, {2, 3, 1.0}, {3, 4, 1.0}, {2, 4, 1.0}});
     }
     Rng rng(closed ? 17 : 18);
@@ -237,6 +235,127 @@ TEST(ExactSeparation, ReformedCutsStayViolatedAndValid) {
     }
     EXPECT_GT(reformed, 60);
   }
+}
+
+// Cuts written on a core (the other columns fixed, as a root LP before pricing), extended by
+// the coefficient() of every column they were stripped of, hold for every route of the whole
+// model and still cut off the point; the coefficients of the columns kept are those written.
+TEST(ExactSeparation, CutsOnACoreExtendToValidCutsOfTheWholeModel) {
+  int extended = 0;
+  for (const bool closed : {true, false}) {
+    for (std::uint64_t seed = 20; seed < 100; ++seed) {
+      MissionSpec spec =
+          test_exact::random_spec({.n = 7, .edge_probability = 1.0, .closed = closed}, seed);
+      spec.time_available = 1e9;
+      const Mission m(spec);
+      const exact::OpModel model(m);
+      const std::vector<std::vector<double>> routes = route_vectors(m, model);
+      // A point off the routes that keeps the degree rows (the forms of a cut are equal only
+      // there): the average of up to three routes avoiding a triangle a-b-c, plus that
+      // triangle as a subtour (y = 1 on it); averaged routes also violate blossoms.
+      Rng rng(seed);
+      const auto a = static_cast<NodeIndex>(1 + rng.below(5));
+      const auto b = static_cast<NodeIndex>(1 + a % 5);
+      const auto c3 = static_cast<NodeIndex>(1 + b % 5);
+      std::vector<const std::vector<double>*> avoiding;
+      for (const auto& r : routes) {
+        bool avoids = true;
+        for (const NodeIndex v : {a, b, c3})
+          avoids = avoids && r[static_cast<std::size_t>(model.node_col(v))] == 0.0;
+        if (avoids) avoiding.push_back(&r);
+      }
+      ASSERT_FALSE(avoiding.empty());
+      std::vector<double> x(model.columns().size(), 0.0);
+      const int mixed = seed % 4 == 1 ? 1 + static_cast<int>(rng.below(3)) : 3;
+      for (int k = 0; k < mixed; ++k) {
+        const auto& r = *avoiding[rng.below(avoiding.size())];
+        for (std::size_t c = 0; c < x.size(); ++c) x[c] += r[c] / mixed;
+      }
+      auto set_edges = [&](const EdgeValues& edges) {
+        for (const auto& [u, v, value] : edges) {
+          const exact::Pair& p = model.pairs()[static_cast<std::size_t>(model.pair_of(u, v))];
+          x[static_cast<std::size_t>(p.travel[0])] = value;
+        }
+      };
+      if (seed % 4 == 1) {
+        set_edges({{a, b, 1.0}, {b, c3, 1.0}, {a, c3, 1.0}});
+        for (const NodeIndex v : {a, b, c3}) x[static_cast<std::size_t>(model.node_col(v))] = 1.0;
+      } else if (seed % 4 == 2) {
+        // Two half triangles joined by a matching (a violated blossom; waypoint 6 unvisited):
+        // a closed tour through 0..5, or a path 0 -> 6 with its ends at degree 1.
+        std::fill(x.begin(), x.end(), 0.0);
+        set_edges(half_triangles(closed, 6));
+        for (NodeIndex v = 0; v < 7; ++v) {
+          const bool visited = closed ? v < 6 : v != 5;
+          x[static_cast<std::size_t>(model.node_col(v))] = visited ? 1.0 : 0.0;
+        }
+      } else if (seed % 4 == 3) {
+        // A short route beside a subtour on 1..4 (the start's side the smaller: inner forms
+        // on the rest).
+        std::fill(x.begin(), x.end(), 0.0);
+        set_edges({{1, 2, 1.0}, {2, 3, 1.0}, {3, 4, 1.0}, {1, 4, 1.0}});
+        if (closed) {
+          set_edges({{0, 5, 1.0}, {5, 6, 1.0}, {0, 6, 1.0}});
+        } else {
+          set_edges({{0, 6, 1.0}});
+        }
+        for (NodeIndex v = 0; v < 7; ++v) {
+          const bool visited = closed || v != 5;
+          x[static_cast<std::size_t>(model.node_col(v))] = visited ? 1.0 : 0.0;
+        }
+      }  // else the averaged routes alone
+      const double share = (seed / 4) % 2 == 0 ? 0.3 : 0.9;
+      std::vector<std::uint8_t> fixed(model.columns().size(), 0);
+      for (std::size_t c = 0; c < fixed.size(); ++c) {
+        if (x[c] == 0.0 && model.columns()[c].kind == exact::ColumnKind::Travel &&
+            rng.chance(share))
+          fixed[c] = 1;
+      }
+      exact::Separator separator(model);
+      separator.set_exact_blossoms(true);
+      separator.set_recording(true);
+      separator.set_fixed(fixed);
+      std::vector<exact::SparseRow> cuts;
+      separator.separate(x.data(), cuts);
+      for (const exact::SparseRow& cut : cuts) {
+        if (cut.tag < 0) continue;
+        SCOPED_TRACE(fmt::format("closed {} seed {} tag {}", closed, seed, cut.tag));
+        std::vector<double> row(model.columns().size(), 0.0);
+        for (std::size_t k = 0; k < cut.idx.size(); ++k) {
+          const auto c = static_cast<std::size_t>(cut.idx[k]);
+          EXPECT_EQ(fixed[c], 0) << "a fixed column is written";
+          row[c] = cut.val[k];
+          if (model.columns()[c].kind == exact::ColumnKind::Travel) {
+            EXPECT_EQ(separator.coefficient(cut.tag, cut.idx[k]), cut.val[k]);
+          }
+        }
+        for (std::size_t c = 0; c < row.size(); ++c) {
+          if (fixed[c] != 0) row[c] = separator.coefficient(cut.tag, static_cast<int>(c));
+        }
+        std::vector<double> dual_sum(row.size(), 0.0);
+        separator.add_dual(cut.tag, 2.0, dual_sum);
+        for (std::size_t c = 0; c < row.size(); ++c) {
+          if (model.columns()[c].kind == exact::ColumnKind::Travel) {
+            EXPECT_EQ(dual_sum[c], 2.0 * row[c]) << "add_dual and coefficient disagree";
+          }
+        }
+        auto lhs = [&](const std::vector<double>& v) {
+          double a = 0.0;
+          for (std::size_t c = 0; c < row.size(); ++c) a += row[c] * v[c];
+          return a;
+        };
+        const double a = lhs(x);
+        EXPECT_TRUE(a > cut.hi + 1e-6 || a < cut.lo - 1e-6) << "the point is no longer cut off";
+        for (const auto& route : routes) {
+          const double b = lhs(route);
+          ASSERT_TRUE(b <= cut.hi + 1e-9 && b >= cut.lo - 1e-9)
+              << "an extended cut removes a route";
+        }
+        ++extended;
+      }
+    }
+  }
+  EXPECT_GT(extended, 20);
 }
 
 }  // namespace

@@ -141,14 +141,15 @@ TEST(ProfitableEdges, EachWaypointKeepsItsMostProfitableEdges) {
 
 TEST(MergingPlanner, WideningToTheWholeMissionProvesItsOptimum) {
   // Given time, each proven merge widens the union until it holds every edge of the
-  // mission: then the proof is the mission's, and the result says so.
+  // mission: then the proof is the mission's, and the result says so (unpriced merges:
+  // priced ones prove the mission's optimum themselves, see below).
   RandomMissionOptions o;
   o.waypoints = 9;
   for (std::uint64_t k = 0; k < 3; ++k) {
     const Mission m = random_mission(7100 + k, o);
     const double best = brute_force_weight(m);
     if (best < 0.0) continue;
-    const SolveResult r = solve_for(m, 1.0, k + 1);
+    const SolveResult r = solve_for(m, 1.0, k + 1, {{"price", "0"}});
     ASSERT_TRUE(r.found_feasible) << "mission " << k;
     EXPECT_EQ(r.status, SolveStatus::Optimal) << "mission " << k;
     const ValidationReport v = validate(m, r.route);
@@ -156,7 +157,8 @@ TEST(MergingPlanner, WideningToTheWholeMissionProvesItsOptimum) {
     EXPECT_NEAR(v.weight, best, 1e-6) << "mission " << k;
     EXPECT_NEAR(r.bound, v.weight, 1e-9) << "mission " << k;
     // Without widening a merge proves only its union's optimum: no proof for the mission.
-    EXPECT_EQ(solve_for(m, 0.2, k + 1, {{"widen", "0"}}).status, SolveStatus::Feasible);
+    EXPECT_EQ(solve_for(m, 0.2, k + 1, {{"widen", "0"}, {"price", "0"}}).status,
+              SolveStatus::Feasible);
   }
 }
 
@@ -246,6 +248,32 @@ TEST(MergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
   EXPECT_GE(proofs, 5);  // most of them reach a merge of every edge in the time
 }
 
+TEST(MergingPlanner, PricedMergesProveTheMissionsOptimumWithoutWidening) {
+  // price=1: each merge is the exact planner on the whole mission from its union (the other
+  // edges join by pricing), so even without widening an ended merge proves the mission's
+  // optimum, on every kind of mission; the brute force agrees.
+  int proofs = 0;
+  for (int kind = 0; kind < kMissionKinds; ++kind) {
+    const RandomMissionOptions o = mission_kind(kind, 9, 0.5);
+    for (std::uint64_t k = 0; k < 3; ++k) {
+      const Mission m = random_mission(900 + 10 * static_cast<std::uint64_t>(kind) + k, o);
+      const double best = brute_force_weight(m);
+      if (best < 0.0) continue;
+      const SolveResult r =
+          solve_for(m, 1.0, k + 1, {{"merge", "1"}, {"price", "1"}, {"widen", "0"}});
+      ASSERT_TRUE(r.found_feasible) << "kind " << kind << " mission " << k;
+      const ValidationReport v = validate(m, r.route);
+      ASSERT_TRUE(v.ok()) << "kind " << kind << " mission " << k << ": " << v.summary();
+      EXPECT_LE(v.weight, best + 1e-6);
+      if (r.status != SolveStatus::Optimal) continue;
+      ++proofs;
+      EXPECT_NEAR(v.weight, best, 1e-6) << "kind " << kind << " mission " << k;
+      EXPECT_NEAR(r.bound, best, 1e-6) << "kind " << kind << " mission " << k;
+    }
+  }
+  EXPECT_GE(proofs, 8);
+}
+
 TEST(MergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
   // With two threads the merges' tree runs on both (`tree` 1, the default; the search on
   // the union beside each root loop, `root_search`, or not), or a second chain of merges
@@ -326,6 +354,9 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_THROW(make_planner("auto", {{"first_widen", "-2"}}), InputError);
   EXPECT_NO_THROW(make_planner("auto", {{"tree", "0"}, {"first_widen", "3"}}));
   EXPECT_THROW(make_planner("auto", {{"root_search", "2"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"price", "2"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"price", "-2"}}), InputError);
+  EXPECT_NO_THROW(make_planner("auto", {{"price", "-1"}}));
   try {
     make_planner("auto", {{"colour", "blue"}});
     FAIL() << "an unknown key was accepted";

@@ -48,6 +48,10 @@ struct ExactParams {
   /// lean_dense: the lean tree's node LPs on the dense dual simplex when the root LP has at
   /// most 150 rows (else, or when it fails, on CLP)
   bool lean_dense = true;
+  /// core: the root LP starts on every waypoint's `core` most profitable edges and the warm
+  /// start's (the others join by pricing, docs/planner-exact.md); 0: on every edge; -1:
+  /// kAutoCoreEdges a waypoint on missions of more than kAutoCoreFrom edges, else every edge
+  std::int64_t core = -1;
 };
 
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.

@@ -1,10 +1,11 @@
 #pragma once
 // Tour merging's sub-problem: the mission restricted to the edges some good routes travel,
-// and the profitable edges that widen it.
+// widened by the profitable edges (auvplan/model/profitable_edges.hpp).
 
 #include <span>
 
 #include "auvplan/model/mission.hpp"
+#include "auvplan/model/profitable_edges.hpp"
 #include "auvplan/model/route.hpp"
 
 namespace auvplan::merge {
@@ -19,10 +20,5 @@ std::vector<EdgeIndex> travelled_edges(const Mission& mission, std::span<const R
 /// is out of range.
 Mission union_mission(const Mission& mission, std::span<const Route> routes,
                       std::span<const EdgeIndex> extra = {});
-
-/// Each waypoint's `per_node` most profitable edges (ascending, each once): an edge u-v is
-/// worth its weight minus `rate` times its time (the quicker direction, its task done),
-/// the waypoint task of v counted half (as the search's profit-ranked candidate lists).
-std::vector<EdgeIndex> profitable_edges(const Mission& mission, int per_node, double rate);
 
 }  // namespace auvplan::merge
