@@ -49,6 +49,13 @@ constexpr std::int64_t kDenseRootIterations = 5000;
 constexpr int kLostSearches = 3;  // searches again after one that may have lost a better route
 constexpr double kPriceTolerance = 1e-7;  // a pair joins the core below this reduced cost
 constexpr std::size_t kPriceBatch = 100;  // pairs that join a round of pricing, at most
+// The automatic blossoms_with_gsecs of the lean tree: after 30 root rounds a round that finds
+// GSECs separates blossoms too. G2 mission 3's unions end their root loops after 40-70
+// rounds instead of 170-235 (at 0.11-0.13 s instead of 0.17-0.19 s, the same bound); tour
+// merging at 0.3 s, two threads, G2 missions 1-10, seeds 1-20: 179 / 200 optima against
+// 171. From the first round: mission 10 lost (7 -> 4 / 10). CBC's searches keep GSECs first
+// (OPLib n <= 100 without pr76-gen4-70: 27.3 s against 25.7 s).
+constexpr std::int64_t kLeanBlossomsWithGsecsAfter = 30;
 
 // Whether every weight is an integer (then so is every route's weight).
 bool integral_objective(const OpModel& model) {
@@ -229,6 +236,9 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   shared->separator.set_blossoms(params.blossom);
   shared->separator.set_exact_blossoms(params.blossom_exact);
   shared->separator.set_recording(true);
+  shared->separator.set_blossoms_with_gsecs_after(
+      params.blossoms_with_gsecs >= 0 ? params.blossoms_with_gsecs
+                                      : (params.lean ? kLeanBlossomsWithGsecsAfter : -1));
   // With a start core, the LP starts on its columns and the root prices the others in
   // (pricing.hpp); the separator writes its cuts on the core until then.
   std::optional<CorePricing> pricing;
@@ -542,6 +552,7 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   // run ~4x faster.
   shared->separator.set_fixed(fixed);
   shared->separator.set_recording(false);
+  shared->separator.set_blossoms_with_gsecs_after(-1);  // the tree's rounds: GSECs first
   if (solver.isProvenOptimal() && !all_root_cuts.empty()) {
     std::vector<SparseRow> binding;
     for (std::size_t k = 0; k < all_root_cuts.size(); ++k) {

@@ -250,7 +250,8 @@ int Separator::separate_all(const double* x, std::vector<SparseRow>& out) {
     ++mincuts;
   }
   stats_.mincut += mincuts;
-  if (mincuts == 0 && blossoms_) {
+  const bool with_gsecs = combine_from_ >= 0 && stats_.rounds > combine_from_;
+  if ((mincuts == 0 || with_gsecs) && blossoms_) {
     int found = separate_blossoms(out);
     if (found == 0 && exact_blossoms_) {
       found = separate_blossoms_exact(out);

@@ -56,6 +56,11 @@ class Separator {
   /// Whether the exact (Gomory-Hu, Letchford-Reinelt-Theis) blossom search runs when the
   /// heuristic finds nothing (off by default; needs blossoms on).
   void set_exact_blossoms(bool on) noexcept { exact_blossoms_ = on; }
+  /// From the call after `rounds` more calls on (-1: never, the default), blossoms are also
+  /// separated in a call that finds violated GSECs, not only in one that finds none.
+  void set_blossoms_with_gsecs_after(std::int64_t rounds) noexcept {
+    combine_from_ = rounds < 0 ? -1 : stats_.rounds + rounds;
+  }
 
  private:
   int separate_all(const double* x, std::vector<SparseRow>& out);
@@ -82,6 +87,7 @@ class Separator {
   SeparationStats stats_;
   bool blossoms_ = true;
   bool exact_blossoms_ = false;
+  std::int64_t combine_from_ = -1;  // stats_.rounds from which blossoms join GSEC rounds
   std::vector<std::uint8_t> fixed_;
   std::vector<int> live_pairs_;  // pairs with a travel column not fixed (all when none is)
   std::vector<int> support_;     // pairs with a travel value above 0 in this call's x

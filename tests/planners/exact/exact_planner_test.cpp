@@ -126,6 +126,12 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
                             15, extra);
   const PlannerParams exact_no_fixing = {{"blossom_exact", "true"}, {"rc_fixing", "false"}};
   check_against_brute_force({.n = 7, .closed = true}, 1700, 15, exact_no_fixing);
+  // Blossoms separated with the GSECs from the first root round, on both trees.
+  for (const char* lean : {"false", "true"}) {
+    const PlannerParams combined = {{"blossoms_with_gsecs", "0"}, {"lean", lean}};
+    check_against_brute_force({.n = 8, .node_tasks = true}, 1800, 15, combined);
+    check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 1850, 15, combined);
+  }
   // Root probing fixes waypoints to 0 or 1.
   const PlannerParams probe = {{"probe", "true"}};
   check_against_brute_force({.n = 8, .node_tasks = true}, 2200, 15, probe);
@@ -489,6 +495,7 @@ TEST(ExactPlanner, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(make_planner("exact", {{"escalate", "0"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"purge_from", "0"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"core", "-2"}}), InputError);
+  EXPECT_THROW(make_planner("exact", {{"blossoms_with_gsecs", "-2"}}), InputError);
   EXPECT_NO_THROW(make_planner("exact", {{"core", "-1"}}));
   EXPECT_NO_THROW(make_planner("exact", {{"gap", "0.01"}, {"log", "0"}}));
 }

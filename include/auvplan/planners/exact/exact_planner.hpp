@@ -52,6 +52,10 @@ struct ExactParams {
   /// start's (the others join by pricing, docs/planner-exact.md); 0: on every edge; -1:
   /// kAutoCoreEdges a waypoint on missions of more than kAutoCoreFrom edges, else every edge
   std::int64_t core = -1;
+  /// blossoms_with_gsecs: root cut rounds after which a round that finds GSECs also
+  /// separates blossoms (docs/planner-exact.md, "Separation"); -1: 30 with the lean tree
+  /// (tour merging's long root loops), never with CBC's; 0 and up: that many rounds
+  std::int64_t blossoms_with_gsecs = -1;
 };
 
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.
