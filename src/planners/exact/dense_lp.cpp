@@ -109,10 +109,10 @@ DenseLp::DenseLp(std::vector<double> cost, std::vector<double> lower, std::vecto
 }
 
 double DenseLp::column_dot(int j, const double* v) const {
-  if (j >= n_) return -v[j - n_];
+  if (j >= n_) return -v[slot_[static_cast<std::size_t>(j - n_)]];
   double s = 0.0;
   for (const auto& [r, a] : column_entries_[static_cast<std::size_t>(j)]) {
-    s += a * v[r];
+    s += a * v[slot_[static_cast<std::size_t>(r)]];
   }
   return s;
 }
@@ -120,7 +120,7 @@ double DenseLp::column_dot(int j, const double* v) const {
 void DenseLp::ftran(int j, double* out) const {
   const auto m = static_cast<std::size_t>(m_);
   if (j >= n_) {
-    const auto c = static_cast<std::size_t>(j - n_);
+    const auto c = static_cast<std::size_t>(slot_[static_cast<std::size_t>(j - n_)]);
     for (std::size_t i = 0; i < m; ++i) out[i] = -inverse_[i * stride_ + c];
     return;
   }
@@ -128,8 +128,38 @@ void DenseLp::ftran(int j, double* out) const {
   for (std::size_t i = 0; i < m; ++i) {
     const double* row = &inverse_[i * stride_];
     double s = 0.0;
-    for (const auto& [r, a] : entries) s += row[r] * a;
+    for (const auto& [r, a] : entries) s += row[slot_[static_cast<std::size_t>(r)]] * a;
     out[i] = s;
+  }
+}
+
+void DenseLp::swap_slots(int a, int b) {
+  if (a == b) return;
+  const auto ua = static_cast<std::size_t>(a);
+  const auto ub = static_cast<std::size_t>(b);
+  for (std::size_t i = 0; i < static_cast<std::size_t>(m_); ++i) {
+    std::swap(inverse_[i * stride_ + ua], inverse_[i * stride_ + ub]);
+  }
+  const int ra = slot_row_[ua];
+  const int rb = slot_row_[ub];
+  std::swap(slot_row_[ua], slot_row_[ub]);
+  slot_[static_cast<std::size_t>(ra)] = b;
+  slot_[static_cast<std::size_t>(rb)] = a;
+}
+
+void DenseLp::make_active(int row) {
+  swap_slots(slot_[static_cast<std::size_t>(row)], active_);
+  ++active_;
+}
+
+void DenseLp::make_inactive(int row) {
+  --active_;
+  swap_slots(slot_[static_cast<std::size_t>(row)], active_);
+  // Its column is -e_i up to the rounding of the pivot row's scaling: made exact.
+  const int i = pos_[static_cast<std::size_t>(n_ + row)];
+  for (int k = 0; k < m_; ++k) {
+    inverse_[static_cast<std::size_t>(k) * stride_ + static_cast<std::size_t>(active_)] =
+        k == i ? -1.0 : 0.0;
   }
 }
 
@@ -181,6 +211,8 @@ void DenseLp::add_rows(const std::vector<SparseRow>& rows) {
       for (int c = 0; c < r; ++c) inv[c] += a * src[c];
     }
     inv[r] = -1.0;
+    slot_.push_back(r);
+    slot_row_.push_back(r);
     weight_.push_back(dot(inv, inv, ru + 1));
     cost_.push_back(0.0);
     lo_.push_back(row.lo);
@@ -243,6 +275,20 @@ bool DenseLp::delete_rows(const std::vector<int>& rows) {
   // A removed row's activity is basic with column -e_r, so B is [[B', 0], [b_r, -1]] up to
   // the order of rows and positions, and B'^-1 is B^-1 without that position's row and that
   // constraint's column: no refactorization, and the values and reduced costs stay.
+  // The kept constraints keep the order of their slots (the inverse's columns).
+  std::vector<int> slot_row;
+  std::vector<std::uint8_t> keep_slot(static_cast<std::size_t>(m_), 0);
+  for (int t = 0; t < m_; ++t) {
+    const int c = new_index[static_cast<std::size_t>(slot_row_[static_cast<std::size_t>(t)])];
+    if (c < 0) continue;
+    keep_slot[static_cast<std::size_t>(t)] = 1;
+    slot_row.push_back(c);
+  }
+  slot_row_ = std::move(slot_row);
+  slot_.assign(slot_row_.size(), 0);
+  for (std::size_t t = 0; t < slot_row_.size(); ++t) {
+    slot_[static_cast<std::size_t>(slot_row_[t])] = static_cast<int>(t);
+  }
   std::vector<int> basic;
   std::vector<double> weight;
   basic.reserve(static_cast<std::size_t>(kept));
@@ -255,8 +301,8 @@ bool DenseLp::delete_rows(const std::vector<int>& rows) {
     const double* src = &inverse_[i * stride_];
     double* dst = &inverse_[w * stride_];
     std::size_t c2 = 0;
-    for (int c = 0; c < m_; ++c) {
-      if (new_index[static_cast<std::size_t>(c)] >= 0) dst[c2++] = src[c];
+    for (int t = 0; t < m_; ++t) {
+      if (keep_slot[static_cast<std::size_t>(t)] != 0) dst[c2++] = src[t];
     }
     ++w;
   }
@@ -310,7 +356,9 @@ void DenseLp::set_column_bounds(int column, double lower, double upper) {
   if (delta == 0.0) return;
   x_[j] = to;
   pending_.resize(static_cast<std::size_t>(m_), 0.0);
-  for (const auto& [r, a] : column_entries_[j]) pending_[static_cast<std::size_t>(r)] += a * delta;
+  for (const auto& [r, a] : column_entries_[j]) {
+    pending_[static_cast<std::size_t>(slot_[static_cast<std::size_t>(r)])] += a * delta;
+  }
   has_pending_ = true;
 }
 
@@ -335,51 +383,91 @@ bool DenseLp::refactor() {
     stride_ = m + 32;
     inverse_.assign(stride_ * stride_, 0.0);
   }
-  // Gauss-Jordan with partial pivoting on [B | I] -> [I | B^-1].
-  std::vector<double> b(m * m, 0.0);
-  for (std::size_t k = 0; k < m; ++k) {
-    const int v = basic_[k];
-    if (v >= n_) {
-      b[static_cast<std::size_t>(v - n_) * m + k] = -1.0;
-    } else {
-      for (const auto& [r, a] : column_entries_[static_cast<std::size_t>(v)]) {
-        b[static_cast<std::size_t>(r) * m + k] = a;
-      }
-    }
-  }
+  // The basis in blocks: the k basic columns S and the rows R1 whose activity is nonbasic
+  // (as many: the other m - k rows have their activity basic), so that, rows and positions
+  // reordered, B = [[A11, 0], [A21, -I]] and B^-1 = [[A11^-1, 0], [A21 A11^-1, -I]]. Only
+  // the k x k block A11 is inverted (Gauss-Jordan with partial pivoting): a node LP of a G2
+  // union has k ~ 180 of m ~ 270, a third of the work of inverting all of B.
+  std::vector<int> structural;  // positions of the basic columns
+  std::vector<int> r1_index(m, -1);
+  std::vector<int> r1;  // rows whose activity is nonbasic
   for (std::size_t i = 0; i < m; ++i) {
-    double* inv = &inverse_[i * stride_];
-    std::fill_n(inv, m, 0.0);
-    inv[i] = 1.0;
+    if (basic_[i] < n_) structural.push_back(static_cast<int>(i));
   }
-  for (std::size_t k = 0; k < m; ++k) {
-    std::size_t p = k;
-    for (std::size_t i = k + 1; i < m; ++i) {
-      if (std::abs(b[i * m + k]) > std::abs(b[p * m + k])) p = i;
+  for (std::size_t r = 0; r < m; ++r) {
+    if (pos_[static_cast<std::size_t>(n_) + r] < 0) {
+      r1_index[r] = static_cast<int>(r1.size());
+      r1.push_back(static_cast<int>(r));
     }
-    if (std::abs(b[p * m + k]) < kSingular) return false;
-    if (p != k) {
-      std::swap_ranges(&b[p * m], &b[p * m] + m, &b[k * m]);
-      std::swap_ranges(&inverse_[p * stride_], &inverse_[p * stride_] + m, &inverse_[k * stride_]);
+  }
+  const std::size_t k = structural.size();
+  if (r1.size() != k) return false;  // not a basis
+  // The slots afresh: R1's rows first, in order, then the others.
+  active_ = static_cast<int>(k);
+  slot_row_.assign(r1.begin(), r1.end());
+  for (std::size_t r = 0; r < m; ++r) {
+    if (r1_index[r] < 0) slot_row_.push_back(static_cast<int>(r));
+  }
+  slot_.assign(m, 0);
+  for (std::size_t t = 0; t < m; ++t)
+    slot_[static_cast<std::size_t>(slot_row_[t])] = static_cast<int>(t);
+  std::vector<double> a11(k * k, 0.0);
+  std::vector<double> inv(k * k, 0.0);
+  for (std::size_t p = 0; p < k; ++p) {
+    const auto column = static_cast<std::size_t>(basic_[static_cast<std::size_t>(structural[p])]);
+    for (const auto& [r, a] : column_entries_[column]) {
+      const int q = r1_index[static_cast<std::size_t>(r)];
+      if (q >= 0) a11[static_cast<std::size_t>(q) * k + p] = a;
     }
-    const double scale = 1.0 / b[k * m + k];
-    double* __restrict bk = &b[k * m];
-    double* __restrict ik = &inverse_[k * stride_];
-    for (std::size_t c = 0; c < m; ++c) {
-      bk[c] *= scale;
-      ik[c] *= scale;
+    inv[p * k + p] = 1.0;
+  }
+  // [A11 | I] -> [I | A11^-1], A11 indexed (row of R1, basic column).
+  for (std::size_t c = 0; c < k; ++c) {
+    std::size_t p = c;
+    for (std::size_t i = c + 1; i < k; ++i) {
+      if (std::abs(a11[i * k + c]) > std::abs(a11[p * k + c])) p = i;
     }
-    for (std::size_t i = 0; i < m; ++i) {
-      if (i == k) continue;
-      const double f = b[i * m + k];
+    if (std::abs(a11[p * k + c]) < kSingular) return false;
+    if (p != c) {
+      std::swap_ranges(&a11[p * k], &a11[p * k] + k, &a11[c * k]);
+      std::swap_ranges(&inv[p * k], &inv[p * k] + k, &inv[c * k]);
+    }
+    const double scale = 1.0 / a11[c * k + c];
+    double* __restrict ac = &a11[c * k];
+    double* __restrict ic = &inv[c * k];
+    for (std::size_t j = 0; j < k; ++j) {
+      ac[j] *= scale;
+      ic[j] *= scale;
+    }
+    for (std::size_t i = 0; i < k; ++i) {
+      if (i == c) continue;
+      const double f = a11[i * k + c];
       if (f == 0.0) continue;
-      double* __restrict bi = &b[i * m];
-      double* __restrict ii = &inverse_[i * stride_];
-      for (std::size_t c = 0; c < m; ++c) {
-        bi[c] -= f * bk[c];
-        ii[c] -= f * ik[c];
-      }
+      subtract_scaled(&a11[i * k], f, ac, k);
+      subtract_scaled(&inv[i * k], f, ic, k);
     }
+  }
+  // inv's row c is now row c of A11^-1 as a map from R1's rows to the basic columns: the
+  // inverse row of the basic column S_c. A basic activity's row r: (a_r,S A11^-1, -e_r).
+  for (std::size_t i = 0; i < m; ++i) std::fill_n(&inverse_[i * stride_], m, 0.0);
+  for (std::size_t c = 0; c < k; ++c) {
+    std::copy_n(&inv[c * k], k, &inverse_[static_cast<std::size_t>(structural[c]) * stride_]);
+  }
+  std::vector<int> column_place(static_cast<std::size_t>(n_), -1);  // basic column -> c
+  for (std::size_t c = 0; c < k; ++c) {
+    column_place[static_cast<std::size_t>(basic_[static_cast<std::size_t>(structural[c])])] =
+        static_cast<int>(c);
+  }
+  for (std::size_t r = 0; r < m; ++r) {
+    const int i = pos_[static_cast<std::size_t>(n_) + r];
+    if (i < 0) continue;
+    double* row = &inverse_[static_cast<std::size_t>(i) * stride_];
+    for (const auto& [j, a] : row_entries_[r]) {
+      const int c = column_place[static_cast<std::size_t>(j)];
+      if (c < 0) continue;
+      subtract_scaled(row, -a, &inv[static_cast<std::size_t>(c) * k], k);
+    }
+    row[slot_[r]] = -1.0;
   }
   compute_values();
   return true;
@@ -393,10 +481,10 @@ void DenseLp::compute_values() {
     const auto vu = static_cast<std::size_t>(v);
     if (pos_[vu] >= 0 || x_[vu] == 0.0) continue;
     if (v >= n_) {
-      work_[static_cast<std::size_t>(v - n_)] -= x_[vu];
+      work_[static_cast<std::size_t>(slot_[static_cast<std::size_t>(v - n_)])] -= x_[vu];
     } else {
       for (const auto& [r, a] : column_entries_[vu])
-        work_[static_cast<std::size_t>(r)] += a * x_[vu];
+        work_[static_cast<std::size_t>(slot_[static_cast<std::size_t>(r)])] += a * x_[vu];
     }
   }
   std::vector<double> y(m, 0.0);
@@ -451,16 +539,14 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     const bool to_lower = x_[lu] < lo_[lu];
     const double delta = to_lower ? x_[lu] - lo_[lu] : x_[lu] - hi_[lu];
     // The pivot row alpha_j = (row r of B^-1) a_j of the nonbasic variables.
+    // By columns (a gather a nonbasic column, no scattered stores): the budget row alone
+    // has an entry in every edge column, and the dense rows of rho would each scatter one.
     const double* rho = inverse_row(r);
-    std::fill_n(row_alpha_.begin(), n_, 0.0);
-    for (std::size_t c = 0; c < m; ++c) {
-      const double f = rho[c];
-      if (f == 0.0) continue;
-      for (const auto& [j, a] : row_entries_[c]) row_alpha_[static_cast<std::size_t>(j)] += f * a;
-      row_alpha_[static_cast<std::size_t>(n_) + c] = -f;
+    for (std::size_t j = 0; j < static_cast<std::size_t>(n_); ++j) {
+      row_alpha_[j] = pos_[j] >= 0 ? 0.0 : column_dot(static_cast<int>(j), rho);
     }
     for (std::size_t c = 0; c < m; ++c) {
-      if (rho[c] == 0.0) row_alpha_[static_cast<std::size_t>(n_) + c] = 0.0;
+      row_alpha_[static_cast<std::size_t>(n_) + c] = -rho[slot_[c]];
     }
     // Harris's two-pass ratio test: the largest step with every reduced cost within the
     // tolerance, then the largest pivot among the ratios within it.
@@ -527,16 +613,25 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     pos_[lu] = -1;
     at_upper_[lu] = to_lower ? 0 : 1;
     basic_[static_cast<std::size_t>(r)] = q;
-    // B^-1 after the pivot, and the steepest-edge weights from its rows.
+    // B^-1 after the pivot, and the steepest-edge weights from its rows. Column c of B^-1
+    // is -e_i while row c's activity is basic at position i: row r is 0 in all those
+    // columns but a leaving activity's own, so the update runs over the active slots (rows
+    // with a nonbasic activity), the leaving activity's row joining them first, and an
+    // entering activity's row leaving them after (its column is then exactly -e_r).
+    if (leave >= n_) make_active(leave - n_);
+    const auto active = static_cast<std::size_t>(active_);
     double* pr = inverse_row(r);
     const double inv_pivot = 1.0 / pivot;
-    for (std::size_t c = 0; c < m; ++c) pr[c] *= inv_pivot;
-    weight_[static_cast<std::size_t>(r)] = dot(pr, pr, m);
+    for (std::size_t c = 0; c < active; ++c) pr[c] *= inv_pivot;
+    weight_[static_cast<std::size_t>(r)] = dot(pr, pr, active);
     for (std::size_t i = 0; i < m; ++i) {
       const double f = column_alpha_[i];
       if (i == static_cast<std::size_t>(r) || f == 0.0) continue;
-      weight_[i] = subtract_scaled(&inverse_[i * stride_], f, pr, m);
+      // Another basic activity's row also has its -1 outside the active slots.
+      weight_[i] =
+          subtract_scaled(&inverse_[i * stride_], f, pr, active) + (basic_[i] >= n_ ? 1.0 : 0.0);
     }
+    if (q >= n_) make_inactive(q - n_);
     // Reduced costs the Harris step left slightly on the wrong side: a boxed variable
     // moves to its other bound, any other is taken as zero.
     for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {

@@ -5,7 +5,10 @@
 // dual simplex goes on from the basis it holds: no start-up, no factorization to rebuild.
 // On a G1 union's LP (about 90 rows, 170 columns) a re-solve after a bound change takes
 // about 60-80 us against CLP's 250-300 us (CLP's fixed cost a solve is ~100 us, and
-// ~20 us an iteration at this size). Not a general LP solver: when a basis goes singular or
+// ~20 us an iteration at this size). A row whose activity is basic (a slack cut) costs the
+// inverse's updates nothing: its column is a unit vector, kept out of the updated block, and
+// refactoring inverts only the block of the basic columns and the tight rows. Not a
+// general LP solver: when a basis goes singular or
 // a solve runs out of iterations it says so (Status::Failed) and the caller falls back to
 // CLP; docs/planner-exact.md, "lean tree".
 
@@ -65,6 +68,9 @@ class DenseLp {
   void ftran(int j, double* out) const;  // out = B^-1 a_j
   void move_nonbasic(int j, double to);  // x_j := to, x_B updated
   void apply_pending();                  // x_B after set_column_bounds' moves
+  void swap_slots(int a, int b);         // two columns of the inverse trade places
+  void make_active(int row);             // row's slot into the active ones
+  void make_inactive(int row);           // and out
   double* inverse_row(int i) { return &inverse_[static_cast<std::size_t>(i) * stride_]; }
   const double* inverse_row(int i) const {
     return &inverse_[static_cast<std::size_t>(i) * stride_];
@@ -81,8 +87,14 @@ class DenseLp {
   std::vector<int> basic_;  // row position -> variable
   std::vector<int> pos_;    // variable -> row position, -1 when nonbasic
   std::vector<std::uint8_t> at_upper_;
-  std::vector<double> inverse_;  // m_ x m_, row-major with `stride_`
-  std::vector<double> weight_;   // dual steepest-edge weights: |row i of B^-1|^2
+  // m_ x m_, row-major with `stride_`: row i for the basic variable at position i, column
+  // slot_[r] for row r. The slots [0, active_) hold the rows whose activity is nonbasic;
+  // a row whose activity is basic at position i has the column -e_i.
+  std::vector<double> inverse_;
+  std::vector<int> slot_;      // row -> its column of the inverse
+  std::vector<int> slot_row_;  // column of the inverse -> row
+  int active_ = 0;
+  std::vector<double> weight_;  // dual steepest-edge weights: |row i of B^-1|^2
   std::size_t stride_ = 0;
   std::int64_t iterations_ = 0;
   int since_refactor_ = 0;
