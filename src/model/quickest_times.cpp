@@ -19,7 +19,8 @@ double entry_time(const Mission& m, NodeIndex i) {
 }
 
 // One Dijkstra: from the start along legs (forward) or from the destination against them.
-void run(const Mission& m, bool forward, std::vector<double>& dist, std::vector<NodeIndex>& via) {
+void run(const Mission& m, bool forward, const std::vector<std::uint8_t>* usable,
+         std::vector<double>& dist, std::vector<NodeIndex>& via) {
   const NodeIndex start = m.start();
   const NodeIndex dest = m.destination();
   // Forwards nothing re-enters the start (a tour's return is the backward run's part).
@@ -45,6 +46,9 @@ void run(const Mission& m, bool forward, std::vector<double>& dist, std::vector<
       const NodeIndex tail = forward ? u : v;
       const NodeIndex head = forward ? v : u;
       if (blocked(tail, head)) continue;
+      if (usable != nullptr && (*usable)[static_cast<std::size_t>(m.edge_index(u, v))] == 0) {
+        continue;
+      }
       const double leg = m.allow_transit() ? m.transit_time(tail, head) : m.leg_time(tail, head);
       if (!std::isfinite(leg)) continue;
       const double nd = d + leg + (forward ? entry(v) : entry(u));
@@ -67,10 +71,10 @@ bool QuickestTimes::may_travel(const Mission& m, NodeIndex i, NodeIndex j, doubl
          budget;
 }
 
-QuickestTimes quickest_times(const Mission& mission) {
+QuickestTimes quickest_times(const Mission& mission, const std::vector<std::uint8_t>* usable) {
   QuickestTimes q;
-  run(mission, true, q.from_start, q.before);
-  run(mission, false, q.to_destination, q.after);
+  run(mission, true, usable, q.from_start, q.before);
+  run(mission, false, usable, q.to_destination, q.after);
   return q;
 }
 

@@ -3,6 +3,7 @@
 // destination: the lower bounds behind "no route through i fits" (the exact planner's
 // reduction, the local search's candidate waypoints).
 
+#include <cstdint>
 #include <vector>
 
 #include "auvplan/model/mission.hpp"
@@ -34,6 +35,9 @@ struct QuickestTimes {
   bool may_travel(const Mission& m, NodeIndex i, NodeIndex j, double time, double budget) const;
 };
 
-QuickestTimes quickest_times(const Mission& mission);
+/// `usable` (one flag an edge, optional): the quickest ways over those edges alone (a
+/// branch-and-cut's core), infinite where they reach nothing.
+QuickestTimes quickest_times(const Mission& mission,
+                             const std::vector<std::uint8_t>* usable = nullptr);
 
 }  // namespace auvplan

@@ -41,6 +41,11 @@ struct SolveOptions {
   /// pricing, so the result is still the whole mission's (tour merging's unions,
   /// docs/planner-exact.md). Empty: every edge.
   std::vector<EdgeIndex> core_edges;
+  /// exact, with core_edges: only the edges that would raise the root LP join it, and the
+  /// search, its status and its bound are those of the mission with the core and them
+  /// alone (tour merging's merges on short budgets: a union and the legs it lacks that
+  /// the LP sees, docs/planner-auto.md).
+  bool core_only = false;
 };
 
 struct SolveResult {

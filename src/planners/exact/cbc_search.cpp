@@ -148,8 +148,11 @@ class Guard final : public CbcEventHandler {
 // shortest way, then insert nodes greedily with scores biased by their y values.
 class LpRouteHeuristic final : public CbcHeuristic {
  public:
+  // Made when the root is done: the core (and so `usable_`) stays as it is from then on.
   LpRouteHeuristic(CbcModel& cbc, std::shared_ptr<SearchState> shared)
-      : CbcHeuristic(cbc), shared_(std::move(shared)) {
+      : CbcHeuristic(cbc),
+        shared_(std::move(shared)),
+        rounding_(*shared_->model, shared_->core_edges()) {
     setHeuristicName("lp-route");
   }
   CbcHeuristic* clone() const override { return new LpRouteHeuristic(*this); }
@@ -169,7 +172,7 @@ class LpRouteHeuristic final : public CbcHeuristic {
     const double* lp = model_->solver()->getColSolution();
     if (lp == nullptr || model_->solver()->getNumCols() != shared_->lp_columns()) return 0;
     const OpModel& om = *shared_->model;
-    const Route route = rounding_.round(om, shared_->expand(lp, full_));
+    const Route route = rounding_.round(shared_->expand(lp, full_));
     if (route.nodes.empty()) return 0;
     const std::vector<double> v = om.encode(route);
     if (v.empty()) return 0;
@@ -187,7 +190,7 @@ class LpRouteHeuristic final : public CbcHeuristic {
   }
 
   std::shared_ptr<SearchState> shared_;
-  LpRounding rounding_;
+  LpRounding rounding_;  // on the core's edges
   std::vector<double> full_;
 };
 
@@ -227,7 +230,7 @@ void purge_slack(DenseLp& lp, std::vector<SparseRow>& pending, std::vector<Spars
 CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_weight,
                    const StopCondition& stop, const ExactParams& params, bool verbose, int threads,
                    const std::function<void(std::vector<double>&, double&)>& improve_warm,
-                   const std::vector<std::uint8_t>& start_core) {
+                   const std::vector<std::uint8_t>& start_core, bool core_only) {
   CbcOutcome out;
   const auto& cols = model.columns();
   const int ncols = static_cast<int>(cols.size());
@@ -444,9 +447,10 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   // the incumbent (+ step) can never be in a better route. This empties most of a dense graph.
   const bool can_fix = params.rc_fixing && !warm.empty();
   // A priced root LP is the whole model's: the pairs outside the core whose reduced cost
-  // alone takes the bound below the incumbent (+ step) stay out, as fixed; the rest join.
+  // alone takes the bound below the incumbent (+ step) stay out, as fixed; the rest join
+  // (`core_only`: none do, and the search is that of the core and the pairs that joined).
   // Unpriced (stopped), the search is over the core only and proves nothing.
-  if (pricing && priced) {
+  if (pricing && priced && !core_only) {
     const double slack = out.root_bound - warm_weight - step;
     const std::vector<int> join =
         pricing->pairs_below(can_fix ? slack + 1e-6 : kInfinity, model.pairs().size());

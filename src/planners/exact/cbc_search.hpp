@@ -50,11 +50,12 @@ struct CbcOutcome {
 /// `improve_warm`, when set, is called once when the root's cut loop ends and may replace
 /// `warm` and its weight by a better route's. `start_core` (a mask over the model's columns;
 /// empty: all) is where the root LP starts: the other edges join it as pricing asks
-/// (pricing.hpp), so the result is still the whole model's.
+/// (pricing.hpp), so the result is still the whole model's; with `core_only` only those
+/// that raise the root LP join, and the result is that of the core and them.
 CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_weight,
                    const StopCondition& stop, const ExactParams& params, bool verbose,
                    int threads = 1,
                    const std::function<void(std::vector<double>&, double&)>& improve_warm = {},
-                   const std::vector<std::uint8_t>& start_core = {});
+                   const std::vector<std::uint8_t>& start_core = {}, bool core_only = false);
 
 }  // namespace auvplan::exact

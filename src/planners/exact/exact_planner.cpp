@@ -77,8 +77,11 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
       have_auto = false;  // `auto` not in this build: fall back to the greedy
     }
   }
-  if (!have_auto)
+  // The greedy only when nothing better is at hand: given a warm start (tour merging's best
+  // route) it is seldom better, and on a whole G2 mission it costs ~20 ms.
+  if (!have_auto && !options.warm_start) {
     offer(mission, exact::greedy_route(mission, model.shortest_route()), "greedy", best);
+  }
 }
 
 // The model's columns of `edges` and of the route's legs, as run_cbc's start core (empty
@@ -190,7 +193,8 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   }
   const exact::CbcOutcome out =
       exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose, options.threads,
-                     late_warm, start_core(mission, model, core_edges, best.route));
+                     late_warm, start_core(mission, model, core_edges, best.route),
+                     options.core_only && !options.core_edges.empty());
   if (!out.route.nodes.empty()) offer(mission, out.route, "branch-and-cut", best);
 
   result.iterations = out.nodes;
@@ -224,9 +228,10 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
             ? fmt::format(", searched again {} times (a rejected candidate outweighed the best)",
                           out.searched_again)
             : "",
-        core_edges.empty() ? std::string()
-                           : fmt::format(", root LP from {} core edges, {} edges priced in",
-                                         core_edges.size(), out.priced));
+        core_edges.empty()
+            ? std::string()
+            : fmt::format(", root LP from {} core edges, {} edges priced in{}", core_edges.size(),
+                          out.priced, options.core_only ? " (the search on them alone)" : ""));
   }
   return result;
 }

@@ -16,7 +16,7 @@ struct Leg {
 };
 
 // Does a leg's task whenever it is worth something; transits otherwise (if allowed).
-Leg price(const Mission& m, NodeIndex u, NodeIndex v) {
+Leg leg_of(const Mission& m, NodeIndex u, NodeIndex v) {
   Leg leg;
   const EdgeIndex e = m.edge_index(u, v);
   if (e == kNoEdge) return leg;
@@ -33,7 +33,19 @@ Leg price(const Mission& m, NodeIndex u, NodeIndex v) {
 
 }  // namespace
 
-Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<double>* bias) {
+Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<double>* bias,
+                   const std::vector<std::uint8_t>* usable) {
+  auto price = [&](NodeIndex u, NodeIndex v) { return leg_of(m, u, v); };
+  // A leg a move may add: none (infinite time) on an edge that is not usable. The seed's
+  // legs stay whatever they are.
+  auto new_leg = [&](NodeIndex u, NodeIndex v) {
+    if (usable != nullptr) {
+      const EdgeIndex e = m.edge_index(u, v);
+      if (e == kNoEdge || (*usable)[static_cast<std::size_t>(e)] == 0) return Leg{};
+    }
+    return leg_of(m, u, v);
+  };
+  auto has_edge = [&](NodeIndex u, NodeIndex v) { return std::isfinite(new_leg(u, v).time); };
   const auto n = static_cast<NodeIndex>(m.size());
   const NodeIndex s = m.start();
   const double budget = m.time_available();
@@ -44,7 +56,7 @@ Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<
     for (const NodeIndex a : m.neighbours(s)) {
       for (const NodeIndex b : m.neighbours(a)) {
         if (b == s) continue;
-        const Leg l1 = price(m, s, a), l2 = price(m, a, b), l3 = price(m, b, s);
+        const Leg l1 = new_leg(s, a), l2 = new_leg(a, b), l3 = new_leg(b, s);
         const double t =
             m.node_time(s) + m.node_time(a) + m.node_time(b) + l1.time + l2.time + l3.time;
         const double w = m.node_weight(s) + m.node_weight(a) + m.node_weight(b) + l1.weight +
@@ -67,7 +79,7 @@ Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<
         w += m.node_weight(r[k]);
       }
       if (k > 0) {
-        const Leg leg = price(m, r[k - 1], r[k]);
+        const Leg leg = price(r[k - 1], r[k]);
         t += leg.time;
         w += leg.weight;
       }
@@ -92,11 +104,11 @@ Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<
         for (std::size_t j = 0; j + 1 < r.size(); ++j) {
           const NodeIndex u = r[j];
           const NodeIndex v = r[j + 1];
-          const Leg uk = price(m, u, k);
+          const Leg uk = new_leg(u, k);
           if (!std::isfinite(uk.time)) continue;
-          const Leg kv = price(m, k, v);
+          const Leg kv = new_leg(k, v);
           if (!std::isfinite(kv.time)) continue;
-          const Leg uv = price(m, u, v);
+          const Leg uv = price(u, v);
           const double dt = uk.time + kv.time + m.node_time(k) - uv.time;
           if (t + dt > budget) continue;
           const double dw = uk.weight + kv.weight + m.node_weight(k) - uv.weight;
@@ -127,7 +139,7 @@ Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<
     bool improved = false;
     for (std::size_t i = 1; i + 1 < nodes.size() && !improved; ++i) {
       for (std::size_t j = i + 1; j + 1 < nodes.size() && !improved; ++j) {
-        if (!m.has_edge(nodes[i - 1], nodes[j]) || !m.has_edge(nodes[i], nodes[j + 1])) continue;
+        if (!has_edge(nodes[i - 1], nodes[j]) || !has_edge(nodes[i], nodes[j + 1])) continue;
         std::vector<NodeIndex> r = nodes;
         std::reverse(r.begin() + static_cast<std::ptrdiff_t>(i),
                      r.begin() + static_cast<std::ptrdiff_t>(j) + 1);
@@ -144,7 +156,7 @@ Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<
       }
     }
     for (std::size_t i = 1; i + 1 < nodes.size() && !improved; ++i) {
-      if (!m.has_edge(nodes[i - 1], nodes[i + 1])) continue;
+      if (!has_edge(nodes[i - 1], nodes[i + 1])) continue;
       if (m.closed_tour() && nodes.size() <= 4) break;
       std::vector<NodeIndex> r = nodes;
       const NodeIndex dropped = r[i];
@@ -172,7 +184,7 @@ Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<
   route.nodes = std::move(nodes);
   if (m.allow_transit()) {
     for (std::size_t k = 0; k + 1 < route.nodes.size(); ++k) {
-      route.transit.push_back(price(m, route.nodes[k], route.nodes[k + 1]).transit);
+      route.transit.push_back(price(route.nodes[k], route.nodes[k + 1]).transit);
     }
   }
   if (!validate(m, route).ok()) return {};

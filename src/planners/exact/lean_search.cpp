@@ -322,7 +322,9 @@ WorkerCounts run_worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchS
   };
   WorkerCounts counts;
   PseudoCosts costs(ncols);
-  LpRounding rounding;
+  // The rounding on the core's edges (all of them unless pricing or the root's reduced
+  // costs left some out: on a whole G2 mission it would otherwise try all 4886).
+  LpRounding rounding(model, local.core_edges());
   std::vector<SparseRow> cuts;
   std::vector<double> full;
   std::vector<int> applied;  // columns whose bounds the current node changed
@@ -451,7 +453,7 @@ WorkerCounts run_worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchS
     // The rounding, throttled like CBC's heuristic after many calls without a better route.
     const std::int64_t interval = 1 + std::min<std::int64_t>(199, local.heuristic_fails / 10);
     if (++local.heuristic_ticks % interval == 0) {
-      const bool better = tree.offer(rounding.round(model, xf));
+      const bool better = tree.offer(rounding.round(xf));
       local.heuristic_fails = better ? 0 : local.heuristic_fails + 1;
       if (better && objective <= pruned_at()) continue;
     }

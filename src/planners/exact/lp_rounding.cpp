@@ -1,10 +1,28 @@
 #include "lp_rounding.hpp"
 
+#include <utility>
+
 #include "greedy.hpp"
 
 namespace auvplan::exact {
 
-Route LpRounding::round(const OpModel& om, const double* x) {
+LpRounding::LpRounding(const OpModel& om, std::vector<std::uint8_t> usable)
+    : om_(&om), usable_(std::move(usable)) {
+  if (!usable_.empty()) quickest_ = quickest_times(om.mission(), &usable_);
+}
+
+double LpRounding::time_to_destination(NodeIndex v) const {
+  return usable_.empty() ? om_->time_to_destination(v)
+                         : quickest_.to_destination[static_cast<std::size_t>(v)];
+}
+
+NodeIndex LpRounding::toward_destination(NodeIndex v) const {
+  return usable_.empty() ? om_->toward_destination(v)
+                         : quickest_.after[static_cast<std::size_t>(v)];
+}
+
+Route LpRounding::round(const double* x) {
+  const OpModel& om = *om_;
   const Mission& m = om.mission();
   const auto n = static_cast<NodeIndex>(om.nodes());
   const NodeIndex s = om.start();
@@ -28,7 +46,7 @@ Route LpRounding::round(const OpModel& om, const double* x) {
       if (c < 0 || x[c] <= best) continue;
       const double leg = om.columns()[static_cast<std::size_t>(c)].time +
                          (p.task >= 0 ? m.edge(p.edge).task.duration : 0.0);
-      if (time + leg + m.node_time(v) + om.time_to_destination(v) > budget) continue;
+      if (time + leg + m.node_time(v) + time_to_destination(v) > budget) continue;
       best = x[c];
       next = v;
       leg_best = leg;
@@ -39,8 +57,8 @@ Route LpRounding::round(const OpModel& om, const double* x) {
     seed.nodes.push_back(next);
     cur = next;
   }
-  // Close by the shortest way; give up when it crosses the walk.
-  for (NodeIndex v = om.toward_destination(cur); v >= 0; v = om.toward_destination(v)) {
+  // Close by the quickest way; give up when it crosses the walk.
+  for (NodeIndex v = toward_destination(cur); v >= 0; v = toward_destination(v)) {
     if (v != d && visited_[static_cast<std::size_t>(v)] != 0) return {};
     seed.nodes.push_back(v);
     if (v == d) break;
@@ -53,7 +71,7 @@ Route LpRounding::round(const OpModel& om, const double* x) {
     const int c = om.node_col(i);
     if (c >= 0) bias_[static_cast<std::size_t>(i)] += x[c];
   }
-  return greedy_route(m, seed, &bias_);
+  return greedy_route(m, seed, &bias_, usable_.empty() ? nullptr : &usable_);
 }
 
 }  // namespace auvplan::exact

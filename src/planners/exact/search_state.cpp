@@ -1,6 +1,7 @@
 #include "search_state.hpp"
 
 #include <CoinPackedMatrix.hpp>
+#include <algorithm>
 #include <cmath>
 
 namespace auvplan::exact {
@@ -22,6 +23,17 @@ void add_rows(OsiClpSolverInterface& solver, const std::vector<SparseRow>& rows)
   }
   solver.addRows(static_cast<int>(rows.size()), starts.data(), columns.data(), elements.data(),
                  lo.data(), hi.data());
+}
+
+std::vector<std::uint8_t> SearchState::core_edges() const {
+  std::vector<std::uint8_t> mask(model->mission().edges().size(), 0);
+  for (const int c : core) {
+    const Column& column = model->columns()[static_cast<std::size_t>(c)];
+    if (column.kind == ColumnKind::Node) continue;
+    mask[static_cast<std::size_t>(model->pairs()[static_cast<std::size_t>(column.pair)].edge)] = 1;
+  }
+  if (std::all_of(mask.begin(), mask.end(), [](std::uint8_t f) { return f != 0; })) return {};
+  return mask;
 }
 
 }  // namespace auvplan::exact

@@ -50,6 +50,10 @@ struct SearchState {
   double killed_bound = -kInfinity;
   std::vector<SparseRow> lost_cuts;
   int lp_columns() const noexcept { return static_cast<int>(core.size()); }
+  // The mission's edges with a column in the core (1; 0 the others; empty when that is
+  // every edge): a route through any other edge weighs no more than the incumbent, so the
+  // heuristics build routes on these.
+  std::vector<std::uint8_t> core_edges() const;
   // A row on the model's columns rewritten on the LP's (columns outside the core dropped:
   // they are zero for the rest of the search).
   void to_lp(SparseRow& r) const {

@@ -104,8 +104,10 @@ struct ChainPlan {
   int first_widen = 0;  ///< the first union widened by this many edges a waypoint (0: none)
   int widen = 0;        ///< then by this many, doubling while proven (0: no widening)
   bool lean = true;     ///< the exact planner's lean tree (else CBC's)
-  bool price = false;   ///< the whole mission from the union (else the union alone)
-  int threads = 1;      ///< the lean tree's threads
+  /// 0: the union alone; 1: the whole mission from the union (a proof is the mission's);
+  /// 2: the union and the edges its root LP prices in
+  int price = 0;
+  int threads = 1;  ///< the lean tree's threads
   /// The ILS that searches the union beside each root loop (with threads >= 2), or none.
   search::AutoPlanner* beside_root = nullptr;
   std::string label;  ///< the start of its --verbose lines
@@ -130,8 +132,9 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
     const Mission sub = union_mission(mission, routes, extra);
     if (w > plan.first_widen && sub.edges().size() == edges) break;  // nothing new
     edges = sub.edges().size();
-    const bool priced = plan.price;
+    const bool priced = plan.price != 0;
     o.core_edges.clear();
+    o.core_only = plan.price == 2;
     if (priced) {
       o.core_edges = travelled_edges(mission, routes);
       o.core_edges.insert(o.core_edges.end(), extra.begin(), extra.end());
@@ -156,7 +159,7 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
       }
     }
     const bool optimal = merged.status == SolveStatus::Optimal;
-    chain.proven = optimal && (priced || edges == mission.edges().size());
+    chain.proven = optimal && (plan.price == 1 || edges == mission.edges().size());
     if (options.verbose) {
       chain.log.push_back(fmt::format(
           "auto: {}{}{} routes on {} of {} edges{} (built in {:.1f} ms): {} {:.4f} in {:.1f} "
@@ -164,7 +167,8 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
           plan.label,
           w == 0 ? std::string("merged ")
                  : fmt::format("widened by {} edges a waypoint, merged ", w),
-          routes.size(), edges, mission.edges().size(), priced ? ", the rest priced" : "",
+          routes.size(), edges, mission.edges().size(),
+          plan.price == 1 ? ", the rest priced" : (plan.price == 2 ? ", priced" : ""),
           1e3 * (built - built_from), to_string(merged.status), chain.report.weight,
           1e3 * (stop.elapsed() - built), stop.elapsed(),
           chain.proven ? ": the mission's optimum" : ""));
@@ -194,7 +198,7 @@ MergeParams MergeParams::parse(const PlannerParams& params) {
   p.tree = in.get_int("tree", p.tree ? 1 : 0, 0, 1) != 0;
   p.first_widen = static_cast<int>(in.get_int("first_widen", p.first_widen, -1, 100000));
   p.root_search = in.get_int("root_search", p.root_search ? 1 : 0, 0, 1) != 0;
-  p.price = static_cast<int>(in.get_int("price", p.price, -1, 1));
+  p.price = static_cast<int>(in.get_int("price", p.price, -1, 2));
   p.search = search::AutoParams::read(in);
   in.finish();
   return p;
@@ -305,10 +309,13 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     // Both threads in one tree, or a tree on each of two chains.
     const bool one_tree = params_.tree && params_.lean && options.threads >= 2;
     const bool side = !one_tree && params_.side && params_.widen > 0 && options.threads >= 2;
-    const bool priced = params_.price == 1 || (params_.price == -1 &&
-                                               merge_end - stop.elapsed() >=
-                                                   kPricedMergeSecondsPerEdge *
-                                                       static_cast<double>(mission.edges().size()));
+    const int priced =
+        params_.price >= 0
+            ? params_.price
+            : (merge_end - stop.elapsed() >=
+                       kPricedMergeSecondsPerEdge * static_cast<double>(mission.edges().size())
+                   ? 1
+                   : 2);
     // The one tree of two threads proves a wider first union in the time (G2, 0.3 s: 142 /
     // 200 optima widened by 5, 128 by none; docs/planner-auto.md).
     const ChainPlan plan{.first_widen = params_.first_widen >= 0 ? params_.first_widen

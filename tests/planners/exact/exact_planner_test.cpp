@@ -12,6 +12,8 @@
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/io/load.hpp"
 #include "auvplan/model/errors.hpp"
+#include "auvplan/model/profitable_edges.hpp"
+#include "auvplan/planners/merge/union_mission.hpp"
 #include "auvplan/planners/registry.hpp"
 #include "planners/exact/instances.hpp"
 
@@ -226,6 +228,51 @@ TEST(ExactPlanner, RootLpFromACoreMatchesBruteForce) {
     check_against_brute_force({.n = 8}, 5000, 15, {{"lean", lean}, {"warm_start", "false"}},
                               one_edge);
   }
+}
+
+// SolveOptions::core_only (tour merging's merges priced on their unions): the search is
+// over the core and the edges its root LP prices in, so an optimal result lies between the
+// core's own optimum and the mission's, and on some missions pricing brings in a leg the
+// core lacks: the result then beats the core's optimum, which no search on it alone could.
+TEST(ExactPlanner, CoreOnlySearchesTheCoreAndWhatItsRootLpPricesIn) {
+  int optimal = 0;
+  int beat = 0;
+  const RandomKind kinds[] = {{.n = 8}, {.n = 8, .node_tasks = true}, {.n = 7, .closed = true}};
+  for (const RandomKind& kind : kinds) {
+    for (std::uint64_t seed = 5100; seed < 5120; ++seed) {
+      const Mission m(test_exact::random_spec(kind, seed));
+      const double optimum = BruteForce(m).solve();
+      if (optimum == -kInfinity) continue;
+      // Every waypoint's most profitable edge, ranked at the optimum's rate.
+      SolveOptions options;
+      options.core_edges = profitable_edges(m, 1, optimum / m.time_available());
+      options.core_only = true;
+      const double core_optimum =
+          BruteForce(merge::union_mission(m, {}, options.core_edges)).solve();
+      for (const char* lean : {"false", "true"}) {
+        SCOPED_TRACE(fmt::format("seed {} closed {} nodes {} lean {}", seed, kind.closed,
+                                 kind.node_tasks, lean));
+        const SolveResult r =
+            solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"lean", lean}}, options);
+        if (!r.found_feasible) {
+          // Only when the core has no route either (a tour's core holds no shortest path).
+          EXPECT_EQ(core_optimum, -kInfinity);
+          EXPECT_EQ(r.status, SolveStatus::Infeasible);
+          continue;
+        }
+        const ValidationReport report = validate(m, r.route);
+        ASSERT_TRUE(report.ok()) << report.summary();
+        EXPECT_LE(report.weight, optimum + 1e-6);
+        EXPECT_GE(r.bound, report.weight - 1e-6);
+        if (r.status != SolveStatus::Optimal) continue;
+        ++optimal;
+        EXPECT_GE(report.weight, core_optimum - 1e-6);
+        if (report.weight > core_optimum + 1e-6) ++beat;
+      }
+    }
+  }
+  EXPECT_GT(optimal, 40);
+  EXPECT_GT(beat, 0);
 }
 
 // A route handed in when the root loop ends (SolveOptions::root_incumbent, tour merging's

@@ -274,6 +274,30 @@ TEST(MergingPlanner, PricedMergesProveTheMissionsOptimumWithoutWidening) {
   EXPECT_GE(proofs, 8);
 }
 
+TEST(MergingPlanner, MergesPricedOnTheirUnionsStayValidAndProveOnlyTheWholeMission) {
+  // price=2: each merge is the exact planner on the mission from its union, the edges its
+  // root LP prices in joining the search and no others: valid routes, never above the
+  // optimum, and `optimal` only when a widened union held every edge (then at the optimum).
+  int proofs = 0;
+  for (int kind = 0; kind < kMissionKinds; ++kind) {
+    const RandomMissionOptions o = mission_kind(kind, 9, 0.5);
+    for (std::uint64_t k = 0; k < 3; ++k) {
+      const Mission m = random_mission(950 + 10 * static_cast<std::uint64_t>(kind) + k, o);
+      const double best = brute_force_weight(m);
+      if (best < 0.0) continue;
+      const SolveResult r = solve_for(m, 1.0, k + 1, {{"merge", "1"}, {"price", "2"}});
+      ASSERT_TRUE(r.found_feasible) << "kind " << kind << " mission " << k;
+      const ValidationReport v = validate(m, r.route);
+      ASSERT_TRUE(v.ok()) << "kind " << kind << " mission " << k << ": " << v.summary();
+      EXPECT_LE(v.weight, best + 1e-6);
+      if (r.status != SolveStatus::Optimal) continue;
+      ++proofs;
+      EXPECT_NEAR(v.weight, best, 1e-6) << "kind " << kind << " mission " << k;
+    }
+  }
+  EXPECT_GE(proofs, 5);  // most widen to every edge in the time
+}
+
 TEST(MergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
   // With two threads the merges' tree runs on both (`tree` 1, the default; the search on
   // the union beside each root loop, `root_search`, or not), or a second chain of merges
@@ -354,9 +378,10 @@ TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_THROW(make_planner("auto", {{"first_widen", "-2"}}), InputError);
   EXPECT_NO_THROW(make_planner("auto", {{"tree", "0"}, {"first_widen", "3"}}));
   EXPECT_THROW(make_planner("auto", {{"root_search", "2"}}), InputError);
-  EXPECT_THROW(make_planner("auto", {{"price", "2"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"price", "3"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"price", "-2"}}), InputError);
   EXPECT_NO_THROW(make_planner("auto", {{"price", "-1"}}));
+  EXPECT_NO_THROW(make_planner("auto", {{"price", "2"}}));
   try {
     make_planner("auto", {{"colour", "blue"}});
     FAIL() << "an unknown key was accepted";

@@ -40,10 +40,12 @@ inline constexpr double kMaxStartShare = 0.5;
 /// optima and a mean gap of 0.59 % with all that was left, 34 and 0.45 % with 0.7).
 inline constexpr double kMergeShareOfRest = 0.9;
 
-/// Automatic `price`: the merges are priced (the whole mission from the union) when the
-/// merge has at least this long per edge of the mission. A priced merge that ends proves
-/// the mission's optimum, but it searches more edges than its union, and on a short budget
-/// the union's merges and their widening find more optima (session 16, two threads: G2
+/// Automatic `price`: the merges are priced on the mission (the whole mission from the
+/// union) when the merge has at least this long per edge of the mission, else on the union
+/// (only the edges that raise its root LP join). A merge priced on the mission that ends
+/// proves the mission's optimum, but it searches more edges than its union, and on a short
+/// budget the union's merges and their widening find more optima (session 16, two threads,
+/// against unions without pricing: G2
 /// 0.3 s 91 and 87 / 100 unpriced against 81-86 priced, 0.5 s 38 against 26 / 40 on
 /// missions 1, 3, 6 and 10; at 0.7 s 16 against 18 / 20 on missions 3 and 10, at 1 s 119
 /// against 118 / 120 with 111 proofs against 60; G1 at 0.3 s 30 / 30 both, 30 proofs
@@ -92,10 +94,13 @@ struct MergeParams {
   /// best route; its route is the tree's incumbent when better (G2 at 0.3 s, 2 threads: mean
   /// gap 0.15 % against 0.27 %, 218 / 300 optima against 209); 0: the other cores wait.
   bool root_search = true;
-  /// "price" [-1, 1]: 1: every merge runs the exact planner on the whole mission with its
-  /// root LP started on the union (the other edges join by pricing), so a merge that ends
-  /// proves the mission's optimum; 0: every merge on its union alone (widened while
-  /// proven); -1: 1 when the merge has kPricedMergeSecondsPerEdge per edge, else 0.
+  /// "price" [-1, 2]: every merge runs the exact planner on the whole mission with its
+  /// root LP started on the union, the edges outside priced at the root; 1: every edge that
+  /// may be in a better route joins, so a merge that ends proves the mission's optimum; 2:
+  /// only those that would raise the root LP join, and the search is over the union and
+  /// them (a union lacks a leg or two of the optimum that its LP asks for: G2 mission 3's
+  /// unions lack one in 4 of 10 runs, and it is always among them); 0: every merge on its
+  /// union alone; -1: 1 when the merge has kPricedMergeSecondsPerEdge per edge, else 2.
   int price = -1;
   search::AutoParams search;  ///< the ILS's own keys
 
