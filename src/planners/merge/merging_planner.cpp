@@ -317,9 +317,11 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
                    ? 1
                    : 2);
     // The one tree of two threads proves a wider first union in the time (G2, 0.3 s: 142 /
-    // 200 optima widened by 5, 128 by none; docs/planner-auto.md).
-    const ChainPlan plan{.first_widen = params_.first_widen >= 0 ? params_.first_widen
-                                                                 : (one_tree ? params_.widen : 0),
+    // 200 optima widened by 5, 128 by none; with the merges priced on their unions, by 3
+    // better still: kFirstWiden; docs/planner-auto.md).
+    const ChainPlan plan{.first_widen = params_.first_widen >= 0
+                                            ? params_.first_widen
+                                            : (one_tree ? std::min(params_.widen, kFirstWiden) : 0),
                          .widen = params_.widen,
                          .lean = params_.lean,
                          .price = priced,

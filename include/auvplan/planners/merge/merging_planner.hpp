@@ -53,6 +53,13 @@ inline constexpr double kMergeShareOfRest = 0.9;
 /// from 0.11 s.
 inline constexpr double kPricedMergeSecondsPerEdge = 9e-5;
 
+/// The automatic `first_widen` with the merges' tree on two or more threads. G2 at 0.3 s,
+/// two threads, merges priced on their unions, missions 3, 6 and 10, back to back: 3: 130
+/// / 150 optima against 108 with 5 (seeds 1-50; mission 10: 38 against 24 / 50), 4: 70
+/// against 80 / 90 with 3 (seeds 21-50), 2: 64 against 76 / 90 (seeds 51-80); the other
+/// missions (69 and 70 / 70) and G1 at 0.1 s (100 / 100 both) unchanged.
+inline constexpr int kFirstWiden = 3;
+
 /// Tour merging's keys (--param key=value); every other key is the ILS's (AutoParams).
 struct MergeParams {
   /// "merge" [-1, 1]: 1 on, 0 off (the ILS alone); -1: on for missions with profits on
@@ -87,7 +94,8 @@ struct MergeParams {
   /// (G2 at 0.3 s, 2 threads: 59 / 100 optima against 42 without); 0: one chain.
   bool side = true;
   /// "first_widen" [-1, 100000]: the first merge's union widened by this many edges a
-  /// waypoint; -1: `widen` when the merges' tree runs on two or more threads, else 0.
+  /// waypoint; -1: kFirstWiden (at most `widen`) when the merges' tree runs on two or more
+  /// threads, else 0.
   int first_widen = -1;
   /// "root_search" [0, 1]: 1: with the merges' tree on two or more threads, the ILS searches
   /// the union on another thread while a merge's root loop runs on one, from the chain's
