@@ -124,11 +124,16 @@ void DenseLp::ftran(int j, double* out) const {
     for (std::size_t i = 0; i < m; ++i) out[i] = -inverse_[i * stride_ + c];
     return;
   }
-  const auto& entries = column_entries_[static_cast<std::size_t>(j)];
+  // The column's entries by slot, then one gather a row of the inverse.
+  auto& entries = ftran_entries_;
+  entries.clear();
+  for (const auto& [r, a] : column_entries_[static_cast<std::size_t>(j)]) {
+    entries.emplace_back(slot_[static_cast<std::size_t>(r)], a);
+  }
   for (std::size_t i = 0; i < m; ++i) {
     const double* row = &inverse_[i * stride_];
     double s = 0.0;
-    for (const auto& [r, a] : entries) s += row[slot_[static_cast<std::size_t>(r)]] * a;
+    for (const auto& [t, a] : entries) s += row[t] * a;
     out[i] = s;
   }
 }
@@ -541,12 +546,21 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     // The pivot row alpha_j = (row r of B^-1) a_j of the nonbasic variables.
     // By columns (a gather a nonbasic column, no scattered stores): the budget row alone
     // has an entry in every edge column, and the dense rows of rho would each scatter one.
+    // rho first by rows (not slots): one load an entry in the columns' loop.
     const double* rho = inverse_row(r);
-    for (std::size_t j = 0; j < static_cast<std::size_t>(n_); ++j) {
-      row_alpha_[j] = pos_[j] >= 0 ? 0.0 : column_dot(static_cast<int>(j), rho);
-    }
+    work_.resize(m);
     for (std::size_t c = 0; c < m; ++c) {
-      row_alpha_[static_cast<std::size_t>(n_) + c] = -rho[slot_[c]];
+      work_[c] = rho[slot_[c]];
+      row_alpha_[static_cast<std::size_t>(n_) + c] = -work_[c];
+    }
+    for (std::size_t j = 0; j < static_cast<std::size_t>(n_); ++j) {
+      if (pos_[j] >= 0) {
+        row_alpha_[j] = 0.0;
+        continue;
+      }
+      double s = 0.0;
+      for (const auto& [c, a] : column_entries_[j]) s += a * work_[static_cast<std::size_t>(c)];
+      row_alpha_[j] = s;
     }
     // Harris's two-pass ratio test: the largest step with every reduced cost within the
     // tolerance, then the largest pivot among the ratios within it.

@@ -103,6 +103,7 @@ class DenseLp {
   // Scratch.
   std::vector<double> row_alpha_, column_alpha_, work_;
   std::vector<int> candidates_;  // the ratio test's eligible variables
+  mutable std::vector<std::pair<int, double>> ftran_entries_;  // ftran's column by slot
 };
 
 }  // namespace auvplan::exact
