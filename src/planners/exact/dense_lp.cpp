@@ -618,8 +618,17 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     }
     x_[qu] += theta_p;
     x_[lu] = to_lower ? lo_[lu] : hi_[lu];
+    // The reduced costs, and in the same pass the ones the Harris step left slightly on the
+    // wrong side (moved after the inverse's update, below).
+    auto wrong_side = [&](std::size_t j) {
+      if (lo_[j] == hi_[j]) return false;
+      return at_upper_[j] == 0 ? d_[j] < -kDualTolerance : d_[j] > kDualTolerance;
+    };
+    wrong_.clear();
     for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
-      if (pos_[j] < 0 && row_alpha_[j] != 0.0) d_[j] -= theta_d * row_alpha_[j];
+      if (pos_[j] >= 0 || j == qu) continue;
+      if (row_alpha_[j] != 0.0) d_[j] -= theta_d * row_alpha_[j];
+      if (wrong_side(j)) wrong_.push_back(static_cast<int>(j));
     }
     d_[qu] = 0.0;
     d_[lu] = -theta_d;
@@ -627,6 +636,9 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     pos_[lu] = -1;
     at_upper_[lu] = to_lower ? 0 : 1;
     basic_[static_cast<std::size_t>(r)] = q;
+    if (wrong_side(lu)) {
+      wrong_.insert(std::lower_bound(wrong_.begin(), wrong_.end(), leave), leave);
+    }
     // B^-1 after the pivot, and the steepest-edge weights from its rows. Column c of B^-1
     // is -e_i while row c's activity is basic at position i: row r is 0 in all those
     // columns but a leaving activity's own, so the update runs over the active slots (rows
@@ -648,10 +660,8 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     if (q >= n_) make_inactive(q - n_);
     // Reduced costs the Harris step left slightly on the wrong side: a boxed variable
     // moves to its other bound, any other is taken as zero.
-    for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
-      if (pos_[j] >= 0 || lo_[j] == hi_[j]) continue;
-      const bool wrong = at_upper_[j] == 0 ? d_[j] < -kDualTolerance : d_[j] > kDualTolerance;
-      if (!wrong) continue;
+    for (const int jw : wrong_) {
+      const auto j = static_cast<std::size_t>(jw);
       const double other = at_upper_[j] == 0 ? hi_[j] : lo_[j];
       if (std::isfinite(other)) {
         at_upper_[j] = at_upper_[j] == 0 ? 1 : 0;

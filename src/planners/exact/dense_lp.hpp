@@ -103,6 +103,7 @@ class DenseLp {
   // Scratch.
   std::vector<double> row_alpha_, column_alpha_, work_;
   std::vector<int> candidates_;  // the ratio test's eligible variables
+  std::vector<int> wrong_;       // reduced costs on the wrong side after a pivot
   mutable std::vector<std::pair<int, double>> ftran_entries_;  // ftran's column by slot
 };
 
