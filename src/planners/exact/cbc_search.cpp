@@ -329,13 +329,15 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   };
   // Separates and re-solves until no cut is violated (true) or the clock stops it (false:
   // an interrupted loop may leave an integral non-route LP); `keep` collects the rows.
-  // The same loop on the dense dual simplex while the LP is small (params.lean_dense): a
+  // The same loop on the dense dual simplex while the LP is small (params.dense_root): a
   // round adds a few cuts, and CLP's re-solve costs ~1 ms of start-up and refactorisation
   // at 200 rows where the dense LP's few pivots cost ~0.1 ms (a G2 union's 112 rounds).
   // Every row goes to CLP too, and CLP ends the loop from the dense LP's basis. nullopt when
   // the dense LP hands over (too many rows, a failed solve): CLP's loop goes on.
   auto dense_cut_loop = [&](std::vector<SparseRow>& keep) -> std::optional<bool> {
-    if (!params.lean_dense || !solver.isProvenOptimal() || solver.getNumRows() > kDenseRootRows) {
+    const bool dense_root =
+        params.lean_dense && (params.dense_root == 1 || (params.dense_root == -1 && params.lean));
+    if (!dense_root || !solver.isProvenOptimal() || solver.getNumRows() > kDenseRootRows) {
       return std::nullopt;
     }
     std::unique_ptr<DenseLp> lp = dense_copy(solver);

@@ -139,6 +139,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
   p.dense_purge = r.get_int("dense_purge", p.dense_purge, 0, 1000000000);
   p.lean = r.get_bool("lean", p.lean);
   p.lean_dense = r.get_bool("lean_dense", p.lean_dense);
+  p.dense_root = r.get_int("dense_root", p.dense_root, -1, 1);
   p.core = r.get_int("core", p.core, -1, 1000000);
   p.blossoms_with_gsecs = r.get_int("blossoms_with_gsecs", p.blossoms_with_gsecs, -1, 1000000000);
   r.finish();

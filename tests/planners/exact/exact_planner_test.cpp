@@ -134,6 +134,12 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
     check_against_brute_force({.n = 8, .node_tasks = true}, 1800, 15, combined);
     check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 1850, 15, combined);
   }
+  // The root loop on the dense LP before CBC's tree, and on CLP before the lean one.
+  for (const auto& [lean, dense_root] : {std::pair{"false", "1"}, std::pair{"true", "0"}}) {
+    const PlannerParams root = {{"lean", lean}, {"dense_root", dense_root}};
+    check_against_brute_force({.n = 8, .node_tasks = true}, 1900, 15, root);
+    check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 1950, 15, root);
+  }
   // Root probing fixes waypoints to 0 or 1.
   const PlannerParams probe = {{"probe", "true"}};
   check_against_brute_force({.n = 8, .node_tasks = true}, 2200, 15, probe);

@@ -48,6 +48,11 @@ struct ExactParams {
   /// lean_dense: the lean tree's node LPs on the dense dual simplex when the root LP has at
   /// most 150 rows (else, or when it fails, on CLP)
   bool lean_dense = true;
+  /// dense_root: the root's cut loop on the dense dual simplex (with lean_dense); -1: with
+  /// the lean tree only (tour merging's unions); CBC's trees then start from CLP's own root
+  /// (OPLib pr76-gen4-70 proven in 29 s against 70 s from the dense loop's, the same G1 and
+  /// G2 medians; docs/planner-exact.md, "Dense root loop"); 0: never; 1: always
+  std::int64_t dense_root = -1;
   /// core: the root LP starts on every waypoint's `core` most profitable edges and the warm
   /// start's (the others join by pricing, docs/planner-exact.md); 0: on every edge; -1:
   /// kAutoCoreEdges a waypoint on missions of more than kAutoCoreFrom edges, else every edge
