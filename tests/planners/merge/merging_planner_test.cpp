@@ -248,22 +248,22 @@ TEST(MergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
   EXPECT_GE(proofs, 5);  // most of them reach a merge of every edge in the time
 }
 
-TEST(MergingPlanner, PricedMergesProveTheMissionsOptimumWithoutWidening) {
-  // price=1: each merge is the exact planner on the whole mission from its union (the other
-  // edges join by pricing), so even without widening an ended merge proves the mission's
-  // optimum, on every kind of mission; the brute force agrees.
+// Runs `auto` with `params` on three missions of every kind (seeds from `first_seed`),
+// each against brute force: valid routes, never above the optimum, `optimal` only at it
+// (and then the bound too). Returns how many were proven.
+int proofs_against_brute_force(std::uint64_t first_seed, const PlannerParams& params) {
   int proofs = 0;
   for (int kind = 0; kind < kMissionKinds; ++kind) {
     const RandomMissionOptions o = mission_kind(kind, 9, 0.5);
     for (std::uint64_t k = 0; k < 3; ++k) {
-      const Mission m = random_mission(900 + 10 * static_cast<std::uint64_t>(kind) + k, o);
+      const Mission m = random_mission(first_seed + 10 * static_cast<std::uint64_t>(kind) + k, o);
       const double best = brute_force_weight(m);
       if (best < 0.0) continue;
-      const SolveResult r =
-          solve_for(m, 1.0, k + 1, {{"merge", "1"}, {"price", "1"}, {"widen", "0"}});
-      ASSERT_TRUE(r.found_feasible) << "kind " << kind << " mission " << k;
+      const SolveResult r = solve_for(m, 1.0, k + 1, params);
+      EXPECT_TRUE(r.found_feasible) << "kind " << kind << " mission " << k;
+      if (!r.found_feasible) continue;
       const ValidationReport v = validate(m, r.route);
-      ASSERT_TRUE(v.ok()) << "kind " << kind << " mission " << k << ": " << v.summary();
+      EXPECT_TRUE(v.ok()) << "kind " << kind << " mission " << k << ": " << v.summary();
       EXPECT_LE(v.weight, best + 1e-6);
       if (r.status != SolveStatus::Optimal) continue;
       ++proofs;
@@ -271,31 +271,21 @@ TEST(MergingPlanner, PricedMergesProveTheMissionsOptimumWithoutWidening) {
       EXPECT_NEAR(r.bound, best, 1e-6) << "kind " << kind << " mission " << k;
     }
   }
-  EXPECT_GE(proofs, 8);
+  return proofs;
+}
+
+TEST(MergingPlanner, PricedMergesProveTheMissionsOptimumWithoutWidening) {
+  // price=1: each merge is the exact planner on the whole mission from its union (the other
+  // edges join by pricing), so even without widening an ended merge proves the mission's
+  // optimum, on every kind of mission; the brute force agrees.
+  EXPECT_GE(proofs_against_brute_force(900, {{"merge", "1"}, {"price", "1"}, {"widen", "0"}}), 8);
 }
 
 TEST(MergingPlanner, MergesPricedOnTheirUnionsStayValidAndProveOnlyTheWholeMission) {
   // price=2: each merge is the exact planner on the mission from its union, the edges its
   // root LP prices in joining the search and no others: valid routes, never above the
   // optimum, and `optimal` only when a widened union held every edge (then at the optimum).
-  int proofs = 0;
-  for (int kind = 0; kind < kMissionKinds; ++kind) {
-    const RandomMissionOptions o = mission_kind(kind, 9, 0.5);
-    for (std::uint64_t k = 0; k < 3; ++k) {
-      const Mission m = random_mission(950 + 10 * static_cast<std::uint64_t>(kind) + k, o);
-      const double best = brute_force_weight(m);
-      if (best < 0.0) continue;
-      const SolveResult r = solve_for(m, 1.0, k + 1, {{"merge", "1"}, {"price", "2"}});
-      ASSERT_TRUE(r.found_feasible) << "kind " << kind << " mission " << k;
-      const ValidationReport v = validate(m, r.route);
-      ASSERT_TRUE(v.ok()) << "kind " << kind << " mission " << k << ": " << v.summary();
-      EXPECT_LE(v.weight, best + 1e-6);
-      if (r.status != SolveStatus::Optimal) continue;
-      ++proofs;
-      EXPECT_NEAR(v.weight, best, 1e-6) << "kind " << kind << " mission " << k;
-    }
-  }
-  EXPECT_GE(proofs, 5);  // most widen to every edge in the time
+  EXPECT_GE(proofs_against_brute_force(950, {{"merge", "1"}, {"price", "2"}}), 5);
 }
 
 TEST(MergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {

@@ -38,7 +38,11 @@ inline constexpr double kMaxStartShare = 0.5;
 /// 0.1 s 236 and 234 / 300 optima against 222-227 and 224 (two sets of seeds), G2 at 0.3 s
 /// 46 / 100 against 44-47 (session 9, when G2's merges mostly ended at this cap: 35 / 100
 /// optima and a mean gap of 0.59 % with all that was left, 34 and 0.45 % with 0.7).
-inline constexpr double kMergeShareOfRest = 0.9;
+/// Session 17 (merges priced on their unions, whose trees find G2 mission 10's optimum
+/// late): 0.97 against 0.9, back to back, G2 at 0.3 s missions 3, 6 and 10, seeds 1-60:
+/// 163 / 180 against 151 (1.0: 78 against 79 / 90 for 0.97), the other G2 missions 69 /
+/// 70 both, G1 at 0.1 s 299 / 300 against 300.
+inline constexpr double kMergeShareOfRest = 0.97;
 
 /// Automatic `price`: the merges are priced on the mission (the whole mission from the
 /// union) when the merge has at least this long per edge of the mission, else on the union
