@@ -148,7 +148,7 @@ class Guard final : public CbcEventHandler {
 // shortest way, then insert nodes greedily with scores biased by their y values.
 class LpRouteHeuristic final : public CbcHeuristic {
  public:
-  // Made when the root is done: the core (and so `usable_`) stays as it is from then on.
+  // Made when the root is done: the core (the rounding's edges) stays as it is from then on.
   LpRouteHeuristic(CbcModel& cbc, std::shared_ptr<SearchState> shared)
       : CbcHeuristic(cbc),
         shared_(std::move(shared)),

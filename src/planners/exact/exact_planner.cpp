@@ -192,10 +192,11 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
       weight = best.weight;
     };
   }
+  // The search on the core alone only for a core the caller gave.
+  const bool core_only = options.core_only && !options.core_edges.empty();
   const exact::CbcOutcome out =
       exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose, options.threads,
-                     late_warm, start_core(mission, model, core_edges, best.route),
-                     options.core_only && !options.core_edges.empty());
+                     late_warm, start_core(mission, model, core_edges, best.route), core_only);
   if (!out.route.nodes.empty()) offer(mission, out.route, "branch-and-cut", best);
 
   result.iterations = out.nodes;
@@ -232,7 +233,7 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
         core_edges.empty()
             ? std::string()
             : fmt::format(", root LP from {} core edges, {} edges priced in{}", core_edges.size(),
-                          out.priced, options.core_only ? " (the search on them alone)" : ""));
+                          out.priced, core_only ? " (the search on them alone)" : ""));
   }
   return result;
 }

@@ -15,11 +15,14 @@ struct Leg {
   std::uint8_t transit = 0;
 };
 
-// Does a leg's task whenever it is worth something; transits otherwise (if allowed).
-Leg leg_of(const Mission& m, NodeIndex u, NodeIndex v) {
+// Does a leg's task whenever it is worth something; transits otherwise (if allowed). No leg
+// (infinite time) without an edge, or on one `usable` (when given) does not flag.
+Leg leg_of(const Mission& m, NodeIndex u, NodeIndex v, const std::vector<std::uint8_t>* usable) {
   Leg leg;
   const EdgeIndex e = m.edge_index(u, v);
-  if (e == kNoEdge) return leg;
+  if (e == kNoEdge || (usable != nullptr && (*usable)[static_cast<std::size_t>(e)] == 0)) {
+    return leg;
+  }
   const Edge& edge = m.edge(e);
   if (!m.allow_transit() || (edge.has_task && edge.weight > 0.0)) {
     leg.time = m.leg_time(u, v);
@@ -35,16 +38,9 @@ Leg leg_of(const Mission& m, NodeIndex u, NodeIndex v) {
 
 Route greedy_route(const Mission& m, const Route& seed_route, const std::vector<double>* bias,
                    const std::vector<std::uint8_t>* usable) {
-  auto price = [&](NodeIndex u, NodeIndex v) { return leg_of(m, u, v); };
-  // A leg a move may add: none (infinite time) on an edge that is not usable. The seed's
-  // legs stay whatever they are.
-  auto new_leg = [&](NodeIndex u, NodeIndex v) {
-    if (usable != nullptr) {
-      const EdgeIndex e = m.edge_index(u, v);
-      if (e == kNoEdge || (*usable)[static_cast<std::size_t>(e)] == 0) return Leg{};
-    }
-    return leg_of(m, u, v);
-  };
+  auto price = [&](NodeIndex u, NodeIndex v) { return leg_of(m, u, v, nullptr); };
+  // A leg a move may add: only on a usable edge. The seed's legs stay whatever they are.
+  auto new_leg = [&](NodeIndex u, NodeIndex v) { return leg_of(m, u, v, usable); };
   auto has_edge = [&](NodeIndex u, NodeIndex v) { return std::isfinite(new_leg(u, v).time); };
   const auto n = static_cast<NodeIndex>(m.size());
   const NodeIndex s = m.start();

@@ -99,14 +99,19 @@ class SearchBesideRoot {
   std::jthread thread_;
 };
 
+// What a merge searches (the `price` key's values 0, 1, 2).
+enum class Pricing {
+  None = 0,     ///< the union alone
+  Mission = 1,  ///< the whole mission from the union: a proof is the mission's
+  Union = 2,    ///< the union and the edges its root LP prices in
+};
+
 // How a chain of merges runs.
 struct ChainPlan {
   int first_widen = 0;  ///< the first union widened by this many edges a waypoint (0: none)
   int widen = 0;        ///< then by this many, doubling while proven (0: no widening)
   bool lean = true;     ///< the exact planner's lean tree (else CBC's)
-  /// 0: the union alone; 1: the whole mission from the union (a proof is the mission's);
-  /// 2: the union and the edges its root LP prices in
-  int price = 0;
+  Pricing price = Pricing::None;
   int threads = 1;  ///< the lean tree's threads
   /// The ILS that searches the union beside each root loop (with threads >= 2), or none.
   search::AutoPlanner* beside_root = nullptr;
@@ -132,12 +137,14 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
     const Mission sub = union_mission(mission, routes, extra);
     if (w > plan.first_widen && sub.edges().size() == edges) break;  // nothing new
     edges = sub.edges().size();
-    const bool priced = plan.price != 0;
+    const bool priced = plan.price != Pricing::None;
     o.core_edges.clear();
-    o.core_only = plan.price == 2;
+    o.core_only = plan.price == Pricing::Union;
     if (priced) {
       o.core_edges = travelled_edges(mission, routes);
       o.core_edges.insert(o.core_edges.end(), extra.begin(), extra.end());
+      std::sort(o.core_edges.begin(), o.core_edges.end());
+      o.core_edges.erase(std::unique(o.core_edges.begin(), o.core_edges.end()), o.core_edges.end());
     }
     const double built = stop.elapsed();
     o.warm_start = chain.route ? *chain.route : start;
@@ -159,7 +166,7 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
       }
     }
     const bool optimal = merged.status == SolveStatus::Optimal;
-    chain.proven = optimal && (plan.price == 1 || edges == mission.edges().size());
+    chain.proven = optimal && (plan.price == Pricing::Mission || edges == mission.edges().size());
     if (options.verbose) {
       chain.log.push_back(fmt::format(
           "auto: {}{}{} routes on {} of {} edges{} (built in {:.1f} ms): {} {:.4f} in {:.1f} "
@@ -168,7 +175,8 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
           w == 0 ? std::string("merged ")
                  : fmt::format("widened by {} edges a waypoint, merged ", w),
           routes.size(), edges, mission.edges().size(),
-          plan.price == 1 ? ", the rest priced" : (plan.price == 2 ? ", priced" : ""),
+          plan.price == Pricing::Mission ? ", the rest priced"
+                                         : (plan.price == Pricing::Union ? ", priced" : ""),
           1e3 * (built - built_from), to_string(merged.status), chain.report.weight,
           1e3 * (stop.elapsed() - built), stop.elapsed(),
           chain.proven ? ": the mission's optimum" : ""));
@@ -309,13 +317,13 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     // Both threads in one tree, or a tree on each of two chains.
     const bool one_tree = params_.tree && params_.lean && options.threads >= 2;
     const bool side = !one_tree && params_.side && params_.widen > 0 && options.threads >= 2;
-    const int priced =
+    const Pricing priced =
         params_.price >= 0
-            ? params_.price
+            ? static_cast<Pricing>(params_.price)
             : (merge_end - stop.elapsed() >=
                        kPricedMergeSecondsPerEdge * static_cast<double>(mission.edges().size())
-                   ? 1
-                   : 2);
+                   ? Pricing::Mission
+                   : Pricing::Union);
     // The one tree of two threads proves a wider first union in the time (G2, 0.3 s: 142 /
     // 200 optima widened by 5, 128 by none; with the merges priced on their unions, by 3
     // better still: kFirstWiden; docs/planner-auto.md).
