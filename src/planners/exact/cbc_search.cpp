@@ -332,55 +332,67 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   // The same loop on the dense dual simplex while the LP is small (params.dense_root): a
   // round adds a few cuts, and CLP's re-solve costs ~1 ms of start-up and refactorisation
   // at 200 rows where the dense LP's few pivots cost ~0.1 ms (a G2 union's 112 rounds).
-  // Every row goes to CLP too, and CLP ends the loop from the dense LP's basis. nullopt when
-  // the dense LP hands over (too many rows, a failed solve): CLP's loop goes on.
-  auto dense_cut_loop = [&](std::vector<SparseRow>& keep) -> std::optional<bool> {
-    const bool dense_root =
-        params.lean_dense && (params.dense_root == 1 || (params.dense_root == -1 && params.lean));
-    if (!dense_root || !solver.isProvenOptimal() || solver.getNumRows() > kDenseRootRows) {
-      return std::nullopt;
+  // Every row goes to CLP too (`pending` until then), and CLP ends the loop from the dense
+  // LP's basis (hand_over), or the pricing below goes on with the dense LP (`stay`). nullopt
+  // when the dense LP hands over (too many rows, a failed solve): CLP's loop goes on.
+  std::unique_ptr<DenseLp> dense;
+  std::vector<SparseRow> pending;  // in the dense LP, not yet in CLP's
+  auto hand_over = [&] {
+    if (!dense) return;
+    add_rows(solver, pending);
+    pending.clear();
+    copy_basis(*dense, solver);
+    dense.reset();
+    solver.resolve();
+  };
+  auto dense_cut_loop = [&](std::vector<SparseRow>& keep, bool stay) -> std::optional<bool> {
+    if (!dense) {
+      const bool dense_root =
+          params.lean_dense && (params.dense_root == 1 || (params.dense_root == -1 && params.lean));
+      if (!dense_root || !solver.isProvenOptimal() || solver.getNumRows() > kDenseRootRows) {
+        return std::nullopt;
+      }
+      dense = dense_copy(solver);
+      if (!dense) return std::nullopt;
     }
-    std::unique_ptr<DenseLp> lp = dense_copy(solver);
-    if (!lp) return std::nullopt;
-    std::vector<SparseRow> pending;  // in the dense LP, not yet in CLP's
-    auto hand_over = [&] {
-      add_rows(solver, pending);
-      copy_basis(*lp, solver);
-      solver.resolve();
-    };
+    DenseLp& lp = *dense;
     std::vector<SparseRow> lp_cuts;
-    while (!stop.should_stop(0)) {
+    // The columns that just joined may have left the LP unsolved.
+    DenseLp::Status status = lp.solve(kDenseRootIterations);
+    while (status == DenseLp::Status::Optimal && !stop.should_stop(0)) {
       root_cuts.clear();
-      if (shared->separator.separate(shared->expand(lp->solution(), full_x), root_cuts) == 0) {
+      if (shared->separator.separate(shared->expand(lp.solution(), full_x), root_cuts) == 0) {
+        if (stay) return true;
         hand_over();
         return solver.isProvenOptimal();
       }
       lp_cuts.clear();
       for (const SparseRow& r : root_cuts) lp_cuts.push_back(lp_row(r));
-      lp->add_rows(lp_cuts);
+      lp.add_rows(lp_cuts);
       shared->cuts += static_cast<std::int64_t>(root_cuts.size());
       for (std::size_t k = 0; k < root_cuts.size(); ++k) {
         pending.push_back(std::move(lp_cuts[k]));
         keep.push_back(std::move(root_cuts[k]));
       }
       ++out.root_rounds;
-      const DenseLp::Status status = lp->solve(kDenseRootIterations);
+      status = lp.solve(kDenseRootIterations);
       if (status == DenseLp::Status::Optimal && params.dense_purge > 0 &&
-          lp->rows() > params.dense_purge) {
-        purge_slack(*lp, pending, keep);
+          lp.rows() > params.dense_purge) {
+        purge_slack(lp, pending, keep);
       }
-      if (status != DenseLp::Status::Optimal || lp->rows() > kDenseRootRows) {
+      if (status == DenseLp::Status::Optimal && lp.rows() > kDenseRootRows) {
         hand_over();
-        if (status == DenseLp::Status::Infeasible || !solver.isProvenOptimal()) return false;
         return std::nullopt;
       }
     }
     hand_over();
-    return false;
+    if (status == DenseLp::Status::Optimal) return false;  // stopped
+    if (status == DenseLp::Status::Infeasible || !solver.isProvenOptimal()) return false;
+    return std::nullopt;
   };
-  auto cut_loop = [&](std::vector<SparseRow>* keep) {
+  auto cut_loop = [&](std::vector<SparseRow>* keep, bool stay) {
     if (keep != nullptr) {
-      if (const std::optional<bool> done = dense_cut_loop(*keep)) return *done;
+      if (const std::optional<bool> done = dense_cut_loop(*keep, stay)) return *done;
     }
     while (solver.isProvenOptimal() && !stop.should_stop(0)) {
       root_cuts.clear();
@@ -407,7 +419,11 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     }
     return false;
   };
-  bool root_complete = cut_loop(&all_root_cuts);
+  // With pricing to follow, the loop stays on the dense LP: joining columns there costs
+  // nothing, where CLP would re-solve and the dense LP be built again (G2 mission 3's priced
+  // union: 8-10 ms a round of pricing).
+  const bool stay = pricing.has_value();
+  bool root_complete = cut_loop(&all_root_cuts, stay);
   // Pricing: while a pair outside the core would raise the LP bound, the most promising join
   // and the cut loop goes on. `priced`: the root LP is that of the whole model.
   bool priced = !pricing;
@@ -418,26 +434,42 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     return tags;
   };
   auto lp_rows_aligned = [&] {
-    return solver.getNumRows() == static_cast<int>(model.rows().size() + all_root_cuts.size());
+    const int rows = dense ? dense->rows() : solver.getNumRows();
+    return rows == static_cast<int>(model.rows().size() + all_root_cuts.size());
   };
-  while (pricing && root_complete && solver.isProvenOptimal() && lp_rows_aligned()) {
+  std::vector<double> dense_duals;
+  while (pricing && root_complete && (dense || solver.isProvenOptimal()) && lp_rows_aligned()) {
     const std::vector<int> tags = cut_tags();
-    pricing->price(solver.getRowPrice(), tags, shared->separator);
-    priced_bound = -solver.getObjValue() + pricing->bound_gap();
+    const double* duals = solver.getRowPrice();
+    if (dense) {
+      dense_duals.resize(static_cast<std::size_t>(dense->rows()));
+      for (int r = 0; r < dense->rows(); ++r) {
+        dense_duals[static_cast<std::size_t>(r)] = dense->row_dual(r);
+      }
+      duals = dense_duals.data();
+    }
+    pricing->price(duals, tags, shared->separator);
+    priced_bound = -(dense ? dense->objective() : solver.getObjValue()) + pricing->bound_gap();
     const std::vector<int> join = pricing->pairs_below(-kPriceTolerance, kPriceBatch);
     if (join.empty()) {
       priced = true;
       break;
     }
     out.priced += static_cast<std::int64_t>(join.size());
-    pricing->join(join, tags, solver, *shared);
-    solver.resolve();
+    // CLP takes the new columns' coefficients in every row, so it needs the rows first.
+    if (dense) {
+      add_rows(solver, pending);
+      pending.clear();
+    }
+    pricing->join(join, tags, solver, *shared, dense.get());
+    if (!dense) solver.resolve();
     if (stop.should_stop(0)) {
       root_complete = false;
       break;
     }
-    root_complete = cut_loop(&all_root_cuts);
+    root_complete = cut_loop(&all_root_cuts, stay);
   }
+  hand_over();
   if (improve_warm) improve_warm(warm, warm_weight);
   out.root_seconds = stop.elapsed();
   out.root_bound = solver.isProvenOptimal() ? -solver.getObjValue() : -kInfinity;
@@ -588,7 +620,7 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   // The fixings may leave an integral LP that is not a route: cut until it is a route or
   // fractional again (CBC takes an integral first LP solution without the cut generator).
   if (root_complete && !fixed.empty()) {
-    root_complete = cut_loop(nullptr);
+    root_complete = cut_loop(nullptr, false);
     if (!solver.isProvenOptimal()) root_complete = true;  // infeasible: nothing beats the warm
   }
   if (solver.isProvenPrimalInfeasible()) {

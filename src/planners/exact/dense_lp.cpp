@@ -187,13 +187,17 @@ void DenseLp::add_rows(const std::vector<SparseRow>& rows) {
   if (stride_ < static_cast<std::size_t>(new_m)) {
     const std::size_t stride =
         std::max<std::size_t>(2 * stride_, static_cast<std::size_t>(new_m) + 32);
-    std::vector<double> grown(stride * stride, 0.0);
+    // Only the m_ x m_ block is copied (and later read): the rest stays untouched memory.
+    decltype(inverse_) grown;
+    grown.reserve(stride * stride);
+    grown.resize(stride * static_cast<std::size_t>(m_));
     for (std::size_t i = 0; i < static_cast<std::size_t>(m_); ++i) {
       std::copy_n(&inverse_[i * stride_], m_, &grown[i * stride]);
     }
     inverse_ = std::move(grown);
     stride_ = stride;
   }
+  inverse_.resize(stride_ * static_cast<std::size_t>(new_m));  // within capacity
   for (const SparseRow& row : rows) {
     const int r = m_;
     const auto ru = static_cast<std::size_t>(r);
@@ -228,6 +232,57 @@ void DenseLp::add_rows(const std::vector<SparseRow>& rows) {
     pos_.push_back(r);
     basic_.push_back(n_ + r);
     m_ = r + 1;
+  }
+}
+
+void DenseLp::add_columns(const std::vector<NewColumn>& columns) {
+  if (columns.empty()) return;
+  apply_pending();
+  const auto n = static_cast<std::size_t>(n_);
+  const std::size_t k = columns.size();
+  // The row variables move up by k: every array by variable, and the basic ones' indices.
+  auto open_gap = [&](auto& by_variable, auto value) {
+    by_variable.insert(by_variable.begin() + static_cast<std::ptrdiff_t>(n), k, value);
+  };
+  open_gap(cost_, 0.0);
+  open_gap(lo_, 0.0);
+  open_gap(hi_, 0.0);
+  open_gap(x_, 0.0);
+  open_gap(d_, 0.0);
+  open_gap(pos_, -1);
+  open_gap(at_upper_, std::uint8_t{0});
+  for (int& v : basic_) {
+    if (v >= n_) v += static_cast<int>(k);
+  }
+  n_ += static_cast<int>(k);
+  for (std::size_t c = 0; c < k; ++c) {
+    const NewColumn& col = columns[c];
+    const std::size_t j = n + c;
+    if (!std::isfinite(col.lower) || !std::isfinite(col.upper) || col.lower > col.upper) {
+      throw InternalError(fmt::format("DenseLp: column {} has bounds [{}, {}], expected finite", j,
+                                      col.lower, col.upper));
+    }
+    cost_[j] = col.cost;
+    lo_[j] = col.lower;
+    hi_[j] = col.upper;
+    // A row's dual is its activity's reduced cost (0 when basic).
+    double d = col.cost;
+    auto& entries = column_entries_.emplace_back();
+    for (const auto& [r, a] : col.entries) {
+      if (a == 0.0) continue;
+      entries.emplace_back(r, a);
+      row_entries_[static_cast<std::size_t>(r)].emplace_back(static_cast<int>(j), a);
+      d -= a * row_dual(r);
+    }
+    d_[j] = d;
+    at_upper_[j] = d < 0.0 ? 1 : 0;
+    x_[j] = at_upper_[j] != 0 ? col.upper : col.lower;
+    if (x_[j] == 0.0) continue;
+    pending_.resize(static_cast<std::size_t>(m_), 0.0);
+    for (const auto& [r, a] : entries) {
+      pending_[static_cast<std::size_t>(slot_[static_cast<std::size_t>(r)])] += a * x_[j];
+    }
+    has_pending_ = true;
   }
 }
 
@@ -384,10 +439,12 @@ bool DenseLp::refactor() {
   has_pending_ = false;  // compute_values() recomputes every basic value
   pending_.assign(m, 0.0);
   if (m == 0) return true;
-  if (stride_ < m) {
+  if (stride_ < m) {  // set_basis() without rows added first
     stride_ = m + 32;
-    inverse_.assign(stride_ * stride_, 0.0);
+    inverse_.clear();
+    inverse_.reserve(stride_ * stride_);
   }
+  inverse_.resize(stride_ * m);
   // The basis in blocks: the k basic columns S and the rows R1 whose activity is nonbasic
   // (as many: the other m - k rows have their activity basic), so that, rows and positions
   // reordered, B = [[A11, 0], [A21, -I]] and B^-1 = [[A11^-1, 0], [A21 A11^-1, -I]]. Only
@@ -416,8 +473,10 @@ bool DenseLp::refactor() {
   slot_.assign(m, 0);
   for (std::size_t t = 0; t < m; ++t)
     slot_[static_cast<std::size_t>(slot_row_[t])] = static_cast<int>(t);
-  std::vector<double> a11(k * k, 0.0);
-  std::vector<double> inv(k * k, 0.0);
+  std::vector<double>& a11 = a11_;
+  std::vector<double>& inv = a11_inverse_;
+  a11.assign(k * k, 0.0);
+  inv.assign(k * k, 0.0);
   for (std::size_t p = 0; p < k; ++p) {
     const auto column = static_cast<std::size_t>(basic_[static_cast<std::size_t>(structural[p])]);
     for (const auto& [r, a] : column_entries_[column]) {

@@ -13,11 +13,36 @@
 // CLP; docs/planner-exact.md, "lean tree".
 
 #include <cstdint>
+#include <memory>
+#include <new>
+#include <utility>
 #include <vector>
 
 #include "op_model.hpp"
 
 namespace auvplan::exact {
+
+// Leaves new elements of a vector uninitialised: the inverse's block is written before it is
+// read, and zeroing a fresh block touches every page of it, ~9 us a 4 KiB page fault on the
+// development VM (a G2 root loop's inverse growing to 532 x 532: 5.6 ms).
+template <class T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <class U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
 
 class DenseLp {
  public:
@@ -32,6 +57,17 @@ class DenseLp {
 
   /// Appends rows; each row's activity becomes basic (the basis stays dual feasible).
   void add_rows(const std::vector<SparseRow>& rows);
+  /// A column to append: its cost, finite bounds and (row, value) entries.
+  struct NewColumn {
+    double cost = 0.0;
+    double lower = 0.0;
+    double upper = 1.0;
+    std::vector<std::pair<int, double>> entries;
+  };
+  /// Appends nonbasic columns, each at the bound its reduced cost at the current duals asks
+  /// for (the basis stays dual feasible; a column that improves the LP makes it primal
+  /// infeasible, for the next solve()). Its index follows the columns so far.
+  void add_columns(const std::vector<NewColumn>& columns);
   /// Removes rows whose activities are basic (the basis of the rest stays optimal). False,
   /// and nothing removed, when one of them is nonbasic. `rows` sorted ascending.
   bool delete_rows(const std::vector<int>& rows);
@@ -51,6 +87,8 @@ class DenseLp {
   /// Reduced costs of the columns (min form: >= 0 at lower, <= 0 at upper).
   const double* reduced_costs() const noexcept { return d_.data(); }
   double row_activity(int row) const { return x_[static_cast<std::size_t>(n_ + row)]; }
+  /// The row's dual value as CLP's getRowPrice() gives it: reduced cost = cost - a_j . duals.
+  double row_dual(int row) const { return d_[static_cast<std::size_t>(n_ + row)]; }
   bool row_basic(int row) const { return pos_[static_cast<std::size_t>(n_ + row)] >= 0; }
   /// Where variable v is (v < columns(): a column; columns() + r: row r's activity).
   Place place(int v) const {
@@ -90,7 +128,7 @@ class DenseLp {
   // m_ x m_, row-major with `stride_`: row i for the basic variable at position i, column
   // slot_[r] for row r. The slots [0, active_) hold the rows whose activity is nonbasic;
   // a row whose activity is basic at position i has the column -e_i.
-  std::vector<double> inverse_;
+  std::vector<double, UninitialisedAllocator<double>> inverse_;
   std::vector<int> slot_;      // row -> its column of the inverse
   std::vector<int> slot_row_;  // column of the inverse -> row
   int active_ = 0;
@@ -102,8 +140,9 @@ class DenseLp {
   bool has_pending_ = false;
   // Scratch.
   std::vector<double> row_alpha_, column_alpha_, work_;
-  std::vector<int> candidates_;  // the ratio test's eligible variables
-  std::vector<int> wrong_;       // reduced costs on the wrong side after a pivot
+  std::vector<double> a11_, a11_inverse_;  // refactor(): the block and its inverse
+  std::vector<int> candidates_;            // the ratio test's eligible variables
+  std::vector<int> wrong_;                 // reduced costs on the wrong side after a pivot
   mutable std::vector<std::pair<int, double>> ftran_entries_;  // ftran's column by slot
 };
 

@@ -101,7 +101,7 @@ std::vector<int> CorePricing::pairs_below(double threshold, std::size_t limit) c
 }
 
 void CorePricing::join(const std::vector<int>& pairs, const std::vector<int>& cut_tags,
-                       OsiClpSolverInterface& solver, SearchState& state) {
+                       OsiClpSolverInterface& solver, SearchState& state, DenseLp* dense) {
   if (pairs.empty()) return;
   const auto& cols = model_.columns();
   const auto model_rows = static_cast<int>(model_.rows().size());
@@ -109,6 +109,7 @@ void CorePricing::join(const std::vector<int>& pairs, const std::vector<int>& cu
   std::vector<int> rows;
   std::vector<double> values, lo, hi, obj;
   std::vector<int> added;
+  std::vector<DenseLp::NewColumn> dense_columns;
   for (const int pi : pairs) {
     const Pair& p = model_.pairs()[static_cast<std::size_t>(pi)];
     for (const int c : pair_columns(p)) {
@@ -124,6 +125,15 @@ void CorePricing::join(const std::vector<int>& pairs, const std::vector<int>& cu
         rows.push_back(model_rows + static_cast<int>(k));
         values.push_back(a);
       }
+      if (dense != nullptr) {
+        DenseLp::NewColumn& d = dense_columns.emplace_back();
+        d.cost = -cols[u].weight;
+        d.lower = cols[u].lb;
+        d.upper = cols[u].ub;
+        for (std::size_t e = static_cast<std::size_t>(starts.back()); e < rows.size(); ++e) {
+          d.entries.emplace_back(rows[e], values[e]);
+        }
+      }
       starts.push_back(static_cast<CoinBigIndex>(rows.size()));
       lo.push_back(cols[u].lb);
       hi.push_back(cols[u].ub);
@@ -137,6 +147,7 @@ void CorePricing::join(const std::vector<int>& pairs, const std::vector<int>& cu
   const int first = solver.getNumCols();
   solver.addCols(static_cast<int>(added.size()), starts.data(), rows.data(), values.data(),
                  lo.data(), hi.data(), obj.data());
+  if (dense != nullptr) dense->add_columns(dense_columns);
   for (std::size_t k = 0; k < added.size(); ++k) {
     const int lp = first + static_cast<int>(k);
     solver.setInteger(lp);

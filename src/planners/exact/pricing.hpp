@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "dense_lp.hpp"
 #include "op_model.hpp"
 #include "search_state.hpp"
 #include "separation.hpp"
@@ -44,9 +45,10 @@ class CorePricing {
 
   /// Moves `pairs` into the core and their columns into the LP (`solver`, whose columns are
   /// `state`'s core, rows as in price()) with their coefficients in every row; updates
-  /// `state`'s core map and the separator's columns left out.
+  /// `state`'s core map and the separator's columns left out. With `dense` (the same LP on
+  /// the dense dual simplex), the columns join it too, in the same order.
   void join(const std::vector<int>& pairs, const std::vector<int>& cut_tags,
-            OsiClpSolverInterface& solver, SearchState& state);
+            OsiClpSolverInterface& solver, SearchState& state, DenseLp* dense = nullptr);
 
  private:
   const OpModel& model_;

@@ -1,6 +1,7 @@
 // The dense dual simplex against CLP: the same optimal objective on random bounded LPs of
-// every row type, after bound changes and row additions re-solved from the basis it holds,
-// after removing rows whose activities are basic; an infeasible LP is infeasible.
+// every row type, after bound changes, row and column additions re-solved from the basis it
+// holds, after removing rows whose activities are basic; its row duals price every column
+// to the reduced cost it holds; an infeasible LP is infeasible.
 #include "planners/exact/dense_lp.hpp"
 
 #include <fmt/format.h>
@@ -94,6 +95,19 @@ void expect_same(DenseLp& dense, OsiClpSolverInterface& clp, const std::string& 
   ASSERT_EQ(status == DenseLp::Status::Optimal, clp_optimal) << what;
   if (!clp_optimal) return;
   EXPECT_NEAR(dense.objective(), clp_objective, 1e-6 * (1.0 + std::abs(clp_objective))) << what;
+  // The row duals price the columns as CLP's would: each column's reduced cost, cost minus
+  // its entries times the duals, is the one the LP holds (the sign its bound asks for).
+  std::vector<double> duals(static_cast<std::size_t>(dense.rows()));
+  for (int r = 0; r < dense.rows(); ++r) duals[static_cast<std::size_t>(r)] = dense.row_dual(r);
+  const CoinPackedMatrix* by_column = clp.getMatrixByCol();
+  for (int j = 0; j < dense.columns(); ++j) {
+    const CoinShallowPackedVector v = by_column->getVector(j);
+    double d = clp.getObjCoefficients()[j];
+    for (int k = 0; k < v.getNumElements(); ++k) {
+      d -= v.getElements()[k] * duals[static_cast<std::size_t>(v.getIndices()[k])];
+    }
+    EXPECT_NEAR(d, dense.reduced_costs()[j], 1e-6 * (1.0 + std::abs(d))) << what << " column " << j;
+  }
   // The solution is feasible for the rows and bounds.
   for (int j = 0; j < dense.columns(); ++j) {
     EXPECT_GE(dense.solution()[j], dense.column_lower(j) - 1e-7) << what;
@@ -116,7 +130,7 @@ TEST(DenseLp, MatchesClpOnRandomBoundedLps) {
   int optimal = 0;
   for (std::uint64_t seed = 1; seed <= 60; ++seed) {
     Rng rng(seed);
-    const int n = static_cast<int>(rng.between(3, 40));
+    int n = static_cast<int>(rng.between(3, 40));
     const int m = static_cast<int>(rng.between(1, 30));
     std::vector<double> cost(static_cast<std::size_t>(n)), lower(cost.size(), 0.0),
         upper(cost.size(), 1.0), point(cost.size());
@@ -136,9 +150,10 @@ TEST(DenseLp, MatchesClpOnRandomBoundedLps) {
     expect_same(dense, clp, what);
     if (clp.isProvenOptimal()) ++optimal;
 
-    // A branch-and-bound's changes, each re-solved from the basis the LP holds.
+    // A branch-and-bound's changes (and a pricing's new columns), each re-solved from the
+    // basis the LP holds.
     for (int step = 0; step < 12; ++step) {
-      const auto kind = rng.below(3);
+      const auto kind = rng.below(4);
       if (kind == 0) {
         const int j = static_cast<int>(rng.below(static_cast<std::uint64_t>(n)));
         const double v = rng.chance(0.5) ? 0.0 : upper[static_cast<std::size_t>(j)];
@@ -149,6 +164,26 @@ TEST(DenseLp, MatchesClpOnRandomBoundedLps) {
         const std::vector<SparseRow> more{random_row(rng, n, point)};
         dense.add_rows(more);
         add_rows_to_clp(clp, more);
+      } else if (kind == 3) {
+        // A column over a few of the rows, at 0 in `point` so that later rows stay feasible.
+        DenseLp::NewColumn column;
+        column.cost = rng.uniform(-5.0, 3.0);
+        column.upper = rng.chance(0.2) ? 2.0 : 1.0;
+        std::vector<int> rows_of;
+        std::vector<double> values;
+        for (int r = 0; r < dense.rows(); ++r) {
+          if (!rng.chance(0.3)) continue;
+          const double a = static_cast<double>(rng.between(-3, 4)) + 0.5;
+          column.entries.emplace_back(r, a);
+          rows_of.push_back(r);
+          values.push_back(a);
+        }
+        dense.add_columns({column});
+        clp.addCol(static_cast<int>(rows_of.size()), rows_of.data(), values.data(), 0.0,
+                   column.upper, column.cost);
+        upper.push_back(column.upper);
+        point.push_back(0.0);
+        ++n;
       } else if (dense.solve(100000) == DenseLp::Status::Optimal) {
         std::vector<int> basic;
         for (int r = 0; r < dense.rows(); ++r) {
