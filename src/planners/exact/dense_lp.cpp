@@ -608,10 +608,10 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     // rho first by rows (not slots): one load an entry in the columns' loop.
     const double* rho = inverse_row(r);
     work_.resize(m);
-    for (std::size_t c = 0; c < m; ++c) {
-      work_[c] = rho[slot_[c]];
-      row_alpha_[static_cast<std::size_t>(n_) + c] = -work_[c];
-    }
+    // The nonbasic variables with a nonzero alpha, in index order, are listed (nonzero_):
+    // the ratio test and the reduced costs' update look at no other.
+    nonzero_.clear();
+    for (std::size_t c = 0; c < m; ++c) work_[c] = rho[slot_[c]];
     for (std::size_t j = 0; j < static_cast<std::size_t>(n_); ++j) {
       if (pos_[j] >= 0) {
         row_alpha_[j] = 0.0;
@@ -620,6 +620,12 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
       double s = 0.0;
       for (const auto& [c, a] : column_entries_[j]) s += a * work_[static_cast<std::size_t>(c)];
       row_alpha_[j] = s;
+      if (s != 0.0) nonzero_.push_back(static_cast<int>(j));
+    }
+    for (std::size_t c = 0; c < m; ++c) {
+      const std::size_t v = static_cast<std::size_t>(n_) + c;
+      row_alpha_[v] = -work_[c];
+      if (pos_[v] < 0 && work_[c] != 0.0) nonzero_.push_back(static_cast<int>(v));
     }
     // Harris's two-pass ratio test: the largest step with every reduced cost within the
     // tolerance, then the largest pivot among the ratios within it.
@@ -634,8 +640,9 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
     // takes the first of equal pivots): the second runs over those alone.
     double max_step = -1.0;
     candidates_.clear();
-    for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
-      if (pos_[j] >= 0 || lo_[j] == hi_[j]) continue;
+    for (const int jv : nonzero_) {
+      const auto j = static_cast<std::size_t>(jv);
+      if (lo_[j] == hi_[j]) continue;
       const double t = ratio_of(j, kHarrisTolerance);
       if (t < 0.0) continue;
       candidates_.push_back(static_cast<int>(j));
@@ -683,11 +690,23 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
       if (lo_[j] == hi_[j]) return false;
       return at_upper_[j] == 0 ? d_[j] < -kDualTolerance : d_[j] > kDualTolerance;
     };
+    // Only the reduced costs with a nonzero alpha change. A solve's first pivot and the one
+    // after a refactorisation (which recomputes them all) check every variable's side; after
+    // that the others are on their side still (the wrong ones are moved below).
     wrong_.clear();
-    for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
-      if (pos_[j] >= 0 || j == qu) continue;
-      if (row_alpha_[j] != 0.0) d_[j] -= theta_d * row_alpha_[j];
-      if (wrong_side(j)) wrong_.push_back(static_cast<int>(j));
+    if (it == 0 || fresh) {
+      for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
+        if (pos_[j] >= 0 || j == qu) continue;
+        if (row_alpha_[j] != 0.0) d_[j] -= theta_d * row_alpha_[j];
+        if (wrong_side(j)) wrong_.push_back(static_cast<int>(j));
+      }
+    } else {
+      for (const int jv : nonzero_) {
+        const auto j = static_cast<std::size_t>(jv);
+        if (j == qu) continue;
+        d_[j] -= theta_d * row_alpha_[j];
+        if (wrong_side(j)) wrong_.push_back(static_cast<int>(j));
+      }
     }
     d_[qu] = 0.0;
     d_[lu] = -theta_d;

@@ -143,6 +143,7 @@ class DenseLp {
   std::vector<double> a11_, a11_inverse_;  // refactor(): the block and its inverse
   std::vector<int> candidates_;            // the ratio test's eligible variables
   std::vector<int> wrong_;                 // reduced costs on the wrong side after a pivot
+  std::vector<int> nonzero_;  // nonbasic variables with a nonzero alpha in the pivot row
   mutable std::vector<std::pair<int, double>> ftran_entries_;  // ftran's column by slot
 };
 
