@@ -337,10 +337,13 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   // when the dense LP hands over (too many rows, a failed solve): CLP's loop goes on.
   std::unique_ptr<DenseLp> dense;
   std::vector<SparseRow> pending;  // in the dense LP, not yet in CLP's
-  auto hand_over = [&] {
-    if (!dense) return;
+  auto flush_rows = [&] {
     add_rows(solver, pending);
     pending.clear();
+  };
+  auto hand_over = [&] {
+    if (!dense) return;
+    flush_rows();
     copy_basis(*dense, solver);
     dense.reset();
     solver.resolve();
@@ -457,10 +460,7 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     }
     out.priced += static_cast<std::int64_t>(join.size());
     // CLP takes the new columns' coefficients in every row, so it needs the rows first.
-    if (dense) {
-      add_rows(solver, pending);
-      pending.clear();
-    }
+    if (dense) flush_rows();
     pricing->join(join, tags, solver, *shared, dense.get());
     if (!dense) solver.resolve();
     if (stop.should_stop(0)) {

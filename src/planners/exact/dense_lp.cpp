@@ -85,6 +85,13 @@ double dot(const double* __restrict a, const double* __restrict b, std::size_t m
 
 }  // namespace
 
+void DenseLp::check_bounds(std::size_t column, double lower, double upper) {
+  if (!std::isfinite(lower) || !std::isfinite(upper) || lower > upper) {
+    throw InternalError(fmt::format("DenseLp: column {} has bounds [{}, {}], expected finite",
+                                    column, lower, upper));
+  }
+}
+
 DenseLp::DenseLp(std::vector<double> cost, std::vector<double> lower, std::vector<double> upper)
     : n_(static_cast<int>(cost.size())),
       column_entries_(cost.size()),
@@ -98,10 +105,7 @@ DenseLp::DenseLp(std::vector<double> cost, std::vector<double> lower, std::vecto
   at_upper_.assign(n, 0);
   if (lo_.size() != n || hi_.size() != n) throw InternalError("DenseLp: bounds of another size");
   for (std::size_t j = 0; j < n; ++j) {
-    if (!std::isfinite(lo_[j]) || !std::isfinite(hi_[j]) || lo_[j] > hi_[j]) {
-      throw InternalError(fmt::format("DenseLp: column {} has bounds [{}, {}], expected finite", j,
-                                      lo_[j], hi_[j]));
-    }
+    check_bounds(j, lo_[j], hi_[j]);
     // Dual feasible with no rows: each column at the bound its cost asks for.
     at_upper_[j] = cost_[j] < 0.0 ? 1 : 0;
     x_[j] = at_upper_[j] != 0 ? hi_[j] : lo_[j];
@@ -258,10 +262,7 @@ void DenseLp::add_columns(const std::vector<NewColumn>& columns) {
   for (std::size_t c = 0; c < k; ++c) {
     const NewColumn& col = columns[c];
     const std::size_t j = n + c;
-    if (!std::isfinite(col.lower) || !std::isfinite(col.upper) || col.lower > col.upper) {
-      throw InternalError(fmt::format("DenseLp: column {} has bounds [{}, {}], expected finite", j,
-                                      col.lower, col.upper));
-    }
+    check_bounds(j, col.lower, col.upper);
     cost_[j] = col.cost;
     lo_[j] = col.lower;
     hi_[j] = col.upper;
@@ -277,12 +278,7 @@ void DenseLp::add_columns(const std::vector<NewColumn>& columns) {
     d_[j] = d;
     at_upper_[j] = d < 0.0 ? 1 : 0;
     x_[j] = at_upper_[j] != 0 ? col.upper : col.lower;
-    if (x_[j] == 0.0) continue;
-    pending_.resize(static_cast<std::size_t>(m_), 0.0);
-    for (const auto& [r, a] : entries) {
-      pending_[static_cast<std::size_t>(slot_[static_cast<std::size_t>(r)])] += a * x_[j];
-    }
-    has_pending_ = true;
+    defer_move(j, x_[j]);  // from 0, as if it had been there
   }
 }
 
@@ -415,6 +411,11 @@ void DenseLp::set_column_bounds(int column, double lower, double upper) {
   const double delta = to - x_[j];
   if (delta == 0.0) return;
   x_[j] = to;
+  defer_move(j, delta);
+}
+
+void DenseLp::defer_move(std::size_t j, double delta) {
+  if (delta == 0.0) return;
   pending_.resize(static_cast<std::size_t>(m_), 0.0);
   for (const auto& [r, a] : column_entries_[j]) {
     pending_[static_cast<std::size_t>(slot_[static_cast<std::size_t>(r)])] += a * delta;

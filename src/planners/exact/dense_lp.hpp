@@ -103,12 +103,14 @@ class DenseLp {
   bool refactor();
   void compute_values();
   double column_dot(int j, const double* v) const;
-  void ftran(int j, double* out) const;  // out = B^-1 a_j
-  void move_nonbasic(int j, double to);  // x_j := to, x_B updated
-  void apply_pending();                  // x_B after set_column_bounds' moves
-  void swap_slots(int a, int b);         // two columns of the inverse trade places
-  void make_active(int row);             // row's slot into the active ones
-  void make_inactive(int row);           // and out
+  void ftran(int j, double* out) const;          // out = B^-1 a_j
+  void move_nonbasic(int j, double to);          // x_j := to, x_B updated
+  void apply_pending();                          // x_B after set_column_bounds' moves
+  void defer_move(std::size_t j, double delta);  // column j moved by delta: into pending_
+  static void check_bounds(std::size_t column, double lower, double upper);  // finite, ordered
+  void swap_slots(int a, int b);  // two columns of the inverse trade places
+  void make_active(int row);      // row's slot into the active ones
+  void make_inactive(int row);    // and out
   double* inverse_row(int i) { return &inverse_[static_cast<std::size_t>(i) * stride_]; }
   const double* inverse_row(int i) const {
     return &inverse_[static_cast<std::size_t>(i) * stride_];
