@@ -78,7 +78,8 @@ const CommandRegistration registration{Command{
       args->flags.add_to(sub);
       add_cpu_time_flag(sub, args->flags.cpu_time);
       sub.get_option("--time-limit")
-          ->description("wall-clock limit per run in seconds (-1: none)")
+          ->description(
+              "wall-clock limit per run in seconds (-1: the planner's own end, as in solve)")
           ->capture_default_str();
       return [args] { return run_bench(*args); };
     }}};

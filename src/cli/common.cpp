@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <iostream>
 #include <limits>
 #include <optional>
 
@@ -22,12 +23,25 @@ void PlannerFlags::add_to(CLI::App& app, const std::string& default_planner) {
       ->check(seed_value())
       ->capture_default_str();
   app.add_option("--iterations", iterations, "iteration / generation limit (-1: planner default)");
-  app.add_option("--time-limit", time_limit, "wall-clock limit in seconds (-1: none)")
+  app.add_option("--time-limit", time_limit,
+                 "wall-clock limit in seconds (-1: the planner's own end: auto and ils after "
+                 "their default_time, 1 s; exact when it proves the optimum; ga and pso after "
+                 "their iterations)")
       ->check(seconds_or_none());
   app.add_option("--threads", threads, "worker threads (planners that use them)")
       ->check(CLI::Range(1, 256))
       ->capture_default_str();
-  app.add_option("--param", params, "planner parameter key=value (repeatable; docs/planners.md)");
+  // "--param help" lists the chosen planner's parameters and exits (--planner is parsed first:
+  // CLI11 runs the callbacks in the order the options were added).
+  app.add_option("--param", params,
+                 "planner parameter key=value (repeatable); --param help lists them "
+                 "(docs/parameters.md)")
+      ->each([this](const std::string& value) {
+        if (value != "help") return;
+        const std::string listing = param_listing(auvplan::planner_params(planner));
+        std::cout << planner << " parameters (--param key=value):\n" << listing;
+        throw CLI::Success();
+      });
   add_cost_flags(app, cost);
   app.add_flag("--verbose,-v", verbose, "progress on stderr");
 }

@@ -44,8 +44,13 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
+  } catch (const CLI::Success&) {
+    return kOk;  // a listing such as --param help, printed while parsing
   } catch (const CLI::ParseError& e) {
     std::cerr << "auvplan: error: " << e.what() << " (see --help)\n";
+    return kBadInput;
+  } catch (const InputError& e) {  // e.g. --param help for an unknown planner
+    std::cerr << "auvplan: error: " << e.what() << "\n";
     return kBadInput;
   }
 

@@ -26,6 +26,37 @@ std::string format_range(const ParamSpec& spec) {
                      detail::format_number(spec.hi, spec.type));
 }
 
+std::string param_listing(const std::vector<ParamSpec>& specs) {
+  std::size_t name_width = 4;
+  std::size_t default_width = 7;
+  std::size_t range_width = 5;
+  for (const auto& s : specs) {
+    name_width = std::max(name_width, s.name.size());
+    default_width = std::max(default_width, s.default_value.size());
+    range_width = std::max(range_width, format_range(s).size());
+  }
+  std::string out = fmt::format("{:<{}}  {:<4}  {:<{}}  {:<{}}  {}\n", "name", name_width, "type",
+                                "default", default_width, "range", range_width, "description");
+  for (const auto& s : specs) {
+    out +=
+        fmt::format("{:<{}}  {:<4}  {:<{}}  {:<{}}  {}{}\n", s.name, name_width, to_string(s.type),
+                    s.default_value, default_width, format_range(s), range_width, s.description,
+                    s.level == ParamLevel::Advanced ? " (advanced)" : "");
+  }
+  return out;
+}
+
+std::string param_markdown_table(const std::vector<ParamSpec>& specs) {
+  std::string out = "| name | type | default | range | level | description |\n";
+  out += "|---|---|---|---|---|---|\n";
+  for (const auto& s : specs) {
+    out += fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", s.name, to_string(s.type),
+                       s.default_value, format_range(s),
+                       s.level == ParamLevel::Advanced ? "advanced" : "basic", s.description);
+  }
+  return out;
+}
+
 namespace detail {
 
 std::string format_number(double v, ParamType t) {
@@ -90,37 +121,5 @@ void throw_unknown(const std::string& planner, const std::string& key,
 }
 
 }  // namespace detail
-
-// --- transitional ---
-
-double ParamReader::get_double(const std::string& key, double fallback, double lo, double hi) {
-  used_.push_back(key);
-  const auto it = params_.find(key);
-  return it == params_.end() ? fallback : detail::parse_real(planner_, key, it->second, lo, hi);
-}
-
-std::int64_t ParamReader::get_int(const std::string& key, std::int64_t fallback, std::int64_t lo,
-                                  std::int64_t hi) {
-  used_.push_back(key);
-  const auto it = params_.find(key);
-  return it == params_.end()
-             ? fallback
-             : detail::parse_integer(planner_, key, it->second, static_cast<double>(lo),
-                                     static_cast<double>(hi));
-}
-
-bool ParamReader::get_bool(const std::string& key, bool fallback) {
-  used_.push_back(key);
-  const auto it = params_.find(key);
-  return it == params_.end() ? fallback : detail::parse_boolean(planner_, key, it->second);
-}
-
-void ParamReader::finish() const {
-  for (const auto& [key, value] : params_) {
-    if (std::find(used_.begin(), used_.end(), key) == used_.end()) {
-      detail::throw_unknown(planner_, key, used_);
-    }
-  }
-}
 
 }  // namespace auvplan

@@ -92,7 +92,7 @@ TEST(CliBadInput, PlannerParameterErrorsNameTheCliFlags) {
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.err,
             "auvplan: error: --planner: unknown planner \"magic\"; expected one of: auto, exact, "
-            "ga, pso\n");
+            "ils, ga, pso\n");
 }
 
 TEST(CliBadInput, NewlineInAnIdStaysOnOneLine) {

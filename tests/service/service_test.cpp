@@ -224,7 +224,7 @@ TEST_F(Loopback, BadRequestsNameTheRequestsOwnFieldsNotTheCliFlagsOrTheStateFile
   const std::string plan = fmt::format("/missions/{}/plan", id);
   expect_message(plan, R"({"planner": "magic"})",
                  R"(request body: $.planner: unknown planner "magic"; expected one of: auto, )"
-                 "exact, ga, pso");
+                 "exact, ils, ga, pso");
   expect_message(plan, R"({"planner": "auto", "params": {"pool": -3}})",
                  "request body: $.params.pool: must be in [1, 1000], got -3 (planner auto)");
   expect_message(plan, R"({"planner": "auto", "params": {"pool": "many"}})",

@@ -35,6 +35,12 @@ struct ParamSpec {
 /// "[lo, hi]" (Boolean: "true / false"), with integers printed as integers.
 std::string format_range(const ParamSpec& spec);
 
+/// The parameters as aligned text lines for a terminal (`--param help`).
+std::string param_listing(const std::vector<ParamSpec>& specs);
+/// The parameters as a Markdown table (docs/parameters.md holds one per planner, and a test
+/// checks that each equals this).
+std::string param_markdown_table(const std::vector<ParamSpec>& specs);
+
 namespace detail {
 // Parse one value of the given type; throw PlannerOptionError naming planner and key.
 std::int64_t parse_integer(const std::string& planner, const std::string& key,
@@ -213,23 +219,6 @@ class ParamTable {
   std::string planner_;
   std::vector<Entry> entries_;
   std::vector<std::function<void(const P&)>> checks_;
-};
-
-/// Transitional reader of "key=value" parameters (being replaced by ParamTable).
-class ParamReader {
- public:
-  ParamReader(std::string planner, const PlannerParams& params)
-      : planner_(std::move(planner)), params_(params) {}
-  double get_double(const std::string& key, double fallback, double lo, double hi);
-  std::int64_t get_int(const std::string& key, std::int64_t fallback, std::int64_t lo,
-                       std::int64_t hi);
-  bool get_bool(const std::string& key, bool fallback);
-  void finish() const;
-
- private:
-  std::string planner_;
-  const PlannerParams& params_;
-  std::vector<std::string> used_;
 };
 
 }  // namespace auvplan

@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "auvplan/planners/params.hpp"
 #include "auvplan/planners/planner.hpp"
 
 namespace auvplan {
@@ -17,6 +18,10 @@ struct PlannerInfo {
 
 /// Every registered planner, in a stable order.
 std::vector<PlannerInfo> planner_catalogue();
+
+/// The declared parameters of planner `name`, in declaration order; InputError for an
+/// unknown name.
+std::vector<ParamSpec> planner_params(std::string_view name);
 
 /// Creates planner `name` with `params`; InputError for an unknown name or parameter.
 std::unique_ptr<Planner> make_planner(std::string_view name, const PlannerParams& params = {});

@@ -9,8 +9,8 @@
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/model/profitable_edges.hpp"
-#include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/params.hpp"
+#include "auvplan/planners/search/iterated_local_search.hpp"
 #include "cbc_search.hpp"
 #include "greedy.hpp"
 #include "op_model.hpp"
@@ -56,7 +56,7 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
   bool have_auto = false;
   if (params.warm_start) {
     try {
-      auto planner = make_auto_planner({});
+      auto planner = make_iterated_local_search({});
       StopCondition sub;
       // Automatic: 0.05 ms per edge, within [0.02, 0.5] s (0.1 ms made OPLib n <= 100 prove
       // in a median 0.57 s instead of 0.35 s, and G2 in 1.37 s instead of 1.03 s).
@@ -112,38 +112,65 @@ std::vector<std::uint8_t> start_core(const Mission& mission, const exact::OpMode
 
 }  // namespace
 
+const ParamTable<ExactParams>& exact_param_table() {
+  using P = ExactParams;
+  constexpr ParamLevel A = ParamLevel::Advanced;
+  constexpr std::int64_t kLots = 1000000000;
+  static const ParamTable<P> table =
+      ParamTable<P>("exact")
+          .boolean("warm_start", &P::warm_start, "start from the iterated local search's route")
+          .real("warm_start_time", &P::warm_start_time, -1.0, 3600.0,
+                "seconds of that search (< 0: automatic)")
+          .real("gap", &P::gap, 0.0, 1.0, "stop at this relative gap (0: prove the optimum)")
+          .integer("log", &P::log, 0, 3, "CBC's log level, on stderr")
+          .boolean("heuristics", &P::heuristics, "CBC's own primal heuristics too (guarded)", A)
+          .integer("strong", &P::strong, -1, 100,
+                   "strong-branching candidates (-1: 0, then 10 after escalation)", A)
+          .boolean("best_first", &P::best_first, "open nodes by best bound (else CBC's order)", A)
+          .boolean("rc_fixing", &P::rc_fixing, "fix columns by the root's reduced costs", A)
+          .boolean("cover", &P::cover, "CGL lifted knapsack covers on the budget row", A)
+          .boolean("blossom", &P::blossom, "2-matching (blossom) inequalities", A)
+          .boolean("blossom_exact", &P::blossom_exact, "exact (Gomory-Hu) blossoms at the root", A)
+          .integer("trust", &P::trust, 0, 1000,
+                   "CBC's strong branchings before it trusts pseudo-costs", A)
+          .integer("passes", &P::passes, 1, 1000, "cut passes a tree node", A)
+          .boolean("warm_incumbent", &P::warm_incumbent,
+                   "the warm route is CBC's incumbent (else only a cutoff)", A)
+          .boolean("probe", &P::probe, "fix waypoint variables by probing both values at the root",
+                   A)
+          .boolean("zerohalf", &P::zerohalf, "CGL {0,1/2}-Chvatal-Gomory cuts", A)
+          .boolean("gomory", &P::gomory, "CGL Gomory mixed-integer cuts", A)
+          .integer("y_first", &P::y_first, -1, 1,
+                   "branch on waypoints before travel: 1 yes, 0 no, -1 until escalation", A)
+          .integer("escalate", &P::escalate, 1, kLots, "nodes before the strong-branching search",
+                   A)
+          .integer("blossom_exact_tree", &P::blossom_exact_tree, 0, 1000,
+                   "tree-node passes with exact blossoms", A)
+          .integer("purge_from", &P::purge_from, 1, kLots,
+                   "root rounds after which slack cuts leave the LP every 10 rounds", A)
+          .integer("dense_purge", &P::dense_purge, 0, kLots,
+                   "rows above which the dense root loop drops slack cuts each round (0: never)", A)
+          .boolean("lean", &P::lean,
+                   "the lean tree (one LP solve a node) instead of CBC's, for small models", A)
+          .boolean("lean_dense", &P::lean_dense,
+                   "the lean tree's node LPs on the dense dual simplex (root LP <= 150 rows)", A)
+          .integer("dense_root", &P::dense_root, -1, 1,
+                   "the root's cut loop on the dense dual simplex: 1 always, 0 never, -1 with the "
+                   "lean tree",
+                   A)
+          .integer("core", &P::core, -1, 1000000,
+                   "root LP on every waypoint's `core` most profitable edges, the rest priced in "
+                   "(0: every edge; -1: automatic)",
+                   A)
+          .integer("blossoms_with_gsecs", &P::blossoms_with_gsecs, -1, kLots,
+                   "root rounds after which a round with GSECs also separates blossoms (-1: "
+                   "automatic)",
+                   A);
+  return table;
+}
+
 ExactParams parse_exact_params(const PlannerParams& params) {
-  ParamReader r("exact", params);
-  ExactParams p;
-  p.warm_start = r.get_bool("warm_start", p.warm_start);
-  p.warm_start_time = r.get_double("warm_start_time", p.warm_start_time, -1.0, 3600.0);
-  p.heuristics = r.get_bool("heuristics", p.heuristics);
-  p.strong = r.get_int("strong", p.strong, -1, 100);
-  p.gap = r.get_double("gap", p.gap, 0.0, 1.0);
-  p.log = r.get_int("log", p.log, 0, 3);
-  p.best_first = r.get_bool("best_first", p.best_first);
-  p.rc_fixing = r.get_bool("rc_fixing", p.rc_fixing);
-  p.cover = r.get_bool("cover", p.cover);
-  p.blossom = r.get_bool("blossom", p.blossom);
-  p.blossom_exact = r.get_bool("blossom_exact", p.blossom_exact);
-  p.trust = r.get_int("trust", p.trust, 0, 1000);
-  p.passes = r.get_int("passes", p.passes, 1, 1000);
-  p.warm_incumbent = r.get_bool("warm_incumbent", p.warm_incumbent);
-  p.probe = r.get_bool("probe", p.probe);
-  p.zerohalf = r.get_bool("zerohalf", p.zerohalf);
-  p.gomory = r.get_bool("gomory", p.gomory);
-  p.y_first = r.get_int("y_first", p.y_first, -1, 1);
-  p.escalate = r.get_int("escalate", p.escalate, 1, 1000000000);
-  p.blossom_exact_tree = r.get_int("blossom_exact_tree", p.blossom_exact_tree, 0, 1000);
-  p.purge_from = r.get_int("purge_from", p.purge_from, 1, 1000000000);
-  p.dense_purge = r.get_int("dense_purge", p.dense_purge, 0, 1000000000);
-  p.lean = r.get_bool("lean", p.lean);
-  p.lean_dense = r.get_bool("lean_dense", p.lean_dense);
-  p.dense_root = r.get_int("dense_root", p.dense_root, -1, 1);
-  p.core = r.get_int("core", p.core, -1, 1000000);
-  p.blossoms_with_gsecs = r.get_int("blossoms_with_gsecs", p.blossoms_with_gsecs, -1, 1000000000);
-  r.finish();
-  return p;
+  return exact_param_table().parse(params);
 }
 
 SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& stop,

@@ -1,11 +1,12 @@
 #include "auvplan/planners/paper/ga_planner.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <numeric>
 #include <vector>
 
 #include "auvplan/model/rng.hpp"
-#include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/paper/ga_operators.hpp"
 #include "auvplan/planners/paper/priority_decoder.hpp"
 #include "auvplan/planners/paper/route_evaluator.hpp"
@@ -16,23 +17,41 @@ namespace auvplan {
 
 using paper::Chromosome;
 
-GaParams parse_ga_params(const PlannerParams& params) {
-  ParamReader r("ga", params);
-  GaParams p;
-  p.population = r.get_int("population", p.population, 2, 100000);
-  p.iterations = r.get_int("iterations", p.iterations, 0, 1000000000);
-  p.crossover_rate = r.get_double("crossover_rate", p.crossover_rate, 0.0, 1.0);
-  p.mix = r.get_double("mix", p.mix, 0.0, 1.0);
-  p.inversion_rate = r.get_double("inversion_rate", p.inversion_rate, 0.0, 1.0);
-  p.insertion_rate = r.get_double("insertion_rate", p.insertion_rate, 0.0, 1.0);
-  p.swap_rate = r.get_double("swap_rate", p.swap_rate, 0.0, 1.0);
-  p.elite = r.get_int("elite", p.elite, 0, p.population - 1);
-  p.stall = r.get_int("stall", p.stall, 0, 1000000000);
-  p.immigrants = r.get_double("immigrants", p.immigrants, 0.0, 1.0);
-  p.init_attempts = r.get_int("init_attempts", p.init_attempts, 1, 10000);
-  r.finish();
-  return p;
+const ParamTable<GaParams>& ga_param_table() {
+  static const ParamTable<GaParams> table =
+      ParamTable<GaParams>("ga")
+          .integer("population", &GaParams::population, 2, 100000, "chromosomes a generation")
+          .integer("iterations", &GaParams::iterations, 0, 1000000000,
+                   "generations when the stop condition sets none (0: none)")
+          .real("crossover_rate", &GaParams::crossover_rate, 0.0, 1.0,
+                "probability that a selected pair is recombined")
+          .real("mix", &GaParams::mix, 0.0, 1.0, "uniform crossover: a gene's swap probability")
+          .real("inversion_rate", &GaParams::inversion_rate, 0.0, 1.0,
+                "probability that an offspring gets an inversion")
+          .real("insertion_rate", &GaParams::insertion_rate, 0.0, 1.0,
+                "probability that an offspring gets an insertion (one gene moved)")
+          .real("swap_rate", &GaParams::swap_rate, 0.0, 1.0,
+                "probability that an offspring gets a swap of two genes")
+          .integer("elite", &GaParams::elite, 0, 100000 - 1,
+                   "best chromosomes copied unchanged (at most population - 1)")
+          .integer("stall", &GaParams::stall, 0, 1000000000,
+                   "generations without a better best cost that end the run (0: off)")
+          .real("immigrants", &GaParams::immigrants, 0.0, 1.0,
+                "share of each generation drawn fresh from the decoder")
+          .integer("init_attempts", &GaParams::init_attempts, 1, 10000,
+                   "decoder draws an initial chromosome may take to be structurally valid",
+                   ParamLevel::Advanced)
+          .check([](const GaParams& p) {
+            if (p.elite > p.population - 1) {
+              throw PlannerOptionError("ga", "elite",
+                                       fmt::format("must be in [0, population - 1 = {}], got {}",
+                                                   p.population - 1, p.elite));
+            }
+          });
+  return table;
 }
+
+GaParams parse_ga_params(const PlannerParams& params) { return ga_param_table().parse(params); }
 
 SolveResult GaPlanner::solve(const Mission& mission, const StopCondition& stop,
                              const SolveOptions& options) {

@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "auvplan/model/rng.hpp"
-#include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/paper/priority_decoder.hpp"
 #include "auvplan/planners/paper/route_evaluator.hpp"
 #include "auvplan/planners/params.hpp"
@@ -12,22 +11,29 @@
 
 namespace auvplan {
 
-PsoParams parse_pso_params(const PlannerParams& params) {
-  ParamReader r("pso", params);
-  PsoParams p;
-  p.particles = r.get_int("particles", p.particles, 2, 100000);
-  p.iterations = r.get_int("iterations", p.iterations, 0, 1000000000);
-  p.w = r.get_double("w", p.w, 0.0, 2.0);
-  p.w_damp = r.get_double("w_damp", p.w_damp, 0.5, 1.0);
-  p.c1 = r.get_double("c1", p.c1, 0.0, 4.0);
-  p.c2 = r.get_double("c2", p.c2, 0.0, 4.0);
-  p.position_bound = r.get_double("position_bound", p.position_bound, 1e-9, 1e6);
-  p.init_velocity = r.get_double("init_velocity", p.init_velocity, 0.0, 1e6);
-  p.max_velocity = r.get_double("max_velocity", p.max_velocity, 0.0, 1e6);
-  p.stall = r.get_int("stall", p.stall, 0, 1000000000);
-  r.finish();
-  return p;
+const ParamTable<PsoParams>& pso_param_table() {
+  static const ParamTable<PsoParams> table =
+      ParamTable<PsoParams>("pso")
+          .integer("particles", &PsoParams::particles, 2, 100000, "swarm size")
+          .integer("iterations", &PsoParams::iterations, 0, 1000000000,
+                   "iterations when the stop condition sets none (0: none)")
+          .real("w", &PsoParams::w, 0.0, 2.0, "inertia weight omega of eq. 8")
+          .real("w_damp", &PsoParams::w_damp, 0.5, 1.0,
+                "omega is multiplied by this each iteration")
+          .real("c1", &PsoParams::c1, 0.0, 4.0, "cognitive acceleration of eq. 8")
+          .real("c2", &PsoParams::c2, 0.0, 4.0, "social acceleration of eq. 8")
+          .real("position_bound", &PsoParams::position_bound, 1e-9, 1e6,
+                "positions clamped to [-b, b] (the paper: 100)", ParamLevel::Advanced)
+          .real("init_velocity", &PsoParams::init_velocity, 0.0, 1e6,
+                "initial velocities drawn in [-v, v] (the paper: 20)", ParamLevel::Advanced)
+          .real("max_velocity", &PsoParams::max_velocity, 0.0, 1e6,
+                "a velocity's clamp per dimension (0: none)", ParamLevel::Advanced)
+          .integer("stall", &PsoParams::stall, 0, 1000000000,
+                   "iterations without a better global best that end the run (0: off)");
+  return table;
 }
+
+PsoParams parse_pso_params(const PlannerParams& params) { return pso_param_table().parse(params); }
 
 SolveResult PsoPlanner::solve(const Mission& mission, const StopCondition& stop,
                               const SolveOptions& options) {

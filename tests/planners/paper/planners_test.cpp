@@ -11,7 +11,6 @@
 #include "auvplan/eval/metrics.hpp"
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
-#include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/paper/ga_planner.hpp"
 #include "auvplan/planners/paper/pso_planner.hpp"
 #include "auvplan/planners/registry.hpp"

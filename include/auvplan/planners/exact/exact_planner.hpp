@@ -4,8 +4,10 @@
 // parameters: docs/planner-exact.md.
 
 #include <cstdint>
+#include <memory>
 #include <string_view>
 
+#include "auvplan/planners/params.hpp"
 #include "auvplan/planners/planner.hpp"
 
 namespace auvplan {
@@ -63,8 +65,12 @@ struct ExactParams {
   std::int64_t blossoms_with_gsecs = -1;
 };
 
+/// The exact planner's declared parameters (docs/parameters.md).
+const ParamTable<ExactParams>& exact_param_table();
 /// Reads ExactParams; InputError for unknown keys or out-of-range values.
 ExactParams parse_exact_params(const PlannerParams& params);
+/// "exact" for the registry.
+std::unique_ptr<Planner> make_exact_planner(const PlannerParams& params);
 
 class ExactPlanner final : public Planner {
  public:

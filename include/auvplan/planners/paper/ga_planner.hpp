@@ -4,13 +4,15 @@
 // crossover and inversion / insertion / swap mutation with validation, elitism.
 
 #include <cstdint>
+#include <memory>
 #include <string_view>
 
+#include "auvplan/planners/params.hpp"
 #include "auvplan/planners/planner.hpp"
 
 namespace auvplan {
 
-/// GA parameters (`--param key=value`); defaults and bounds in docs/planners-paper.md.
+/// GA parameters (`--param key=value`), declared in ga_param_table() (docs/parameters.md).
 struct GaParams {
   std::int64_t population = 100;  ///< chromosomes per generation, [2, 100000]
   std::int64_t iterations = 250;  ///< generations when the StopCondition sets none; 0: none
@@ -26,8 +28,12 @@ struct GaParams {
                                     ///< structurally valid route, [1, 10000]
 };
 
+/// The GA's declared parameters (names, bounds, descriptions; defaults from GaParams{}).
+const ParamTable<GaParams>& ga_param_table();
 /// Parses `params` (unknown keys and out-of-range values are InputErrors).
 GaParams parse_ga_params(const PlannerParams& params);
+/// "ga" for the registry.
+std::unique_ptr<Planner> make_ga_planner(const PlannerParams& params);
 
 class GaPlanner final : public Planner {
  public:

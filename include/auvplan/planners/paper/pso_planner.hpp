@@ -3,13 +3,15 @@
 // particles are priority vectors decoded into routes by PriorityDecoder.
 
 #include <cstdint>
+#include <memory>
 #include <string_view>
 
+#include "auvplan/planners/params.hpp"
 #include "auvplan/planners/planner.hpp"
 
 namespace auvplan {
 
-/// PSO parameters (`--param key=value`); defaults and bounds in docs/planners-paper.md.
+/// PSO parameters (`--param key=value`), declared in pso_param_table() (docs/parameters.md).
 struct PsoParams {
   std::int64_t particles = 100;   ///< swarm size, [2, 100000]
   std::int64_t iterations = 250;  ///< when the StopCondition sets none; 0: none, [0, 1e9]
@@ -24,8 +26,12 @@ struct PsoParams {
                                   ///< G_best, 0: off, [0, 1e9]
 };
 
+/// The PSO's declared parameters (names, bounds, descriptions; defaults from PsoParams{}).
+const ParamTable<PsoParams>& pso_param_table();
 /// Parses `params` (unknown keys and out-of-range values are InputErrors).
 PsoParams parse_pso_params(const PlannerParams& params);
+/// "pso" for the registry.
+std::unique_ptr<Planner> make_pso_planner(const PlannerParams& params);
 
 class PsoPlanner final : public Planner {
  public:

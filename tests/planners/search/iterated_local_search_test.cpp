@@ -1,6 +1,6 @@
 // The auto planner against exhaustive enumeration, and its contract: validated routes,
 // transit legs, directed times, warm start, determinism, infeasible missions, parameters.
-#include "auvplan/planners/search/auto_planner.hpp"
+#include "auvplan/planners/search/iterated_local_search.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,6 @@
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
-#include "auvplan/planners/factories.hpp"
 #include "planners/search/search_fixtures.hpp"
 
 namespace auvplan::search {
@@ -22,7 +21,7 @@ using testing::RandomMissionOptions;
 SolveResult solve(const Mission& m, std::int64_t iterations, std::uint64_t seed = 1,
                   int threads = 1, std::optional<Route> warm = std::nullopt,
                   const PlannerParams& params = {}) {
-  auto planner = make_auto_planner(params);
+  auto planner = make_iterated_local_search(params);
   StopCondition stop;
   stop.with_max_iterations(iterations);
   SolveOptions o;
@@ -64,15 +63,15 @@ void expect_optimal(const RandomMissionOptions& o, int count, std::uint64_t salt
   EXPECT_LE(missed, misses) << "salt " << salt;
 }
 
-TEST(AutoPlanner, PathWithEdgeTasksIsOptimal) { expect_optimal({}, 30, 1); }
+TEST(IteratedLocalSearch, PathWithEdgeTasksIsOptimal) { expect_optimal({}, 30, 1); }
 
-TEST(AutoPlanner, ClosedTourIsOptimal) {
+TEST(IteratedLocalSearch, ClosedTourIsOptimal) {
   RandomMissionOptions o;
   o.tour = true;
   expect_optimal(o, 30, 2);
 }
 
-TEST(AutoPlanner, SparseGraphIsOptimal) {
+TEST(IteratedLocalSearch, SparseGraphIsOptimal) {
   RandomMissionOptions o;
   o.waypoints = 8;
   o.density = 0.45;
@@ -85,7 +84,7 @@ TEST(AutoPlanner, SparseGraphIsOptimal) {
 // paths of 2-3 waypoints inserted into a leg or replacing 1-2 waypoints, and on dropping
 // runs whose ends are joined. Known misses: 4 and 2 of 20 (10 and 4 before those moves),
 // local optima that even 600 iterations do not leave.
-TEST(AutoPlanner, VerySparseGraphsAreNearlyOptimal) {
+TEST(IteratedLocalSearch, VerySparseGraphsAreNearlyOptimal) {
   RandomMissionOptions o;
   o.waypoints = 11;
   o.density = 0.3;
@@ -96,7 +95,7 @@ TEST(AutoPlanner, VerySparseGraphsAreNearlyOptimal) {
   expect_optimal(o, 20, 15, 2, {}, 600);
 }
 
-TEST(AutoPlanner, NodeAndEdgeProfitsAreOptimal) {
+TEST(IteratedLocalSearch, NodeAndEdgeProfitsAreOptimal) {
   RandomMissionOptions o;
   o.node_tasks = true;
   expect_optimal(o, 30, 5);
@@ -107,7 +106,7 @@ TEST(AutoPlanner, NodeAndEdgeProfitsAreOptimal) {
 
 // Moves on runs of two waypoints are automatic with edge profits only: forced on and off
 // they must still give valid, optimal routes everywhere.
-TEST(AutoPlanner, RunMovesOnAndOffAreOptimal) {
+TEST(IteratedLocalSearch, RunMovesOnAndOffAreOptimal) {
   RandomMissionOptions o;
   expect_optimal(o, 20, 11, 0, {{"run_moves", "0"}});
   o.node_tasks = true;
@@ -120,7 +119,7 @@ TEST(AutoPlanner, RunMovesOnAndOffAreOptimal) {
   expect_optimal(o, 20, 13, 0, {{"run_moves", "1"}});
 }
 
-TEST(AutoPlanner, TransitLegsAreOptimal) {
+TEST(IteratedLocalSearch, TransitLegsAreOptimal) {
   RandomMissionOptions o;
   o.allow_transit = true;
   o.waypoints = 6;
@@ -129,7 +128,7 @@ TEST(AutoPlanner, TransitLegsAreOptimal) {
   expect_optimal(o, 20, 8);
 }
 
-TEST(AutoPlanner, DirectedTimesAreOptimal) {
+TEST(IteratedLocalSearch, DirectedTimesAreOptimal) {
   RandomMissionOptions o;
   o.directed = true;
   // Known miss: mission 29 has a local optimum (12.75 vs 13.12) the search does not leave.
@@ -142,7 +141,7 @@ TEST(AutoPlanner, DirectedTimesAreOptimal) {
 
 /// w0 -> w1 -> w2 on a line, 100 s a leg; the long task on w0-w1 does not fit, so the
 /// vehicle must pass that leg in transit to do the task on w1-w2.
-TEST(AutoPlanner, PassesThroughInTransitWhenTheTaskDoesNotFit) {
+TEST(IteratedLocalSearch, PassesThroughInTransitWhenTheTaskDoesNotFit) {
   MissionSpec s;
   s.source = "test";
   s.speed = 1.0;
@@ -170,7 +169,7 @@ TEST(AutoPlanner, PassesThroughInTransitWhenTheTaskDoesNotFit) {
   EXPECT_DOUBLE_EQ(v.travel_time, 300.0);
 }
 
-TEST(AutoPlanner, NeverMarksTransitWithoutAllowTransit) {
+TEST(IteratedLocalSearch, NeverMarksTransitWithoutAllowTransit) {
   RandomMissionOptions o;
   o.waypoints = 10;
   for (std::uint64_t k = 0; k < 10; ++k) {
@@ -180,7 +179,7 @@ TEST(AutoPlanner, NeverMarksTransitWithoutAllowTransit) {
   }
 }
 
-TEST(AutoPlanner, WarmStartIsRepairedAndNeverWorsened) {
+TEST(IteratedLocalSearch, WarmStartIsRepairedAndNeverWorsened) {
   RandomMissionOptions o;
   o.waypoints = 12;
   o.budget_share = 0.3;
@@ -208,7 +207,7 @@ TEST(AutoPlanner, WarmStartIsRepairedAndNeverWorsened) {
   }
 }
 
-TEST(AutoPlanner, WarmStartedPoolGrowsFromASingleRoute) {
+TEST(IteratedLocalSearch, WarmStartedPoolGrowsFromASingleRoute) {
   // Warm-started, the pool holds the warm route alone for `warm_grow` iterations: a run
   // shorter than that is plain ILS (pool 1), and a pool filled at once is another search.
   const Mission m = thirty_waypoints(4343);
@@ -226,10 +225,10 @@ TEST(AutoPlanner, WarmStartedPoolGrowsFromASingleRoute) {
     ASSERT_TRUE(validate(m, r->route).ok()) << validate(m, r->route).summary();
     EXPECT_GE(validate(m, r->route).weight, validate(m, first.route).weight - 1e-9);
   }
-  EXPECT_THROW(make_auto_planner({{"warm_grow", "-1"}}), InputError);
+  EXPECT_THROW(make_iterated_local_search({{"warm_grow", "-1"}}), InputError);
 }
 
-TEST(AutoPlanner, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
+TEST(IteratedLocalSearch, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
   // The set-up and the first local search check the clock: a run whose cancel flag is
   // already set does no iteration and returns the repaired warm start (or the start route).
   const Mission m = thirty_waypoints(4242);
@@ -238,7 +237,7 @@ TEST(AutoPlanner, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
   all.nodes.push_back(m.destination());
   std::atomic<bool> cancel{true};
   for (const bool warm : {true, false}) {
-    auto planner = make_auto_planner({});
+    auto planner = make_iterated_local_search({});
     StopCondition stop;
     stop.with_cancel_flag(&cancel);
     SolveOptions opts;
@@ -250,7 +249,7 @@ TEST(AutoPlanner, CancelledBeforeTheStartStillReturnsAFeasibleRoute) {
   }
 }
 
-TEST(AutoPlanner, AnIterationLimitOfZeroStillSearchesTheStartRoute) {
+TEST(IteratedLocalSearch, AnIterationLimitOfZeroStillSearchesTheStartRoute) {
   // Limits on iterations are judged between iterations: with 0 the planner still returns
   // its start after a full local search; only a cancel flag or the clock interrupts one.
   const Mission m = thirty_waypoints(4545);
@@ -276,7 +275,7 @@ TEST(AutoPlanner, AnIterationLimitOfZeroStillSearchesTheStartRoute) {
   EXPECT_TRUE(late.interrupted());
 }
 
-TEST(AutoPlanner, SameSeedAndThreadsGiveTheSameRoute) {
+TEST(IteratedLocalSearch, SameSeedAndThreadsGiveTheSameRoute) {
   RandomMissionOptions o;
   o.waypoints = 30;
   o.budget_share = 0.25;
@@ -291,7 +290,7 @@ TEST(AutoPlanner, SameSeedAndThreadsGiveTheSameRoute) {
   }
 }
 
-TEST(AutoPlanner, ConvergenceIsMinusTheBestWeightAndNeverWorsens) {
+TEST(IteratedLocalSearch, ConvergenceIsMinusTheBestWeightAndNeverWorsens) {
   RandomMissionOptions o;
   o.waypoints = 25;
   const Mission m = random_mission(43, o);
@@ -303,7 +302,7 @@ TEST(AutoPlanner, ConvergenceIsMinusTheBestWeightAndNeverWorsens) {
   EXPECT_NEAR(-r.convergence.back(), validate(m, r.route).weight, 1e-9);
 }
 
-TEST(AutoPlanner, NoRouteFitsIsInfeasible) {
+TEST(IteratedLocalSearch, NoRouteFitsIsInfeasible) {
   RandomMissionOptions o;
   o.budget_share = 0.001;
   const Mission m = random_mission(44, o);
@@ -316,7 +315,7 @@ TEST(AutoPlanner, NoRouteFitsIsInfeasible) {
   EXPECT_EQ(t.status, SolveStatus::Infeasible);
 }
 
-TEST(AutoPlanner, NoRouteExistsIsInfeasible) {
+TEST(IteratedLocalSearch, NoRouteExistsIsInfeasible) {
   MissionSpec s;
   s.source = "test";
   s.speed = 1.0;
@@ -339,7 +338,7 @@ TEST(AutoPlanner, NoRouteExistsIsInfeasible) {
   EXPECT_EQ(tour.status, SolveStatus::Infeasible);
 }
 
-TEST(AutoPlanner, FollowsAPathThroughASparseGraph) {
+TEST(IteratedLocalSearch, FollowsAPathThroughASparseGraph) {
   // A chain w0 - w1 - ... - w5 and nothing else: the only route is the chain.
   MissionSpec s;
   s.source = "test";
@@ -360,40 +359,40 @@ TEST(AutoPlanner, FollowsAPathThroughASparseGraph) {
   EXPECT_EQ(r.route.nodes, (std::vector<NodeIndex>{0, 1, 2, 3, 4, 5}));
 }
 
-TEST(AutoPlanner, StopsWithoutLimitsAndHonoursATimeLimit) {
+TEST(IteratedLocalSearch, StopsWithoutLimitsAndHonoursATimeLimit) {
   RandomMissionOptions o;
   o.waypoints = 20;
   const Mission m = random_mission(46, o);
-  auto planner = make_auto_planner({{"stall", "50"}});
+  auto planner = make_iterated_local_search({{"stall", "50"}});
   const SolveResult r = planner->solve(m, StopCondition{}, SolveOptions{});
   EXPECT_TRUE(r.found_feasible);
   EXPECT_GE(r.iterations, 50);
   StopCondition stop;
   stop.with_time_limit(0.05);
-  const SolveResult timed = make_auto_planner({})->solve(m, stop, SolveOptions{});
+  const SolveResult timed = make_iterated_local_search({})->solve(m, stop, SolveOptions{});
   EXPECT_TRUE(validate(m, timed.route).ok());
 }
 
-TEST(AutoPlanner, RejectsUnknownAndOutOfRangeParameters) {
-  EXPECT_THROW(make_auto_planner({{"colour", "blue"}}), InputError);
-  EXPECT_THROW(make_auto_planner({{"pool", "0"}}), InputError);
-  EXPECT_THROW(make_auto_planner({{"accept", "x"}}), InputError);
-  EXPECT_NO_THROW(make_auto_planner({{"pool", "2"}, {"neighbours", "5"}, {"rate", "0"}}));
-  EXPECT_THROW(make_auto_planner({{"or_opt", "9"}}), InputError);
-  EXPECT_THROW(make_auto_planner({{"or_opt", "-2"}}), InputError);
-  EXPECT_EQ(search::AutoParams::parse({}).or_opt, -1);  // automatic
-  EXPECT_EQ(search::AutoParams::parse({{"or_opt", "0"}}).or_opt, 0);
+TEST(IteratedLocalSearch, RejectsUnknownAndOutOfRangeParameters) {
+  EXPECT_THROW(make_iterated_local_search({{"colour", "blue"}}), InputError);
+  EXPECT_THROW(make_iterated_local_search({{"pool", "0"}}), InputError);
+  EXPECT_THROW(make_iterated_local_search({{"accept", "x"}}), InputError);
+  EXPECT_NO_THROW(make_iterated_local_search({{"pool", "2"}, {"neighbours", "5"}, {"rate", "0"}}));
+  EXPECT_THROW(make_iterated_local_search({{"or_opt", "9"}}), InputError);
+  EXPECT_THROW(make_iterated_local_search({{"or_opt", "-2"}}), InputError);
+  EXPECT_EQ(search::IlsParams::parse({}).or_opt, -1);  // automatic
+  EXPECT_EQ(search::IlsParams::parse({{"or_opt", "0"}}).or_opt, 0);
 }
 
-TEST(AutoPlanner, NeighbourListsStillGiveValidRoutes) {
+TEST(IteratedLocalSearch, NeighbourListsStillGiveValidRoutes) {
   RandomMissionOptions o;
   o.waypoints = 40;
   o.budget_share = 0.3;
   for (const bool tour : {false, true}) {
     o.tour = tour;
     const Mission m = random_mission(47, o);
-    auto planner =
-        make_auto_planner({{"neighbours", "5"}, {"reorder_neighbours", "4"}, {"pool", "2"}});
+    auto planner = make_iterated_local_search(
+        {{"neighbours", "5"}, {"reorder_neighbours", "4"}, {"pool", "2"}});
     StopCondition stop;
     stop.with_max_iterations(50);
     const SolveResult r = planner->solve(m, stop, SolveOptions{});

@@ -1,4 +1,4 @@
-#include "auvplan/planners/merge/merging_planner.hpp"
+#include "auvplan/planners/merge/tour_merging_planner.hpp"
 
 #include <fmt/format.h>
 
@@ -16,7 +16,7 @@
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/model/rng.hpp"
-#include "auvplan/planners/factories.hpp"
+#include "auvplan/planners/exact/exact_planner.hpp"
 #include "auvplan/planners/merge/union_mission.hpp"
 #include "auvplan/planners/params.hpp"
 
@@ -61,7 +61,7 @@ struct MergeChain {
 // or the merge ends.
 class SearchBesideRoot {
  public:
-  SearchBesideRoot(search::AutoPlanner& ils, const Mission& sub, const Route& from,
+  SearchBesideRoot(search::IteratedLocalSearch& ils, const Mission& sub, const Route& from,
                    const StopCondition& stop, std::uint64_t seed) {
     const double seconds = stop.has_time_limit() ? std::max(0.0, stop.remaining()) : 1.0;
     thread_ = std::jthread([this, &ils, &sub, from, &stop, seconds, seed] {
@@ -114,7 +114,7 @@ struct ChainPlan {
   Pricing price = Pricing::None;
   int threads = 1;  ///< the lean tree's threads
   /// The ILS that searches the union beside each root loop (with threads >= 2), or none.
-  search::AutoPlanner* beside_root = nullptr;
+  search::IteratedLocalSearch* beside_root = nullptr;
   std::string label;  ///< the start of its --verbose lines
 };
 
@@ -186,34 +186,64 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
   return chain;
 }
 
-}  // namespace
-
-MergeParams MergeParams::parse(const PlannerParams& params) {
-  ParamReader in("auto", params);
-  MergeParams p;
-  p.merge = static_cast<int>(in.get_int("merge", p.merge, -1, 1));
-  p.starts = static_cast<int>(in.get_int("starts", p.starts, 2, 64));
-  p.start_share = in.get_double("start_share", p.start_share, -1.0, 0.9);
-  if (p.start_share != -1.0 && p.start_share < 0.01) {
-    throw PlannerOptionError(
-        "auto", "start_share",
-        fmt::format("must be -1 (automatic) or in [0.01, 0.9], got {}", p.start_share));
-  }
-  p.merge_share = in.get_double("merge_share", p.merge_share, 0.01, 1.0);
-  p.widen = static_cast<int>(in.get_int("widen", p.widen, 0, 100000));
-  p.lean = in.get_int("lean", p.lean ? 1 : 0, 0, 1) != 0;
-  p.side = in.get_int("side", p.side ? 1 : 0, 0, 1) != 0;
-  p.tree = in.get_int("tree", p.tree ? 1 : 0, 0, 1) != 0;
-  p.first_widen = static_cast<int>(in.get_int("first_widen", p.first_widen, -1, 100000));
-  p.root_search = in.get_int("root_search", p.root_search ? 1 : 0, 0, 1) != 0;
-  p.price = static_cast<int>(in.get_int("price", p.price, -1, 2));
-  p.search = search::AutoParams::read(in);
-  in.finish();
-  return p;
+// A result of the search alone, reported as the planner the user asked for.
+SolveResult as_auto(SolveResult result) {
+  result.planner = "auto";
+  return result;
 }
 
-StartPlan plan_starts(std::size_t edges, double budget, const MergeParams& params, int least_count,
-                      int threads) {
+}  // namespace
+
+const ParamTable<TourMergingParams>& tour_merging_param_table() {
+  using P = TourMergingParams;
+  static const ParamTable<P> table =
+      ParamTable<P>("auto")
+          .integer("merge", &P::merge, -1, 1,
+                   "tour merging: 1 on, 0 off (the search alone); -1: on for missions it suits")
+          .integer("starts", &P::starts, 2, 64, "independent searches before the merge")
+          .real("start_share", &P::start_share, -1.0, 0.9,
+                "least share of the budget the starts take, in [0.01, 0.9] (-1: automatic)",
+                ParamLevel::Advanced)
+          .real("merge_share", &P::merge_share, 0.01, 1.0, "most of the budget the merge takes",
+                ParamLevel::Advanced)
+          .integer("widen", &P::widen, 0, 100000,
+                   "edges a waypoint a proven union is widened by, then twice as many (0: none)",
+                   ParamLevel::Advanced)
+          .boolean("lean", &P::lean, "the merges' tree: the exact planner's lean tree (else CBC's)",
+                   ParamLevel::Advanced)
+          .boolean("side", &P::side,
+                   "with tree off and two threads, a second chain of merges beside the first",
+                   ParamLevel::Advanced)
+          .boolean("tree", &P::tree, "with two or more threads, the merges' tree on all of them",
+                   ParamLevel::Advanced)
+          .integer("first_widen", &P::first_widen, -1, 100000,
+                   "the first merge's union widened by this many edges a waypoint (-1: automatic)",
+                   ParamLevel::Advanced)
+          .boolean("root_search", &P::root_search,
+                   "the search runs on the union beside a merge's root loop (two or more threads)",
+                   ParamLevel::Advanced)
+          .integer("price", &P::price, -1, 2,
+                   "merges priced: 0 on the union alone, 1 on the mission, 2 on the union and the "
+                   "edges that raise its LP (-1: automatic)",
+                   ParamLevel::Advanced)
+          .include(
+              search::ils_param_table(), [](auto& p) -> auto& { return p.search; })
+          .check([](const P& p) {
+            if (p.start_share != -1.0 && p.start_share < 0.01) {
+              throw PlannerOptionError(
+                  "auto", "start_share",
+                  fmt::format("must be -1 (automatic) or in [0.01, 0.9], got {}", p.start_share));
+            }
+          });
+  return table;
+}
+
+TourMergingParams TourMergingParams::parse(const PlannerParams& params) {
+  return tour_merging_param_table().parse(params);
+}
+
+StartPlan plan_starts(std::size_t edges, double budget, const TourMergingParams& params,
+                      int least_count, int threads) {
   const double share = params.starts_share(threads);
   // A start shorter than a few first local searches returns the start route barely
   // searched: fewer starts then, each of at least kStartSecondsPerEdge per edge.
@@ -230,12 +260,12 @@ StartPlan plan_starts(std::size_t edges, double budget, const MergeParams& param
   return plan;
 }
 
-double MergingPlanner::budget(const StopCondition& stop) const {
+double TourMergingPlanner::budget(const StopCondition& stop) const {
   return stop.has_time_limit() ? stop.time_limit() : params_.search.default_time;
 }
 
-bool MergingPlanner::merges(const Mission& mission, const StopCondition& stop,
-                            const SolveOptions& options) const {
+bool TourMergingPlanner::merges(const Mission& mission, const StopCondition& stop,
+                                const SolveOptions& options) const {
   if (params_.merge == 0 || stop.max_iterations() >= 0) return false;
   if (params_.merge == 1) return true;
   // Without a time limit but with a stall limit the ILS alone decides when to stop.
@@ -248,9 +278,9 @@ bool MergingPlanner::merges(const Mission& mission, const StopCondition& stop,
          search::has_edge_profits(mission);
 }
 
-SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& stop,
-                                  const SolveOptions& options) {
-  if (!merges(mission, stop, options)) return ils_.solve(mission, stop, options);
+SolveResult TourMergingPlanner::solve(const Mission& mission, const StopCondition& stop,
+                                      const SolveOptions& options) {
+  if (!merges(mission, stop, options)) return as_auto(ils_.solve(mission, stop, options));
 
   const double budget = this->budget(stop);
   auto until = [&](double seconds) {
@@ -292,7 +322,7 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     append_convergence(result.convergence, run.convergence);
     if (!run.found_feasible) {
       // No route fits (proven or not): every start would say the same.
-      if (k == 0) return run;
+      if (k == 0) return as_auto(run);
       continue;
     }
     consider(run.route);
@@ -300,7 +330,8 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
     routes.push_back(run.route);
     if (stop.should_stop(0, 0, best_report->weight)) break;
   }
-  if (!best_report) return ils_.solve(mission, stop, options);  // cannot happen: k = 0 returned
+  if (!best_report)
+    return as_auto(ils_.solve(mission, stop, options));  // cannot happen: k = 0 returned
   const double after_starts = best_report->weight;
 
   // 2. The merge: the exact planner on the union of the routes' edges, warm-started with
@@ -391,8 +422,8 @@ SolveResult MergingPlanner::solve(const Mission& mission, const StopCondition& s
 
 }  // namespace merge
 
-std::unique_ptr<Planner> make_merging_planner(const PlannerParams& params) {
-  return std::make_unique<merge::MergingPlanner>(merge::MergeParams::parse(params));
+std::unique_ptr<Planner> make_tour_merging_planner(const PlannerParams& params) {
+  return std::make_unique<merge::TourMergingPlanner>(merge::TourMergingParams::parse(params));
 }
 
 }  // namespace auvplan

@@ -2,7 +2,7 @@
 // planner's contract: validated routes never worse than the optimum (brute force), a proof
 // once the widened union is the whole mission, the ILS alone where merging does not apply,
 // infeasible missions, parameters.
-#include "auvplan/planners/merge/merging_planner.hpp"
+#include "auvplan/planners/merge/tour_merging_planner.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -13,7 +13,6 @@
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
-#include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/merge/union_mission.hpp"
 #include "auvplan/planners/registry.hpp"
 #include "planners/search/search_fixtures.hpp"
@@ -139,7 +138,7 @@ TEST(ProfitableEdges, EachWaypointKeepsItsMostProfitableEdges) {
   EXPECT_TRUE(profitable_edges(m, 0, 0.1).empty());
 }
 
-TEST(MergingPlanner, WideningToTheWholeMissionProvesItsOptimum) {
+TEST(TourMergingPlanner, WideningToTheWholeMissionProvesItsOptimum) {
   // Given time, each proven merge widens the union until it holds every edge of the
   // mission: then the proof is the mission's, and the result says so (unpriced merges:
   // priced ones prove the mission's optimum themselves, see below).
@@ -162,7 +161,7 @@ TEST(MergingPlanner, WideningToTheWholeMissionProvesItsOptimum) {
   }
 }
 
-TEST(MergingPlanner, NeverAboveAndUsuallyAtTheOptimum) {
+TEST(TourMergingPlanner, NeverAboveAndUsuallyAtTheOptimum) {
   // 9-waypoint missions with edge profits: merging is on (time limit, cold, edge profits).
   RandomMissionOptions o;
   o.waypoints = 9;
@@ -205,7 +204,7 @@ RandomMissionOptions mission_kind(int kind, int waypoints, double density) {
   return o;
 }
 
-TEST(MergingPlanner, ValidRoutesOnEveryKindOfMission) {
+TEST(TourMergingPlanner, ValidRoutesOnEveryKindOfMission) {
   // Forced on (merge=1): tours, sparse graphs, transit legs, directed times, node profits.
   for (int kind = 0; kind < kMissionKinds; ++kind) {
     const RandomMissionOptions o = mission_kind(kind, 12, 0.35);
@@ -225,7 +224,7 @@ TEST(MergingPlanner, ValidRoutesOnEveryKindOfMission) {
   }
 }
 
-TEST(MergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
+TEST(TourMergingPlanner, WidenedMergesOnEveryKindOfMissionProveOnlyTheOptimum) {
   // With time to widen (merge=1): every kind of mission, valid routes, and `optimal` only
   // at the exact planner's proven optimum.
   int proofs = 0;
@@ -274,21 +273,21 @@ int proofs_against_brute_force(std::uint64_t first_seed, const PlannerParams& pa
   return proofs;
 }
 
-TEST(MergingPlanner, PricedMergesProveTheMissionsOptimumWithoutWidening) {
+TEST(TourMergingPlanner, PricedMergesProveTheMissionsOptimumWithoutWidening) {
   // price=1: each merge is the exact planner on the whole mission from its union (the other
   // edges join by pricing), so even without widening an ended merge proves the mission's
   // optimum, on every kind of mission; the brute force agrees.
   EXPECT_GE(proofs_against_brute_force(900, {{"merge", "1"}, {"price", "1"}, {"widen", "0"}}), 8);
 }
 
-TEST(MergingPlanner, MergesPricedOnTheirUnionsStayValidAndProveOnlyTheWholeMission) {
+TEST(TourMergingPlanner, MergesPricedOnTheirUnionsStayValidAndProveOnlyTheWholeMission) {
   // price=2: each merge is the exact planner on the mission from its union, the edges its
   // root LP prices in joining the search and no others: valid routes, never above the
   // optimum, and `optimal` only when a widened union held every edge (then at the optimum).
   EXPECT_GE(proofs_against_brute_force(950, {{"merge", "1"}, {"price", "2"}}), 5);
 }
 
-TEST(MergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
+TEST(TourMergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
   // With two threads the merges' tree runs on both (`tree` 1, the default; the search on
   // the union beside each root loop, `root_search`, or not), or a second chain of merges
   // (from the widened union) runs beside the first (`tree` 0): valid routes,
@@ -330,8 +329,9 @@ TEST(MergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
   }
 }
 
-TEST(MergingPlanner, WithAnIterationLimitItIsTheSearchAlone) {
-  // Deterministic runs (an iteration limit) are the ILS's: the same route as make_auto_planner.
+TEST(TourMergingPlanner, WithAnIterationLimitItIsTheSearchAlone) {
+  // Deterministic runs (an iteration limit) are the ILS's: the same route as
+  // make_iterated_local_search.
   RandomMissionOptions twelve;
   twelve.waypoints = 12;
   const Mission m = random_mission(11, twelve);
@@ -340,12 +340,12 @@ TEST(MergingPlanner, WithAnIterationLimitItIsTheSearchAlone) {
   SolveOptions o;
   o.seed = 5;
   const SolveResult merged = make_planner("auto")->solve(m, stop, o);
-  const SolveResult ils = make_auto_planner({})->solve(m, stop, o);
+  const SolveResult ils = make_iterated_local_search({})->solve(m, stop, o);
   EXPECT_EQ(merged.route, ils.route);
   EXPECT_EQ(merged.iterations, ils.iterations);
 }
 
-TEST(MergingPlanner, NoRouteFitsIsInfeasible) {
+TEST(TourMergingPlanner, NoRouteFitsIsInfeasible) {
   RandomMissionOptions o;
   o.budget_share = 1e-6;
   const Mission m = random_mission(5, o);
@@ -354,7 +354,7 @@ TEST(MergingPlanner, NoRouteFitsIsInfeasible) {
   EXPECT_EQ(r.status, SolveStatus::Infeasible);
 }
 
-TEST(MergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
+TEST(TourMergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_NO_THROW(make_planner("auto", {{"starts", "6"}, {"pool", "4"}, {"merge", "0"}}));
   EXPECT_THROW(make_planner("auto", {{"starts", "1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"merge", "2"}}), InputError);
@@ -388,7 +388,7 @@ TEST(PlanStarts, EachStartAsksForItsTimePerEdgeWithinTheShares) {
   // 0.1 s holds 4 starts of 4 us x 1197 = 4.79 ms in 20 ms, each given its 4.5 us x 1197 =
   // 5.39 ms (at least 5 ms, at most 12.5 ms); G2 (4886 edges) at 0.3 s holds 3 of 19.5 ms
   // in 60 ms, each given 21.99 ms. On one thread, or with tree=0, it is 0.3 (below).
-  const MergeParams defaults;
+  const TourMergingParams defaults;
   const StartPlan g1_default = plan_starts(1197, 0.1, defaults, 0, 2);
   EXPECT_EQ(g1_default.count, 4);
   EXPECT_NEAR(g1_default.slice, 4.5e-6 * 1197, 1e-12);
@@ -396,11 +396,11 @@ TEST(PlanStarts, EachStartAsksForItsTimePerEdgeWithinTheShares) {
   EXPECT_EQ(g2_default.count, 3);
   EXPECT_NEAR(g2_default.slice, 4.5e-6 * 4886, 1e-12);
   EXPECT_EQ(plan_starts(4886, 0.3, defaults, 0, 1).count, 4);
-  MergeParams chains;
+  TourMergingParams chains;
   chains.tree = false;
   EXPECT_EQ(plan_starts(4886, 0.3, chains, 0, 2).count, 4);
 
-  MergeParams p;  // 4 starts, start_share 0.3
+  TourMergingParams p;  // 4 starts, start_share 0.3
   p.start_share = 0.3;
   // G1 (1197 edges) at 0.1 s: 4.5 us x 1197 = 5.39 ms, below the least share: 7.5 ms.
   StartPlan g1 = plan_starts(1197, 0.1, p);

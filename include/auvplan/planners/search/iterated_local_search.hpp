@@ -1,9 +1,11 @@
 #pragma once
-// The default planner, "auto": an iterated local search (ILS) over routes with native edge
-// and waypoint profits. One search per thread, each with its own random stream; the best
-// route wins, ties going to the lowest thread index. See docs/planner-auto.md.
+// "ils": an iterated local search over routes with native edge and waypoint profits, the
+// search that tour merging ("auto") runs and the exact planner's warm start. One search per thread,
+// each with its own random stream; the best route wins, ties going to the lowest thread index. See
+// docs/planner-auto.md.
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "auvplan/planners/params.hpp"
@@ -16,7 +18,7 @@ namespace auvplan::search {
 bool has_edge_profits(const Mission& mission);
 
 /// The planner's parameters (--param key=value), with their defaults and bounds.
-struct AutoParams {
+struct IlsParams {
   int neighbours = 0;  ///< "neighbours" [0, 100000]: candidate list length, 0 = automatic
   /// "reorder_neighbours" [-1, 100000]: list length of 2-opt/Or-opt/swap, 0 = all,
   /// -1 = 5 with edge profits, else 16
@@ -45,15 +47,16 @@ struct AutoParams {
   /// (1: weight - time x the start route's weight per second); -1 = 1 with edge profits
   int rank = -1;
 
-  static AutoParams parse(const PlannerParams& params);
-  /// Reads this planner's keys from `in` (a planner built on this one reads its own too).
-  static AutoParams read(ParamReader& in);
+  static IlsParams parse(const PlannerParams& params);
 };
 
-class AutoPlanner final : public Planner {
+/// The search's declared parameters (docs/parameters.md); tour merging includes them.
+const ParamTable<IlsParams>& ils_param_table();
+
+class IteratedLocalSearch final : public Planner {
  public:
-  explicit AutoPlanner(AutoParams params) : params_(params) {}
-  std::string_view name() const noexcept override { return "auto"; }
+  explicit IteratedLocalSearch(IlsParams params) : params_(params) {}
+  std::string_view name() const noexcept override { return "ils"; }
   SolveResult solve(const Mission& mission, const StopCondition& stop,
                     const SolveOptions& options) override;
   /// The same search; `elite` (when not null) receives every thread's elite pool at the end
@@ -62,7 +65,12 @@ class AutoPlanner final : public Planner {
                     std::vector<Route>* elite);
 
  private:
-  AutoParams params_;
+  IlsParams params_;
 };
 
 }  // namespace auvplan::search
+
+namespace auvplan {
+/// "ils" for the registry: the iterated local search alone (no tour merging).
+std::unique_ptr<Planner> make_iterated_local_search(const PlannerParams& params);
+}  // namespace auvplan

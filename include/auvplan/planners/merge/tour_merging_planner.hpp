@@ -3,12 +3,13 @@
 // A few short independent ILS runs; the exact planner on the union of the edges their elite
 // routes travel (a small, sparse mission whose optimum often beats every run); then the ILS
 // again from the merged route for the time left. Where merging does not apply (see
-// MergeParams::merge) "auto" is the ILS alone. See docs/planner-auto.md, "Tour merging".
+// TourMergingParams::merge) "auto" is the ILS alone. See docs/planner-auto.md, "Tour merging".
 
 #include <cstdint>
+#include <memory>
 
 #include "auvplan/planners/planner.hpp"
-#include "auvplan/planners/search/auto_planner.hpp"
+#include "auvplan/planners/search/iterated_local_search.hpp"
 
 namespace auvplan::merge {
 
@@ -64,8 +65,8 @@ inline constexpr double kPricedMergeSecondsPerEdge = 9e-5;
 /// missions (69 and 70 / 70) and G1 at 0.1 s (100 / 100 both) unchanged.
 inline constexpr int kFirstWiden = 3;
 
-/// Tour merging's keys (--param key=value); every other key is the ILS's (AutoParams).
-struct MergeParams {
+/// Tour merging's keys (--param key=value); every other key is the ILS's (IlsParams).
+struct TourMergingParams {
   /// "merge" [-1, 1]: 1 on, 0 off (the ILS alone); -1: on for missions with profits on
   /// edges (the paper's), at most kMaxAutoMergeWaypoints waypoints, no warm start, a time
   /// budget (a time limit, or no limit at all: then `default_time`) and no iteration limit.
@@ -114,10 +115,13 @@ struct MergeParams {
   /// unions lack one in 4 of 10 runs, and it is always among them); 0: every merge on its
   /// union alone; -1: 1 when the merge has kPricedMergeSecondsPerEdge per edge, else 2.
   int price = -1;
-  search::AutoParams search;  ///< the ILS's own keys
+  search::IlsParams search;  ///< the ILS's own keys
 
-  static MergeParams parse(const PlannerParams& params);
+  static TourMergingParams parse(const PlannerParams& params);
 };
+
+/// Tour merging's declared parameters, the search's included (docs/parameters.md).
+const ParamTable<TourMergingParams>& tour_merging_param_table();
 
 /// How the starts share a budget: `count` runs of `slice` seconds each. `count` is how many
 /// starts of at least kStartSecondsPerEdge per edge `start_share` of the budget holds (at
@@ -129,12 +133,12 @@ struct StartPlan {
   int count = 0;
   double slice = 0.0;
 };
-StartPlan plan_starts(std::size_t edges, double budget, const MergeParams& params,
+StartPlan plan_starts(std::size_t edges, double budget, const TourMergingParams& params,
                       int least_count = 0, int threads = 1);
 
-class MergingPlanner final : public Planner {
+class TourMergingPlanner final : public Planner {
  public:
-  explicit MergingPlanner(MergeParams params) : params_(params), ils_(params.search) {}
+  explicit TourMergingPlanner(TourMergingParams params) : params_(params), ils_(params.search) {}
   std::string_view name() const noexcept override { return "auto"; }
   SolveResult solve(const Mission& mission, const StopCondition& stop,
                     const SolveOptions& options) override;
@@ -144,8 +148,13 @@ class MergingPlanner final : public Planner {
   /// The time budget: the limit, or without one the ILS's own cap of a run.
   double budget(const StopCondition& stop) const;
 
-  MergeParams params_;
-  search::AutoPlanner ils_;
+  TourMergingParams params_;
+  search::IteratedLocalSearch ils_;
 };
 
 }  // namespace auvplan::merge
+
+namespace auvplan {
+/// "auto" for the registry: tour merging over the iterated local search.
+std::unique_ptr<Planner> make_tour_merging_planner(const PlannerParams& params);
+}  // namespace auvplan

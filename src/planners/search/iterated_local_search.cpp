@@ -1,4 +1,4 @@
-#include "auvplan/planners/search/auto_planner.hpp"
+#include "auvplan/planners/search/iterated_local_search.hpp"
 
 #include <fmt/format.h>
 
@@ -12,7 +12,6 @@
 
 #include "auvplan/model/errors.hpp"
 #include "auvplan/model/rng.hpp"
-#include "auvplan/planners/factories.hpp"
 #include "auvplan/planners/params.hpp"
 #include "auvplan/planners/search/construct.hpp"
 #include "auvplan/planners/search/crossover.hpp"
@@ -48,50 +47,74 @@ bool has_edge_profits(const Mission& mission) {
                      [](const Edge& e) { return e.weight > 0.0; });
 }
 
-AutoParams AutoParams::parse(const PlannerParams& params) {
-  ParamReader in("auto", params);
-  AutoParams p = read(in);
-  in.finish();
-  return p;
+const ParamTable<IlsParams>& ils_param_table() {
+  constexpr std::int64_t kLots = std::int64_t{1} << 40;
+  static const ParamTable<IlsParams> table =
+      ParamTable<IlsParams>("ils")
+          .integer("neighbours", &IlsParams::neighbours, 0, 100000,
+                   "candidate list length of insertions (0: automatic)")
+          .integer(
+              "reorder_neighbours", &IlsParams::reorder_neighbours, -1, 100000,
+              "list length of 2-opt / Or-opt / swap (0: all; -1: 5 with edge profits, else 16)",
+              ParamLevel::Advanced)
+          .integer("or_opt", &IlsParams::or_opt, -1, 8,
+                   "longest Or-opt segment (-1: 2 with edge profits, else 3)", ParamLevel::Advanced)
+          .real(
+              "perturb", [](auto& p) -> auto& { return p.search.perturb_fraction; }, 1e-6, 1.0,
+              "largest share of the route one perturbation removes")
+          .integer(
+              "perturb_max", [](auto& p) -> auto& { return p.search.perturb_max; }, 1, 100000,
+              "most waypoints one perturbation removes", ParamLevel::Advanced)
+          .real(
+              "rate", [](auto& p) -> auto& { return p.search.exchange_rate; }, 0.0, 100.0,
+              "time's worth in weight for reordering moves, times the route's weight per second "
+              "(0: lexicographic)",
+              ParamLevel::Advanced)
+          .integer("spatial_ruin", &IlsParams::spatial_ruin, -1, 1,
+                   "spatial ruin in perturbations (1 on, 0 off; -1: on without edge profits)",
+                   ParamLevel::Advanced)
+          .integer("run_moves", &IlsParams::run_moves, -1, 1,
+                   "moves on runs of two waypoints (1 on, 0 off; -1: on with edge profits)",
+                   ParamLevel::Advanced)
+          .real("accept", &IlsParams::accept, -1.0, 1.0,
+                "keep a worse route within this share (-1: 0.01 with edge profits, else 0.1)")
+          .integer("pool", &IlsParams::pool, 1, 1000, "elite routes each thread keeps")
+          .real("crossover", &IlsParams::crossover, 0.0, 1.0, "share of iterations that recombine")
+          .real("noise", &IlsParams::noise, 0.0, 10.0,
+                "randomised ratio insertion after a perturbation", ParamLevel::Advanced)
+          .real("anchor", &IlsParams::anchor, 0.0, 1.0,
+                "share of fresh routes grown from a random waypoint", ParamLevel::Advanced)
+          .real("fresh_noise", &IlsParams::fresh_noise, -1.0, 10.0,
+                "noise of fresh pool routes (0: none; -1: 1 without edge profits, else none)",
+                ParamLevel::Advanced)
+          .integer("warm_grow", &IlsParams::warm_grow, 0, kLots,
+                   "warm-started: the pool gains a member every this many iterations (0: at once)",
+                   ParamLevel::Advanced)
+          .integer("restart", &IlsParams::restart, 1, kLots,
+                   "idle iterations before the best route re-enters the pool", ParamLevel::Advanced)
+          .integer("stall", &IlsParams::stall, 1, kLots,
+                   "idle iterations a thread that end a run given no limit")
+          .real("default_time", &IlsParams::default_time, 1e-3, 1e6,
+                "seconds a run takes at most when given no time or iteration limit")
+          .integer("rank", &IlsParams::rank, -1, 1,
+                   "reordering lists: 0 nearest legs, 1 most profitable; -1: 1 with edge profits",
+                   ParamLevel::Advanced);
+  return table;
 }
 
-AutoParams AutoParams::read(ParamReader& in) {
-  AutoParams p;
-  p.neighbours = static_cast<int>(in.get_int("neighbours", p.neighbours, 0, 100000));
-  p.reorder_neighbours =
-      static_cast<int>(in.get_int("reorder_neighbours", p.reorder_neighbours, -1, 100000));
-  p.or_opt = static_cast<int>(in.get_int("or_opt", p.or_opt, -1, 8));
-  p.search.perturb_fraction = in.get_double("perturb", p.search.perturb_fraction, 1e-6, 1.0);
-  p.search.perturb_max =
-      static_cast<int>(in.get_int("perturb_max", p.search.perturb_max, 1, 100000));
-  p.search.exchange_rate = in.get_double("rate", p.search.exchange_rate, 0.0, 100.0);
-  p.spatial_ruin = static_cast<int>(in.get_int("spatial_ruin", p.spatial_ruin, -1, 1));
-  p.run_moves = static_cast<int>(in.get_int("run_moves", p.run_moves, -1, 1));
-  p.accept = in.get_double("accept", p.accept, -1.0, 1.0);
-  p.pool = in.get_int("pool", p.pool, 1, 1000);
-  p.crossover = in.get_double("crossover", p.crossover, 0.0, 1.0);
-  p.noise = in.get_double("noise", p.noise, 0.0, 10.0);
-  p.anchor = in.get_double("anchor", p.anchor, 0.0, 1.0);
-  p.fresh_noise = in.get_double("fresh_noise", p.fresh_noise, -1.0, 10.0);
-  p.warm_grow = in.get_int("warm_grow", p.warm_grow, 0, std::int64_t{1} << 40);
-  p.restart = in.get_int("restart", p.restart, 1, std::int64_t{1} << 40);
-  p.stall = in.get_int("stall", p.stall, 1, std::int64_t{1} << 40);
-  p.default_time = in.get_double("default_time", p.default_time, 1e-3, 1e6);
-  p.rank = static_cast<int>(in.get_int("rank", p.rank, -1, 1));
-  return p;
-}
+IlsParams IlsParams::parse(const PlannerParams& params) { return ils_param_table().parse(params); }
 
-SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop,
-                               const SolveOptions& options) {
+SolveResult IteratedLocalSearch::solve(const Mission& mission, const StopCondition& stop,
+                                       const SolveOptions& options) {
   return solve(mission, stop, options, nullptr);
 }
 
-SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop,
-                               const SolveOptions& options, std::vector<Route>* elite) {
+SolveResult IteratedLocalSearch::solve(const Mission& mission, const StopCondition& stop,
+                                       const SolveOptions& options, std::vector<Route>* elite) {
   if (elite != nullptr) elite->clear();
   const bool keep_pools = elite != nullptr;
   SolveResult result;
-  result.planner = "auto";
+  result.planner = "ils";
   const LegTable table(mission);
   // One ranking of the legs for both candidate lists (the longer one, cut for the other).
   const int insert_k =
@@ -365,8 +388,8 @@ SolveResult AutoPlanner::solve(const Mission& mission, const StopCondition& stop
 
 }  // namespace search
 
-std::unique_ptr<Planner> make_auto_planner(const PlannerParams& params) {
-  return std::make_unique<search::AutoPlanner>(search::AutoParams::parse(params));
+std::unique_ptr<Planner> make_iterated_local_search(const PlannerParams& params) {
+  return std::make_unique<search::IteratedLocalSearch>(search::IlsParams::parse(params));
 }
 
 }  // namespace auvplan
