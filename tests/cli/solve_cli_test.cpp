@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/registry.hpp"
@@ -16,18 +18,15 @@ using testing::run_cli;
 using testing::slurp;
 using testing::TempDir;
 
-bool available(const std::string& planner) {
-  try {
-    (void)make_planner(planner);
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
+// Every planner is built in: dropping one fails here rather than skipping the tests below.
+TEST(CliSolve, TheCatalogueHoldsEveryPlanner) {
+  std::vector<std::string> names;
+  for (const auto& info : planner_catalogue()) names.push_back(info.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"auto", "exact", "ils", "ga", "pso"}));
 }
 
 TEST(CliSolve, RoutesOfEveryPlannerPassEvaluate) {
   for (const auto& info : planner_catalogue()) {
-    if (!available(info.name)) continue;
     for (const char* name :
          {"small.json", "closed_tour.json", "transit.json", "node_tasks.json", "mixed_ids.json"}) {
       SCOPED_TRACE(info.name + " on " + name);
@@ -74,7 +73,6 @@ TEST(CliSolve, UnwritableOutputIsAnIoError) {
   const TempDir dir;
   const auto r = run_cli({"solve", std::string(AUVPLAN_TEST_DATA) + "/good/small.json",
                           "--time-limit", "0.01", "-q", "--out", dir.file("no/such/dir/r.json")});
-  if (!available("auto")) GTEST_SKIP() << "auto planner not in this build";
   EXPECT_EQ(r.exit_code, 3) << r.err;
   EXPECT_EQ(r.err_lines(), 1U) << r.err;
   EXPECT_TRUE(dir.entries().empty());

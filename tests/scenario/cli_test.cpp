@@ -54,15 +54,6 @@ std::string read(const fs::path& p) {
   return ss.str();
 }
 
-bool planner_available(const std::string& name) {
-  try {
-    (void)make_planner(name);
-    return true;
-  } catch (const InputError&) {
-    return false;
-  }
-}
-
 TEST(GenerateCli, PresetIsDeterministicAndHasThePapersSize) {
   const fs::path a = scratch("g1a.json");
   const fs::path b = scratch("g1b.json");
@@ -147,17 +138,11 @@ TEST(GenerateCli, GeneratedMissionSolves) {
   const fs::path route = scratch("small-route.json");
   ASSERT_EQ(cli("generate --waypoints 15 --edges 60 --seed 4 --out \"" + mission.string() + "\""),
             0);
-  std::string planner;
-  for (const char* name : {"ga", "auto", "pso"}) {
-    if (planner_available(name)) {
-      planner = name;
-      break;
-    }
-  }
-  if (planner.empty()) GTEST_SKIP() << "no planner in this build yet";
   std::string out;
-  const int code = cli("solve \"" + mission.string() + "\" --planner " + planner +
-                           " --seed 2 --time-limit 2 --out \"" + route.string() + "\"",
+  const int code = cli("solve \"" + mission.string() +
+                           "\" --planner auto"
+                           " --seed 2 --time-limit 2 --out \"" +
+                           route.string() + "\"",
                        &out);
   ASSERT_EQ(code, 0) << out;
   const auto doc = nlohmann::json::parse(read(route));
@@ -192,13 +177,11 @@ TEST(ExperimentCli, MonteCarloWritesOneCsvLinePerRun) {
                 &out),
             0)
       << out;
-  int available = 0;
-  for (const char* p : {"ga", "pso"}) available += planner_available(p) ? 1 : 0;
   std::istringstream in(read(csv));
   std::string line;
   int lines = 0;
   while (std::getline(in, line)) ++lines;
-  EXPECT_EQ(lines, 1 + 2 * available);
+  EXPECT_EQ(lines, 1 + 2 * 2);  // a header, then a line for each run of GA and of PSO
   EXPECT_NE(out.find("Fig. 8 Monte Carlo"), std::string::npos) << out;
   EXPECT_TRUE(fs::exists(summary));
   EXPECT_EQ(cli("experiment montecarlo --runs 0"), 2);
