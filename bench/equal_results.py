@@ -39,7 +39,7 @@ machine is noisy and a result must not depend on it):
             the node count follows the warm start).
   auto-merge  tour merging (`--param merge=1 --time-limit 5 --cpu-time`) on the 20 G
             missions: only status and weight, as for exact-warm. Tour merging cannot be made
-            deterministic: MergingPlanner::merges() returns false whenever an iteration limit
+            deterministic: TourMergingPlanner::merges() returns false whenever an iteration limit
             is set (so every `auto` case above is the plain local search, also with merge=1),
             and its stages (the starts' slices, the merges' share, the search after them) are
             cut by the clock. What is deterministic is a proven optimum: on G1 and G2 the
