@@ -20,20 +20,25 @@ auvplan_library(auvplan_registry DIRS planners/registry
 # Scenario generator (paper-style missions, Monte Carlo topologies).
 auvplan_library(auvplan_scenario DIRS scenario LINKS auvplan_core auvplan_registry)
 # The real ocean: geodesy, currents, no-go zones, bathymetry, energy.
+# Takes typed specs only (MissionSpec::environment, read by auvplan_io).
 auvplan_library(auvplan_env DIRS env
-                LINKS auvplan_io GeographicLib::GeographicLib PkgConfig::NETCDF)
-# Loading any problem file: format detection, environment step, validation.
+                LINKS auvplan_core GeographicLib::GeographicLib PkgConfig::NETCDF)
+# The one load pipeline (files and text): format detection, reader, environment step,
+# validation.
 auvplan_library(auvplan_load DIRS load LINKS auvplan_io auvplan_env)
 # Exports to vehicle software and SVG plots.
 auvplan_library(auvplan_export DIRS export plot LINKS auvplan_env auvplan_io)
 # Benchmark runner (auvplan bench): planners over a folder of instances vs references.
 auvplan_library(auvplan_analysis DIRS analysis LINKS auvplan_registry auvplan_load)
 # Mission state, events and re-planning; closed-loop simulation.
-auvplan_library(auvplan_replan DIRS replan LINKS auvplan_registry auvplan_load)
+# The state and the events arrive typed (auvplan_io reads them); auvplan_io is linked for
+# the re-plan result's route document.
+auvplan_library(auvplan_replan DIRS replan LINKS auvplan_registry auvplan_io)
 auvplan_library(auvplan_sim DIRS sim LINKS auvplan_replan auvplan_scenario)
 # HTTP planning service with its SQLite store.
 auvplan_library(auvplan_service DIRS service
-                LINKS auvplan_replan PkgConfig::SQLITE3 Threads::Threads cpp-httplib)
+                LINKS auvplan_replan auvplan_load PkgConfig::SQLITE3 Threads::Threads
+                      cpp-httplib)
 if(TARGET auvplan_service AND HTTPLIB_INCLUDE_DIR)
   get_target_property(service_type auvplan_service TYPE)
   if(service_type STREQUAL "STATIC_LIBRARY")

@@ -11,7 +11,7 @@
 #include "auvplan/analysis/reference.hpp"
 #include "auvplan/analysis/stats.hpp"
 #include "auvplan/eval/validator.hpp"
-#include "auvplan/io/load.hpp"
+#include "auvplan/load/load.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/registry.hpp"
 

@@ -6,8 +6,8 @@
 
 #include "auvplan/eval/metrics.hpp"
 #include "auvplan/eval/validator.hpp"
-#include "auvplan/io/load.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/load/load.hpp"
 #include "cli/command.hpp"
 #include "cli/common.hpp"
 

@@ -9,8 +9,8 @@
 
 #include "auvplan/env/prepare.hpp"
 #include "auvplan/io/files.hpp"
-#include "auvplan/io/load.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/load/load.hpp"
 #include "cli/command.hpp"
 
 namespace auvplan::cli {

@@ -8,9 +8,9 @@
 
 #include "auvplan/env/prepare.hpp"
 #include "auvplan/io/files.hpp"
-#include "auvplan/io/load.hpp"
 #include "auvplan/io/mission_json.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/load/load.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/plot/route_plot.hpp"
 #include "cli/command.hpp"

@@ -7,8 +7,9 @@
 #include <iostream>
 
 #include "auvplan/io/files.hpp"
-#include "auvplan/io/load.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/io/state_json.hpp"
+#include "auvplan/load/load.hpp"
 #include "cli/command.hpp"
 #include "cli/common.hpp"
 

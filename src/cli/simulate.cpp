@@ -7,8 +7,8 @@
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/io/files.hpp"
-#include "auvplan/io/load.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/load/load.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/planners/registry.hpp"
 #include "auvplan/replan/heap.hpp"

@@ -57,11 +57,11 @@ EnvironmentReport prepare_environment(MissionSpec& spec) {
   }
   if (spec.environment.empty()) return report;
   if (spec.distance_matrix) {
-    throw InputError(spec.source, "$." + spec.environment.begin()->first,
+    throw InputError(spec.source, std::string("$.") + spec.environment.first_section(),
                      "environment sections need a geometric mission (x/y or lat/lon waypoints)");
   }
 
-  Environment env = parse_environment(spec);
+  Environment env = build_environment(spec);
   for (auto& n : env.notes) report.notes.push_back(std::move(n));
 
   std::unordered_map<std::string, std::size_t> index;

@@ -12,24 +12,14 @@
 #include "auvplan/io/file_chunks.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/json_reader.hpp"
+#include "auvplan/io/task_json.hpp"
 #include "auvplan/model/errors.hpp"
+#include "io/environment_json.hpp"
 
 namespace auvplan {
 namespace {
 
 using nlohmann::json;
-
-constexpr const char* kEnvironmentKeys[] = {"currents", "no_go_zones", "bathymetry", "energy"};
-
-TaskSpec parse_task(const JsonObject& o) {
-  o.allow_only({"id", "priority", "risk", "duration", "name"});
-  TaskSpec t;
-  if (o.has("id")) t.id = json_id(o.at("id"), o.source(), o.path("id"));
-  t.priority = o.number("priority");
-  t.risk = o.number("risk");
-  t.duration = o.number_or("duration", 0.0);
-  return t;
-}
 
 WaypointSpec parse_waypoint(const JsonObject& o) {
   o.allow_only({"id", "x", "y", "z", "lat", "lon", "depth", "task", "name"});
@@ -55,7 +45,7 @@ WaypointSpec parse_waypoint(const JsonObject& o) {
     w.y = o.number("y");
     w.z = o.number_or("z", 0.0);
   }
-  if (o.has("task")) w.task = parse_task(o.object("task"));
+  if (o.has("task")) w.task = task_from_json(o.object("task"));
   return w;
 }
 
@@ -66,7 +56,7 @@ EdgeSpec parse_edge(const JsonObject& o) {
   e.to = json_id(o.at("to"), o.source(), o.path("to"));
   if (o.has("task")) {
     if (o.at("task").is_null()) return e;
-    e.task = parse_task(o.object("task"));
+    e.task = task_from_json(o.object("task"));
   }
   return e;
 }
@@ -320,12 +310,6 @@ class StrictSax {
   std::optional<nlohmann::detail::json_sax_dom_parser<json>> element_dom_;
 };
 
-json task_to_json(const TaskSpec& t) {
-  json j = {{"priority", t.priority}, {"risk", t.risk}, {"duration", t.duration}};
-  if (!t.id.empty()) j["id"] = t.id;
-  return j;
-}
-
 json id_to_json(const std::string& id, bool numeric) { return id_json(id, numeric); }
 
 // Runs `parse(sax)` (one json::sax_parse call) with the strict checks; syntax errors become
@@ -365,7 +349,8 @@ json parse_text(const std::string& text, const std::string& source, ArrayStreame
   return parse_strict(source, streamer, [&](StrictSax& sax) { json::sax_parse(text, &sax); });
 }
 
-MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStreamer* streamed);
+MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStreamer* streamed,
+                           const MissionReadOptions& options);
 
 }  // namespace
 
@@ -373,15 +358,17 @@ json parse_json_text(const std::string& text, const std::string& source) {
   return parse_text(text, source, nullptr);
 }
 
-MissionSpec mission_spec_from_json(const json& doc, const std::string& source) {
-  return spec_from_json(doc, source, nullptr);
+MissionSpec mission_spec_from_json(const json& doc, const std::string& source,
+                                   const MissionReadOptions& options) {
+  return spec_from_json(doc, source, nullptr, options);
 }
 
 namespace {
 
 // `streamed`: the arrays already converted while parsing (the document holds empty
 // placeholders for them).
-MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStreamer* streamed) {
+MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStreamer* streamed,
+                           const MissionReadOptions& options) {
   const JsonObject root(doc, source, "$");
   // The format first: a route file or another document given by mistake is named as such,
   // not reported as a list of unknown keys.
@@ -404,9 +391,6 @@ MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStre
   spec.destination = json_id(root.at("destination"), source, "$.destination");
   spec.allow_transit = root.boolean_or("allow_transit", false);
   if (root.has("origin")) spec.origin = parse_origin(root.object("origin"));
-  for (const char* key : kEnvironmentKeys) {
-    if (root.has(key)) spec.environment[key] = root.at(key).dump();
-  }
 
   const json& waypoints = root.array("waypoints");
   int geo_count = 0;
@@ -443,26 +427,32 @@ MissionSpec spec_from_json(const json& doc, const std::string& source, ArrayStre
       spec.edges.push_back(parse_edge({edges[k], source, fmt::format("$.edges[{}]", k)}));
     }
   }
+  // Last, so that a document's structure is reported before its environment's contents.
+  if (options.refuse_files) refuse_environment_files(root);
+  spec.environment = environment_from_json(root, spec.origin.has_value());
   return spec;
 }
 
 }  // namespace
 
-MissionSpec mission_spec_from_text(const std::string& text, const std::string& source) {
+MissionSpec mission_spec_from_text(const std::string& text, const std::string& source,
+                                   const MissionReadOptions& options) {
   ArrayStreamer streamer(source);
   const json doc = parse_text(text, source, &streamer);
-  return spec_from_json(doc, source, &streamer);
+  return spec_from_json(doc, source, &streamer, options);
 }
 
-MissionSpec read_mission_spec_file(const std::string& path) {
+MissionSpec read_mission_spec_file(const std::string& path, const MissionReadOptions& options) {
   // Pipes and devices cannot be rewound: read them whole, with read_text_file's checks.
-  if (!FileChunks::is_regular(path)) return mission_spec_from_text(read_text_file(path), path);
+  if (!FileChunks::is_regular(path)) {
+    return mission_spec_from_text(read_text_file(path), path, options);
+  }
   FileChunks file(path);
   if (file.blank()) empty_file(path);
   ArrayStreamer streamer(path);
   const json doc = parse_strict(
       path, &streamer, [&](StrictSax& sax) { json::sax_parse(file.begin(), file.end(), &sax); });
-  return spec_from_json(doc, path, &streamer);
+  return spec_from_json(doc, path, &streamer, options);
 }
 
 Mission read_mission_json(const std::string& path) { return Mission(read_mission_spec_file(path)); }
@@ -484,7 +474,7 @@ json mission_spec_to_json(const MissionSpec& spec) {
   doc["destination"] = id_to_json(spec.destination, numeric_of(spec.destination));
   if (spec.allow_transit) doc["allow_transit"] = true;
   if (spec.origin) doc["origin"] = {{"lat", spec.origin->lat}, {"lon", spec.origin->lon}};
-  for (const auto& [key, text] : spec.environment) doc[key] = json::parse(text);
+  environment_to_json(spec.environment, doc);
   json wps = json::array();
   std::unordered_map<std::string, bool> numeric;
   for (const auto& w : spec.waypoints) {

@@ -126,6 +126,7 @@ class OplibReader {
     interpret_header();
     return build();
   }
+  std::vector<std::string>& notes() { return notes_; }
 
  private:
   [[noreturn]] void fail(int line, std::string_view field, const std::string& problem) const {
@@ -178,14 +179,21 @@ class OplibReader {
         current->line = number;
         continue;
       }
-      if (!contains(header_keywords(), keyword)) {
+      const bool known = contains(header_keywords(), keyword);
+      if (!had_colon) {
         fail(number, keyword,
-             "unknown keyword; expected a TSPLIB header (NAME, TYPE, COMMENT, DIMENSION, "
-             "COST_LIMIT, EDGE_WEIGHT_TYPE, EDGE_WEIGHT_FORMAT, NODE_COORD_TYPE, "
-             "DISPLAY_DATA_TYPE), a section or EOF");
+             known ? "expected \"" + keyword + " : value\""
+                   : "expected \"" + keyword +
+                         " : value\" (a header line), a TSPLIB section keyword or EOF");
       }
-      if (!had_colon) fail(number, keyword, "expected \"" + keyword + " : value\"");
       if (value.empty()) fail(number, keyword, "expected a value after ':'");
+      if (!known) {
+        // Files in the wild carry keywords beyond the spec's list (OPLib's "TSPSOL : 1211",
+        // CVRP's "CAPACITY"): kept as a note, never read.
+        notes_.push_back(fmt::format("{}: line {}: header {} : {} is not an OP keyword; ignored",
+                                     source_, number, keyword, one_line(std::string(value))));
+        continue;
+      }
       if (keyword == "COMMENT") {
         comment_ += (comment_.empty() ? "" : "\n") + std::string(value);
         continue;
@@ -539,6 +547,7 @@ class OplibReader {
   std::map<std::string, HeaderValue> header_;
   std::map<std::string, Section> sections_;
   std::string comment_;
+  std::vector<std::string> notes_;
   std::size_t n_ = 0;
   double cost_limit_ = 0.0;
   EdgeWeightType weight_type_ = EdgeWeightType::Euc2d;
@@ -586,8 +595,14 @@ double tsplib_distance(EdgeWeightType type, double xi, double yi, double xj, dou
   throw InternalError("tsplib_distance: EXPLICIT weights come from the matrix, not coordinates");
 }
 
-MissionSpec oplib_spec_from_text(const std::string& text, const std::string& source) {
-  return OplibReader(text, source).read();
+MissionSpec oplib_spec_from_text(const std::string& text, const std::string& source,
+                                 std::vector<std::string>* notes) {
+  OplibReader reader(text, source);
+  MissionSpec spec = reader.read();
+  if (notes != nullptr) {
+    for (auto& n : reader.notes()) notes->push_back(std::move(n));
+  }
+  return spec;
 }
 
 }  // namespace auvplan

@@ -1,4 +1,4 @@
-#include "auvplan/io/load.hpp"
+#include "auvplan/load/load.hpp"
 
 #include <fmt/format.h>
 
@@ -7,7 +7,6 @@
 #include <new>
 #include <string_view>
 
-#include "auvplan/env/prepare.hpp"
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/mission_json.hpp"
 #include "auvplan/io/oplib.hpp"
@@ -16,25 +15,37 @@
 namespace auvplan {
 namespace {
 
-// A file not named *.json, read whole and parsed by its content. The text is released
-// before the Mission is built (its matrices are the other large allocation).
-MissionSpec spec_by_content(const std::string& path, bool& mission_json) {
-  const std::string text = read_text_file(path);
-  switch (detect_format(text, path)) {
+bool ends_with(const std::string& s, std::string_view suffix) {
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Text in any format, parsed by its content (or as mission JSON when told). `mission_json`
+// says whether it was, since only that format has environment sections.
+MissionSpec spec_from_text(const std::string& text, const std::string& source,
+                           const LoadOptions& options, bool& mission_json,
+                           std::vector<std::string>& notes) {
+  const ProblemFormat format =
+      options.mission_json_only ? ProblemFormat::MissionJson : detect_format(text, source);
+  mission_json = format == ProblemFormat::MissionJson;
+  switch (format) {
     case ProblemFormat::MissionJson:
-      mission_json = true;
-      return mission_spec_from_text(text, path);
+      return mission_spec_from_text(text, source, {options.refuse_files});
     case ProblemFormat::Oplib:
-      return oplib_spec_from_text(text, path);
+      return oplib_spec_from_text(text, source, &notes);
     case ProblemFormat::Tsiligirides:
-      return tsiligirides_spec_from_text(text, path);
+      return tsiligirides_spec_from_text(text, source);
   }
   throw InternalError("load_problem: unhandled format");
 }
 
-bool ends_with(const std::string& s, std::string_view suffix) {
-  return s.size() >= suffix.size() &&
-         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+// The environment step and the Mission: what every format shares after its reader.
+Mission finish(MissionSpec spec, bool mission_json, std::vector<std::string> reader_notes,
+               EnvironmentReport& report) {
+  report = {};
+  if (mission_json) report = prepare_environment(spec);
+  report.notes.insert(report.notes.begin(), reader_notes.begin(), reader_notes.end());
+  return Mission(std::move(spec));
 }
 
 }  // namespace
@@ -73,14 +84,16 @@ Mission load_problem(const std::string& path, EnvironmentReport& report) {
   report = {};
   std::size_t waypoints = 0;
   try {
-    const bool json_name = ends_with(path, ".json");
-    bool mission_json = json_name;
+    bool mission_json = ends_with(path, ".json");
+    std::vector<std::string> notes;
     // A *.json file is streamed: no copy of its text, no DOM of its edges (docs/formats.md).
-    MissionSpec spec =
-        json_name ? read_mission_spec_file(path) : spec_by_content(path, mission_json);
+    // Another file is read whole, and its text released before the Mission is built (its
+    // matrices are the other large allocation).
+    MissionSpec spec = mission_json
+                           ? read_mission_spec_file(path)
+                           : spec_from_text(read_text_file(path), path, {}, mission_json, notes);
     waypoints = spec.waypoints.size();
-    if (mission_json) report = prepare_environment(spec);
-    return Mission(std::move(spec));
+    return finish(std::move(spec), mission_json, std::move(notes), report);
   } catch (const std::bad_alloc&) {
     // The machine, not the file, is short: an IoError that names the file and the need.
     const double n = static_cast<double>(waypoints);
@@ -90,6 +103,15 @@ Mission load_problem(const std::string& path, EnvironmentReport& report) {
                                     "mission's matrices alone take {:.0f} MB)",
                                     path, waypoints, kMatrixBytesPerPair * n * n / 1e6));
   }
+}
+
+Mission load_problem_text(const std::string& text, const std::string& source,
+                          const LoadOptions& options, EnvironmentReport* report) {
+  bool mission_json = false;
+  std::vector<std::string> notes;
+  MissionSpec spec = spec_from_text(text, source, options, mission_json, notes);
+  EnvironmentReport local;
+  return finish(std::move(spec), mission_json, std::move(notes), report ? *report : local);
 }
 
 }  // namespace auvplan

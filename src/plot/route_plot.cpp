@@ -365,7 +365,7 @@ void convergence(std::string& out, const std::vector<double>& curve, const Box& 
 }  // namespace
 
 std::string plot_route_svg(const Mission& mission, const Route& route, const PlotOptions& options) {
-  const Environment env = parse_environment(mission.spec());
+  const Environment env = build_environment(mission.spec());
   const RouteStops rs = route_stops(mission, route);
   std::string out = fmt::format(
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"

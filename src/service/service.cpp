@@ -8,10 +8,11 @@
 #include <optional>
 #include <vector>
 
-#include "auvplan/env/prepare.hpp"
 #include "auvplan/io/json_reader.hpp"
 #include "auvplan/io/mission_json.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/io/state_json.hpp"
+#include "auvplan/load/load.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/model/mission_spec.hpp"
 #include "auvplan/replan/events.hpp"
@@ -58,28 +59,11 @@ std::int64_t parse_id(const std::string& s) {
   return v;
 }
 
-// The service reads no files: environment sections that name one are refused.
-void refuse_files(const json& v, const std::string& path) {
-  if (v.is_object()) {
-    for (const auto& item : v.items()) {
-      if (item.key() == "file") {
-        throw InputError("request body", path + ".file",
-                         "the service reads no files; prepare this mission offline (auvplan solve) "
-                         "or give the data inline");
-      }
-      refuse_files(item.value(), path + "." + item.key());
-    }
-  } else if (v.is_array()) {
-    for (std::size_t k = 0; k < v.size(); ++k) refuse_files(v[k], fmt::format("{}[{}]", path, k));
-  }
-}
-
+// The one load pipeline, on a request body or a stored mission: auvplan-mission/1 only, and
+// no environment section may name a file (the service reads none).
 std::shared_ptr<const Mission> build_mission(const std::string& text, const std::string& source) {
-  MissionSpec spec = mission_spec_from_text(text, source);
-  for (const auto& [key, section] : spec.environment)
-    refuse_files(json::parse(section), "$." + key);
-  prepare_environment(spec);
-  return std::make_shared<const Mission>(std::move(spec));
+  return std::make_shared<const Mission>(load_problem_text(
+      text, source, LoadOptions{.mission_json_only = true, .refuse_files = true}));
 }
 
 json parse_body(const std::string& body, const std::string& source) {
@@ -334,7 +318,7 @@ Response Service::post_event(std::int64_t id, const std::string& body) {
   }
   MissionState next = entry->state;
   next.source = "request body";
-  apply_event(next, event, *entry->mission, "request body");
+  apply_event(next, event_from_json(event, "request body"), *entry->mission, "request body");
   // Resolving checks every id of the new state against the mission before anything is stored.
   std::optional<json> plan;
   if (do_plan) {

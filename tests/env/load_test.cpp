@@ -1,6 +1,6 @@
 // The environment step through load_problem, on files: the shipped example and malformed
 // inputs in tests/data/env; and how load_problem tells the formats apart.
-#include "auvplan/io/load.hpp"
+#include "auvplan/load/load.hpp"
 
 #include <gtest/gtest.h>
 

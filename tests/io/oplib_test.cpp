@@ -222,7 +222,11 @@ const std::map<std::string, std::string>& bad_samples() {
       {"cost-limit-missing", "COST_LIMIT: missing"},
       {"cost-limit-negative", "line 4: COST_LIMIT: expected a positive number, got \"-5\""},
       {"weight-type-unknown", "line 5: EDGE_WEIGHT_TYPE: expected one of"},
-      {"keyword-unknown", "line 5: CAPACITY: unknown keyword"},
+      {"header-unknown-no-colon",
+       "line 5: TSPSOL: expected \"TSPSOL : value\" (a header line), a TSPLIB section keyword "
+       "or EOF"},
+      {"header-unknown-no-value", "line 5: TSPSOL: expected a value after ':'"},
+      {"header-garbage", "line 5: TSP: expected \"TSP : value\" (a header line)"},
       {"header-twice", "line 5: DIMENSION: given twice (first on line 3)"},
       {"header-no-colon", "line 3: DIMENSION: expected \"DIMENSION : value\""},
       {"coord-wrong-count", "line 8: NODE_COORD_SECTION: expected \"node x y\", got 2 values"},
@@ -252,6 +256,54 @@ const std::map<std::string, std::string>& bad_samples() {
        "line 7: EDGE_WEIGHT_SECTION: only allowed with EDGE_WEIGHT_TYPE EXPLICIT"},
   };
   return m;
+}
+
+// Real OPLib instances carry header keywords beyond the spec's list ("TSPSOL : 1211" before
+// COST_LIMIT): the file loads as if the line were absent, and the reader says it skipped it.
+TEST(Oplib, LoadsAFileWithAnExtraHeaderKeywordAndNotesIt) {
+  const std::string path = std::string(AUVPLAN_TEST_DATA) + "/good/tiny-tspsol.oplib";
+  const std::string text = read_text_file(path);
+  std::vector<std::string> notes;
+  const Mission with(oplib_spec_from_text(text, path, &notes));
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0], path + ": line 4: header TSPSOL : 1211 is not an OP keyword; ignored");
+
+  std::string without = text;
+  without.erase(without.find("TSPSOL : 1211\n"), std::string("TSPSOL : 1211\n").size());
+  std::vector<std::string> none;
+  const Mission plain(oplib_spec_from_text(without, path, &none));
+  EXPECT_TRUE(none.empty());
+  EXPECT_EQ(with.time_available(), 30.0);  // COST_LIMIT after the extra line is still read
+  EXPECT_EQ(with.leg_time_matrix().data(), plain.leg_time_matrix().data());
+  EXPECT_EQ(with.edge_weight_matrix().data(), plain.edge_weight_matrix().data());
+  EXPECT_EQ(with.size(), plain.size());
+}
+
+TEST(Oplib, RefusesMalformedHeaderLinesWhateverTheKeyword) {
+  const std::string base = std::string(kTiny);
+  auto with_line = [&](const std::string& line) {
+    std::string t = base;
+    t.insert(t.find("COST_LIMIT"), line + "\n");
+    return t;
+  };
+  // Known or not, a header line is "KEY : value".
+  EXPECT_NE(input_error([&] {
+              oplib_spec_from_text(with_line("TSPSOL 1211"), "t.oplib");
+            }).find("t.oplib: line 5: TSPSOL: expected \"TSPSOL : value\""),
+            std::string::npos);
+  EXPECT_NE(input_error([&] {
+              oplib_spec_from_text(with_line("TSPSOL :"), "t.oplib");
+            }).find("t.oplib: line 5: TSPSOL: expected a value after ':'"),
+            std::string::npos);
+  EXPECT_NE(input_error([&] {
+              oplib_spec_from_text(with_line("TSP#SOL : 1"), "t.oplib");
+            }).find("t.oplib: line 5: TSP: expected \"TSP : value\""),
+            std::string::npos);
+  // No key at all: a line starting with ':' is data outside a section.
+  EXPECT_NE(input_error([&] {
+              oplib_spec_from_text(with_line(": 1211"), "t.oplib");
+            }).find("t.oplib: line 5: data: unexpected data"),
+            std::string::npos);
 }
 
 TEST(Oplib, EveryMalformedSampleNamesFileLineAndField) {

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "auvplan/io/state_json.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/replan/replan.hpp"
 #include "fixtures.hpp"
@@ -17,11 +18,13 @@ class Events : public ::testing::Test {
  protected:
   Mission mission{testing::square_spec()};
   MissionState state;
-  void apply(const char* text) { apply_event(state, json::parse(text), mission, "<event>"); }
+  void apply(const char* text) {
+    apply_event(state, event_from_json(json::parse(text), "<event>"), mission, "<event>");
+  }
   std::string error_path(const char* text) {
     MissionState copy = state;
     try {
-      apply_event(copy, json::parse(text), mission, "<event>");
+      apply_event(copy, event_from_json(json::parse(text), "<event>"), mission, "<event>");
       resolve_state(mission, copy);
     } catch (const InputError& e) {
       return e.path();
@@ -95,7 +98,8 @@ TEST_F(Events, EdgeEventsAreCheckedInTheirOrderAgainstTheMissionAsChanged) {
   auto message = [&](const char* text) {
     MissionState copy = state;
     try {
-      apply_event(copy, json::parse(text), mission, "request body");
+      apply_event(copy, event_from_json(json::parse(text), "request body"), mission,
+                  "request body");
     } catch (const InputError& e) {
       return std::string(e.what());
     }

@@ -9,6 +9,7 @@
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/io/route_json.hpp"
+#include "auvplan/io/state_json.hpp"
 #include "auvplan/model/errors.hpp"
 #include "fixtures.hpp"
 

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "auvplan/io/state_json.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/replan/replan.hpp"
 #include "fixtures.hpp"

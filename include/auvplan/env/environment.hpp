@@ -1,5 +1,5 @@
 #pragma once
-// The environment sections of a mission, parsed and checked but not yet applied: what
+// The environment sections of a mission, built but not yet applied: what
 // prepare_environment applies to the spec, and what the plots draw.
 
 #include <optional>
@@ -33,9 +33,11 @@ struct Environment {
   std::vector<std::string> notes;  ///< facts found while reading (e.g. a time dimension)
 };
 
-/// Parses spec.environment strictly (InputError naming spec.source and "$.currents.file"
-/// style paths). NetCDF paths are relative to the mission file's folder.
-Environment parse_environment(const MissionSpec& spec);
+/// The environment of spec.environment (typed and checked by the reader, src/io): reads the
+/// NetCDF grids it names (paths relative to the mission file's folder), converts lat/lon
+/// zones to the local frame, checks the energy model at the vehicle speed. InputError
+/// naming spec.source and "$.currents.file" style paths.
+Environment build_environment(const MissionSpec& spec);
 
 /// A path given in the mission, resolved against the mission file's folder.
 std::string resolve_mission_path(const MissionSpec& spec, const std::string& file);

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-namespace auvplan {
+#include "auvplan/model/environment_spec.hpp"  // DepthInterpolation
 
-enum class DepthInterpolation { Linear, Nearest };
+namespace auvplan {
 
 struct GeoGrid {
   std::string variable;        ///< the NetCDF variable it was read from

@@ -5,6 +5,7 @@
 // Formats, distance rules and the mapping: docs/benchmarks.md.
 
 #include <string>
+#include <vector>
 
 #include "auvplan/model/mission_spec.hpp"
 
@@ -22,7 +23,10 @@ double tsplib_distance(EdgeWeightType type, double xi, double yi, double xj, dou
 /// available, node scores are waypoint tasks (priority = score, risk = 1), every pair is a
 /// transit-only edge and MissionSpec::distance_matrix holds the TSPLIB distances.
 /// InputError "<source>: line N: <FIELD>: <problem>" on any malformed header or section.
-MissionSpec oplib_spec_from_text(const std::string& text, const std::string& source);
+/// A well-formed "KEY : value" header line whose KEY is not one the reader knows is skipped
+/// and described in `notes` (when given), one line each.
+MissionSpec oplib_spec_from_text(const std::string& text, const std::string& source,
+                                 std::vector<std::string>* notes = nullptr);
 
 /// A Tsiligirides / Chao instance ("Tmax P", then "x y score" per node) as a path mission
 /// from node 1 to node 2 with real-valued Euclidean distances.

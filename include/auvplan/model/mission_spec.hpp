@@ -4,11 +4,12 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "auvplan/model/environment_spec.hpp"
 
 namespace auvplan {
 
@@ -82,9 +83,9 @@ struct MissionSpec {
   /// geographic exports); depth is ignored.
   std::optional<GeoPoint> origin;
 
-  /// Environment sections kept as raw JSON text for src/env to interpret before the
-  /// Mission is built: "currents", "no_go_zones", "bathymetry", "energy".
-  std::map<std::string, std::string> environment;
+  /// The environment sections as read (currents, no-go zones, bathymetry, energy), for the
+  /// environment step (src/env) to apply before the Mission is built.
+  EnvironmentSpec environment;
 
   /// Non-geometric instances (TSPLIB EXPLICIT, ATT, GEO...): a symmetric n*n row-major
   /// distance matrix in waypoint order that replaces the 3-D Euclidean distance.

@@ -1,22 +1,19 @@
 #pragma once
 // Events that change a mission underway (docs/api.md): each updates a MissionState the way
-// the vehicle or the shore station reports it. Strictly parsed, like the state.
+// the vehicle or the shore station reports it. Read by src/io (event_from_json).
 
-#include <nlohmann/json.hpp>
 #include <string>
 
 #include "auvplan/model/mission.hpp"
-#include "auvplan/replan/state.hpp"
+#include "auvplan/model/mission_state.hpp"
 
 namespace auvplan {
 
-/// Applies one event document to `state`. Types: "position" (at / edge, elapsed),
-/// "task_done", "task_cancelled", "task_added", "task_changed", "edge_closed",
-/// "edge_slower", "time" (elapsed, time_available or time_remaining), "destination".
-/// Every event may carry "elapsed" (seconds since the start, never decreasing).
-/// InputError (source, JSON path) for a malformed event; ids are checked when the state
-/// is resolved against the mission (resolve_state).
-void apply_event(MissionState& state, const nlohmann::json& event, const Mission& mission,
+/// Applies one event to `state`: its "elapsed" (seconds since the start) never decreases,
+/// the waypoints it names (position, destination) are the mission's, the edges it closes,
+/// slows or gives a task are not closed yet; InputError (source, the event's JSON path)
+/// otherwise. Task and edge ids are checked when the state is resolved (resolve_state).
+void apply_event(MissionState& state, const MissionEvent& event, const Mission& mission,
                  const std::string& source);
 
 /// The edge events recorded in `state` in the order they happen: apply_event and the

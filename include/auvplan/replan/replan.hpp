@@ -4,14 +4,15 @@
 // of the whole mission (docs/replanning.md).
 
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/mission.hpp"
+#include "auvplan/model/mission_state.hpp"
 #include "auvplan/model/route.hpp"
 #include "auvplan/planners/planner.hpp"
-#include "auvplan/replan/state.hpp"
 
 namespace auvplan {
 

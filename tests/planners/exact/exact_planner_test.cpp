@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "auvplan/eval/validator.hpp"
-#include "auvplan/io/load.hpp"
+#include "auvplan/load/load.hpp"
 #include "auvplan/model/errors.hpp"
 #include "auvplan/model/profitable_edges.hpp"
 #include "auvplan/planners/merge/union_mission.hpp"

@@ -1,13 +1,13 @@
-#include "auvplan/replan/state.hpp"
+#include "auvplan/io/state_json.hpp"
 
 #include <fmt/format.h>
 
-#include <algorithm>
-#include <cmath>
+#include <vector>
 
 #include "auvplan/io/files.hpp"
 #include "auvplan/io/json_reader.hpp"
 #include "auvplan/io/mission_json.hpp"
+#include "auvplan/io/task_json.hpp"
 #include "auvplan/model/errors.hpp"
 
 namespace auvplan {
@@ -39,16 +39,6 @@ std::vector<T> parse_list(const JsonObject& o, const char* key, F&& parse_one) {
     out.push_back(parse_one(a[k], fmt::format("{}[{}]", o.path(key), k)));
   }
   return out;
-}
-
-TaskSpec parse_task(const JsonObject& o) {
-  o.allow_only({"id", "priority", "risk", "duration"});
-  TaskSpec t;
-  if (o.has("id")) t.id = json_id(o.at("id"), o.source(), o.path("id"));
-  t.priority = o.number("priority");
-  t.risk = o.number("risk");
-  t.duration = o.number_or("duration", 0.0);
-  return t;
 }
 
 }  // namespace
@@ -113,17 +103,6 @@ json task_ref_to_json(const TaskRef& r) {
   return json();
 }
 
-double budget_from_remaining(double elapsed, double remaining, const std::string& source,
-                             const std::string& path) {
-  const double total = elapsed + remaining;
-  if (!std::isfinite(total)) {
-    throw InputError(
-        source, path,
-        fmt::format("{} s left after {} s elapsed is not a finite budget", remaining, elapsed));
-  }
-  return std::max(total, 1e-9);
-}
-
 MissionState state_from_json(const json& doc, const std::string& source) {
   const JsonObject root(doc, source, "$");
   root.allow_only({"format", "elapsed", "visited", "position", "done", "cancelled", "added",
@@ -177,7 +156,7 @@ MissionState state_from_json(const json& doc, const std::string& source) {
     o.allow_only({"edge", "task"});
     AddedTask a;
     a.edge = edge_ref_from_json(o.at("edge"), source, o.path("edge"));
-    a.task = parse_task(o.object("task"));
+    a.task = task_from_json(o.object("task"));
     a.path = o.path("task");
     return a;
   });
@@ -246,10 +225,7 @@ json state_to_json(const MissionState& s) {
   if (!s.added.empty()) {
     json a = json::array();
     for (const auto& t : s.added) {
-      json task = {
-          {"priority", t.task.priority}, {"risk", t.task.risk}, {"duration", t.task.duration}};
-      if (!t.task.id.empty()) task["id"] = t.task.id;
-      a.push_back({{"edge", edge_ref_to_json(t.edge)}, {"task", task}});
+      a.push_back({{"edge", edge_ref_to_json(t.edge)}, {"task", task_to_json(t.task)}});
     }
     doc["added"] = a;
   }

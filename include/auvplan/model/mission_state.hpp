@@ -1,9 +1,9 @@
 #pragma once
-// The state of a mission underway (auvplan-state/1, docs/replanning.md): where the vehicle
-// is, what it has done, and what changed since the plan was made. Parsed strictly (unknown
-// keys are errors); ids are checked against the mission when the state is resolved.
+// The state of a mission underway (auvplan-state/1) and the events that change it
+// (docs/replanning.md, docs/api.md), typed: src/io reads and writes them, src/replan
+// resolves them against a mission. Ids are not checked here; JSON paths are kept so that
+// the checks against the mission name the field of the document.
 
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,8 +11,6 @@
 #include "auvplan/model/mission_spec.hpp"
 
 namespace auvplan {
-
-inline constexpr const char* kStateFormat = "auvplan-state/1";
 
 /// A task named by its task id, by the edge it lies on, or by the waypoint that holds it.
 struct TaskRef {
@@ -83,25 +81,38 @@ struct MissionState {
   std::optional<std::string> destination;
 };
 
+/// One event, as read: the fields of its type are set, the others left empty. Event paths
+/// are fixed by the format ("$.at", "$.edge", "$.task", "$.destination").
+struct MissionEvent {
+  enum class Type {
+    Position,
+    TaskDone,
+    TaskCancelled,
+    TaskAdded,
+    TaskChanged,
+    EdgeClosed,
+    EdgeSlower,
+    Time,
+    Destination
+  };
+  Type type = Type::Position;
+  std::optional<double> elapsed;           ///< every type: seconds since the start
+  std::optional<std::string> at;           ///< Position: at a waypoint
+  std::optional<OnEdge> on_edge;           ///< Position: on an edge
+  std::optional<TaskRef> task;             ///< TaskDone, TaskCancelled
+  std::optional<AddedTask> added;          ///< TaskAdded
+  std::optional<TaskChange> changed;       ///< TaskChanged
+  std::optional<EdgeRef> edge;             ///< EdgeClosed
+  std::optional<SlowEdge> slower;          ///< EdgeSlower
+  std::optional<double> time_available;    ///< Time
+  std::optional<double> time_remaining;    ///< Time
+  std::optional<std::string> destination;  ///< Destination
+};
+
 /// The total budget (seconds since the start) that `remaining` seconds left at `elapsed`
 /// make: elapsed + remaining, at least 1e-9 s. InputError (source, path) when the sum is not
 /// finite: the mission would refuse it naming its own file.
 double budget_from_remaining(double elapsed, double remaining, const std::string& source,
                              const std::string& path);
-
-/// Parses an auvplan-state/1 document; InputError with the JSON path on any problem.
-MissionState state_from_json(const nlohmann::json& doc, const std::string& source);
-MissionState read_state_json(const std::string& path);
-/// The state as an auvplan-state/1 document (round-trips through state_from_json).
-nlohmann::json state_to_json(const MissionState& state);
-
-/// Parses one task reference: "t7" (task id), {"edge": [a, b]} or {"waypoint": id}.
-TaskRef task_ref_from_json(const nlohmann::json& v, const std::string& source,
-                           const std::string& path);
-/// Parses [a, b] or {"from": a, "to": b}.
-EdgeRef edge_ref_from_json(const nlohmann::json& v, const std::string& source,
-                           const std::string& path);
-nlohmann::json task_ref_to_json(const TaskRef& r);
-nlohmann::json edge_ref_to_json(const EdgeRef& r);
 
 }  // namespace auvplan
