@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "auvplan/env/prepare.hpp"
+#include "auvplan/io/files.hpp"
 #include "auvplan/model/errors.hpp"
 
 namespace auvplan {
@@ -71,6 +72,53 @@ TEST(DetectFormat, TsplibNamesAndNumbersDecide) {
   // "inf 1" is a Tsiligirides header with a bad budget, not an unknown TSPLIB keyword.
   EXPECT_EQ(detect_format("inf 1\n0 0 0\n", "x.txt"), ProblemFormat::Tsiligirides);
   EXPECT_EQ(detect_format("15 1\n0 0 0\n"), ProblemFormat::Tsiligirides);
+}
+
+}  // namespace
+}  // namespace auvplan
+
+namespace auvplan {
+namespace {
+
+// The pipeline from text (the service's) gives the Mission the file gives, notes included.
+TEST(LoadText, TextLoadsAsTheFileDoes) {
+  const std::string path = kData + "/../../examples/ocean/casco_bay.json";
+  EnvironmentReport from_file;
+  const Mission a = load_problem(path, from_file);
+  EnvironmentReport from_text;
+  const Mission b = load_problem_text(read_text_file(path), path, {}, &from_text);
+  EXPECT_EQ(from_text.notes, from_file.notes);
+  EXPECT_EQ(a.edges().size(), b.edges().size());
+  EXPECT_EQ(a.leg_time_matrix().data(), b.leg_time_matrix().data());
+  EXPECT_EQ(a.time_available(), b.time_available());
+}
+
+TEST(LoadText, MissionJsonOnlyAndNoFilesAsTheServiceAsks) {
+  const std::string oplib = read_text_file(kData + "/good/berlin52-gen4-60.oplib");
+  EXPECT_EQ(load_problem_text(oplib, "body").size(), 52u);  // detected by content
+  const LoadOptions service{.mission_json_only = true, .refuse_files = true};
+  try {
+    load_problem_text(oplib, "body", service);
+    ADD_FAILURE() << "an OPLib body was accepted as mission JSON";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("invalid JSON"), std::string::npos) << e.what();
+  }
+  const std::string casco = read_text_file(kData + "/../../examples/ocean/casco_bay.json");
+  try {
+    load_problem_text(casco, "body", service);
+    ADD_FAILURE() << "a section naming a file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.path(), "$.currents.file") << e.what();
+  }
+}
+
+TEST(LoadText, TheReadersNotesReachTheReport) {
+  const std::string path = kData + "/good/tiny-tspsol.oplib";
+  EnvironmentReport report;
+  const Mission m = load_problem(path, report);
+  EXPECT_EQ(m.size(), 4u);
+  ASSERT_EQ(report.notes.size(), 1u);
+  EXPECT_NE(report.notes[0].find("TSPSOL : 1211 is not an OP keyword; ignored"), std::string::npos);
 }
 
 }  // namespace
