@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <initializer_list>
+
 #include "auvplan/io/json_reader.hpp"
 #include "auvplan/io/state_json.hpp"
 #include "auvplan/io/task_json.hpp"
@@ -72,47 +74,38 @@ MissionEvent event_from_json(const json& doc, const std::string& source) {
   const JsonObject o(doc, source, "$");
   const std::string type = o.string("type");
   MissionEvent e;
+  // The keys every other type shares; "position" and "time" check more before "elapsed".
+  auto begin = [&](Type t, std::initializer_list<const char*> keys) {
+    e.type = t;
+    o.allow_only(keys);
+    e.elapsed = o.optional_number("elapsed");
+  };
   if (type == "position") {
     e.type = Type::Position;
     position(o, e);
   } else if (type == "task_done" || type == "task_cancelled") {
-    e.type = type == "task_done" ? Type::TaskDone : Type::TaskCancelled;
-    o.allow_only({"type", "elapsed", "task"});
-    e.elapsed = o.optional_number("elapsed");
+    begin(type == "task_done" ? Type::TaskDone : Type::TaskCancelled, {"type", "elapsed", "task"});
     e.task = task_ref_from_json(o.at("task"), source, "$.task");
   } else if (type == "task_added") {
-    e.type = Type::TaskAdded;
-    o.allow_only({"type", "elapsed", "edge", "task"});
-    e.elapsed = o.optional_number("elapsed");
-    AddedTask a;
-    a.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
-    a.path = "$.task";
-    a.task = task_from_json(o.object("task"));
-    e.added = std::move(a);
+    begin(Type::TaskAdded, {"type", "elapsed", "edge", "task"});
+    e.added = AddedTask{edge_ref_from_json(o.at("edge"), source, "$.edge"),
+                        task_from_json(o.object("task")), "$.task"};
   } else if (type == "task_changed") {
     e.type = Type::TaskChanged;
     task_changed(o, e);
   } else if (type == "edge_closed") {
-    e.type = Type::EdgeClosed;
-    o.allow_only({"type", "elapsed", "edge"});
-    e.elapsed = o.optional_number("elapsed");
+    begin(Type::EdgeClosed, {"type", "elapsed", "edge"});
     e.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
   } else if (type == "edge_slower") {
-    e.type = Type::EdgeSlower;
-    o.allow_only({"type", "elapsed", "edge", "factor"});
-    e.elapsed = o.optional_number("elapsed");
-    SlowEdge s;
-    s.edge = edge_ref_from_json(o.at("edge"), source, "$.edge");
-    s.factor = o.number("factor");
+    begin(Type::EdgeSlower, {"type", "elapsed", "edge", "factor"});
+    SlowEdge s{edge_ref_from_json(o.at("edge"), source, "$.edge"), o.number("factor")};
     if (!(s.factor > 0.0)) o.fail("$.factor", fmt::format("must be > 0, got {}", s.factor));
     e.slower = std::move(s);
   } else if (type == "time") {
     e.type = Type::Time;
     time(o, e);
   } else if (type == "destination") {
-    e.type = Type::Destination;
-    o.allow_only({"type", "elapsed", "destination"});
-    e.elapsed = o.optional_number("elapsed");
+    begin(Type::Destination, {"type", "elapsed", "destination"});
     e.destination = json_id(o.at("destination"), source, "$.destination");
   } else {
     o.fail("$.type", "unknown event type \"" + type +
