@@ -1,6 +1,8 @@
 // OPLib / TSPLIB-style orienteering instances ("TYPE : OP"). The reader is strict: every
-// header and section is checked, and each error names the line and the field, because a
-// silently misread benchmark instance produces plausible but wrong gaps.
+// header and section it knows is checked, and each error names the line and the field,
+// because a silently misread benchmark instance produces plausible but wrong gaps. A
+// well-formed header line with a keyword it does not know carries nothing the instance
+// needs (files in the wild add "TSPSOL : 1211" and the like): skipped, with a note.
 
 #include "auvplan/io/oplib.hpp"
 

@@ -12,7 +12,9 @@
 namespace auvplan {
 
 struct EnvironmentReport {
-  std::vector<std::string> notes;  ///< one line per effect applied, for the terminal
+  /// One line per effect applied, for the terminal (the load pipeline puts its readers'
+  /// notes, such as a skipped header keyword, first).
+  std::vector<std::string> notes;
 };
 
 /// Applies every environment effect to `spec` in place; InputError on bad sections.
