@@ -188,26 +188,21 @@ double spec_distance(const MissionSpec& spec, std::size_t u, std::size_t v) {
                    (q.z - p.z) * (q.z - p.z));
 }
 
-}  // namespace
+// The JSON path of the state's k-th visited waypoint (the last one may come from an event).
+std::string visited_path(const MissionState& state, std::size_t k) {
+  if (k + 1 == state.visited.size() && !state.last_visited_path.empty())
+    return state.last_visited_path;
+  return fmt::format("$.visited[{}]", k);
+}
 
-ResolvedState resolve_state(const Mission& mission, const MissionState& state,
-                            const std::optional<Route>& previous) {
-  using Clock = std::chrono::steady_clock;
-  auto lap = [t = Clock::now()]() mutable {
-    const auto now = Clock::now();
-    const double s = std::chrono::duration<double>(now - t).count();
-    t = now;
-    return s;
-  };
+[[noreturn]] void fail(const std::string& source, const std::string& path,
+                       const std::string& problem) {
+  throw InputError(source, path, problem);
+}
+
+// Stage 1a: the state's added and changed tasks, recorded in `refs`.
+void edit_tasks(const Mission& mission, const MissionState& state, Refs& refs) {
   const std::string& src = state.source;
-  auto fail = [&](const std::string& path, const std::string& problem) -> void {
-    throw InputError(src, path, problem);
-  };
-  const std::size_t n = mission.size();
-  const MissionSpec& base = mission.spec();
-  Refs refs(mission, src);
-
-  // 1. The mission as it is now (additions, changes, slower edges, new goal and budget).
   for (std::size_t k = 0; k < state.added.size(); ++k) {
     const AddedTask& a = state.added[k];
     const NodeIndex i = refs.node(a.edge.from, a.edge.path);
@@ -215,15 +210,16 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     const std::string tpath = a.path.empty() ? fmt::format("$.added[{}].task", k) : a.path;
     check_task_values(a.task, src, tpath);
     if (!a.task.id.empty() && refs.task_id_taken(a.task.id)) {
-      fail(tpath + ".id", fmt::format("task id \"{}\" is already used", a.task.id));
+      fail(src, tpath + ".id", fmt::format("task id \"{}\" is already used", a.task.id));
     }
     const auto e = refs.edge(i, j);
     if (e >= 0) {
       const Slot s{true, static_cast<std::size_t>(e)};
       if (refs.task(s))
-        fail(a.edge.path, fmt::format("edge \"{}\"-\"{}\" already has a task; change it instead "
-                                      "(\"changed\" in a state, a \"task_changed\" event)",
-                                      a.edge.from, a.edge.to));
+        fail(src, a.edge.path,
+             fmt::format("edge \"{}\"-\"{}\" already has a task; change it instead "
+                         "(\"changed\" in a state, a \"task_changed\" event)",
+                         a.edge.from, a.edge.to));
       refs.set_task(s, a.task);
     } else {
       refs.new_edges.push_back(NewEdge{i, j, a.task});
@@ -239,6 +235,52 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     check_task_values(t, src, c.path.empty() ? c.task.path : c.path);
     refs.set_task(s, t);
   }
+}
+
+// Stage 1b: slow edges become a directed transit-time matrix (the model's hook for
+// currents): the mission's times (+infinity off its edges), then the new edges at
+// distance / speed. nullopt: the mission's own times stand.
+std::optional<std::vector<double>> edited_transit_times(const Mission& mission,
+                                                        const MissionState& state, Refs& refs) {
+  const MissionSpec& base = mission.spec();
+  if (state.slower.empty() && !(base.transit_time_matrix && !refs.new_edges.empty())) {
+    return std::nullopt;
+  }
+  const std::size_t n = mission.size();
+  std::vector<double> t = mission.transit_time_matrix().data();
+  for (const NewEdge& x : refs.new_edges) {
+    const auto i = static_cast<std::size_t>(x.a);
+    const auto j = static_cast<std::size_t>(x.b);
+    t[i * n + j] = spec_distance(base, i, j) / base.speed;
+    t[j * n + i] = spec_distance(base, j, i) / base.speed;
+  }
+  for (const SlowEdge& s : state.slower) {
+    refs.existing_edge(s.edge);
+    const auto i = static_cast<std::size_t>(refs.node(s.edge.from, s.edge.path));
+    const auto j = static_cast<std::size_t>(refs.node(s.edge.to, s.edge.path));
+    // An overflow to infinity would make an edge already flown unusable (the stitched route
+    // then broke the mission: an internal error, and a service mission answering 500 for good).
+    bool overflow = false;
+    for (const std::size_t at : {i * n + j, j * n + i}) {
+      const bool finite = std::isfinite(t[at]);
+      t[at] *= s.factor;
+      overflow = overflow || (finite && !std::isfinite(t[at]));
+    }
+    if (overflow) {
+      fail(state.source, s.edge.path,
+           fmt::format("slowing edge \"{}\"-\"{}\" by a factor of {} makes its transit time "
+                       "infinite",
+                       s.edge.from, s.edge.to, s.factor));
+    }
+  }
+  return t;
+}
+
+// Stage 1: the mission as it is now (additions, changes, slower edges, new goal and budget).
+std::shared_ptr<const Mission> updated_mission(const Mission& mission, const MissionState& state,
+                                               Refs& refs) {
+  const std::string& src = state.source;
+  edit_tasks(mission, state, refs);
   std::optional<NodeIndex> destination;
   if (state.destination) destination = refs.node(*state.destination, "$.destination");
   std::optional<double> time_available;
@@ -246,98 +288,55 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
   if (state.time_remaining)
     time_available =
         budget_from_remaining(state.elapsed, *state.time_remaining, src, "$.time_remaining");
-  std::optional<std::vector<double>> times;
-  if (!state.slower.empty() || (base.transit_time_matrix && !refs.new_edges.empty())) {
-    // Slow edges become a directed transit-time matrix (the model's hook for currents): the
-    // mission's times (+infinity off its edges), then the new edges at distance / speed.
-    std::vector<double> t = mission.transit_time_matrix().data();
-    for (const NewEdge& x : refs.new_edges) {
-      const auto i = static_cast<std::size_t>(x.a);
-      const auto j = static_cast<std::size_t>(x.b);
-      t[i * n + j] = spec_distance(base, i, j) / base.speed;
-      t[j * n + i] = spec_distance(base, j, i) / base.speed;
-    }
-    for (const SlowEdge& s : state.slower) {
-      refs.existing_edge(s.edge);
-      const auto i = static_cast<std::size_t>(refs.node(s.edge.from, s.edge.path));
-      const auto j = static_cast<std::size_t>(refs.node(s.edge.to, s.edge.path));
-      // An overflow to infinity would make an edge already flown unusable (the stitched route
-      // then broke the mission: an internal error, and a service mission answering 500 for good).
-      bool overflow = false;
-      for (const std::size_t at : {i * n + j, j * n + i}) {
-        const bool finite = std::isfinite(t[at]);
-        t[at] *= s.factor;
-        overflow = overflow || (finite && !std::isfinite(t[at]));
-      }
-      if (overflow) {
-        fail(s.edge.path, fmt::format("slowing edge \"{}\"-\"{}\" by a factor of {} makes its "
-                                      "transit time infinite",
-                                      s.edge.from, s.edge.to, s.factor));
-      }
-    }
-    times = std::move(t);
-  }
+  std::optional<std::vector<double>> times = edited_transit_times(mission, state, refs);
   for (const EdgeRef& e : state.closed) refs.existing_edge(e);
   for (const TaskRef& r : state.done) refs.slot(r);
   for (const TaskRef& r : state.cancelled) refs.slot(r);
 
-  ResolvedState out;
   const bool unchanged = state.added.empty() && state.changed.empty() && state.slower.empty() &&
                          !state.destination && !state.time_available && !state.time_remaining;
   if (unchanged) {
     // Nothing changed the mission itself: refer to it (the common case underway).
-    out.updated = std::shared_ptr<const Mission>(&mission, [](const Mission*) {});
-  } else if (refs.new_edges.empty()) {
+    return std::shared_ptr<const Mission>(&mission, [](const Mission*) {});
+  }
+  if (refs.new_edges.empty()) {
     MissionEdit edit;
     edit.destination = destination;
     edit.time_available = time_available;
     edit.transit_time_matrix = std::move(times);
     edit.edge_tasks = refs.edge_tasks;
     edit.waypoint_tasks = refs.waypoint_tasks;
-    out.updated = std::make_shared<const Mission>(mission, edit);
-  } else {
-    // New edges: the one case that needs the spec edited and validated in full.
-    MissionSpec up = base;
-    for (const auto& [k, t] : refs.edge_tasks) up.edges[static_cast<std::size_t>(k)].task = t;
-    for (const auto& [i, t] : refs.waypoint_tasks)
-      up.waypoints[static_cast<std::size_t>(i)].task = t;
-    for (const NewEdge& x : refs.new_edges)
-      up.edges.push_back(EdgeSpec{mission.waypoint(x.a).id, mission.waypoint(x.b).id, x.task});
-    if (destination) up.destination = mission.waypoint(*destination).id;
-    if (time_available) up.time_available = *time_available;
-    if (times) up.transit_time_matrix = std::move(times);
-    out.updated = std::make_shared<const Mission>(std::move(up));
+    return std::make_shared<const Mission>(mission, edit);
   }
-  const Mission& m = *out.updated;
-  out.phases.update = lap();
+  // New edges: the one case that needs the spec edited and validated in full.
+  MissionSpec up = mission.spec();
+  for (const auto& [k, t] : refs.edge_tasks) up.edges[static_cast<std::size_t>(k)].task = t;
+  for (const auto& [i, t] : refs.waypoint_tasks) up.waypoints[static_cast<std::size_t>(i)].task = t;
+  for (const NewEdge& x : refs.new_edges)
+    up.edges.push_back(EdgeSpec{mission.waypoint(x.a).id, mission.waypoint(x.b).id, x.task});
+  if (destination) up.destination = mission.waypoint(*destination).id;
+  if (time_available) up.time_available = *time_available;
+  if (times) up.transit_time_matrix = std::move(times);
+  return std::make_shared<const Mission>(std::move(up));
+}
 
-  // 2. The executed part.
-  auto visited_path = [&](std::size_t k) {
-    if (k + 1 == state.visited.size() && !state.last_visited_path.empty())
-      return state.last_visited_path;
-    return fmt::format("$.visited[{}]", k);
-  };
-  NodeIndex here = mission.start();
-  std::string here_path = "$.position";
-  if (state.at) {
-    here = refs.node(*state.at, "$.position.at");
-    here_path = "$.position.at";
-  } else if (state.on_edge) {
-    here = refs.node(state.on_edge->from, state.on_edge->path + ".from");
-    here_path = state.on_edge->path + ".from";
-  } else if (!state.visited.empty()) {
-    here = refs.node(state.visited.back(), visited_path(state.visited.size() - 1));
-  }
-  Route& prefix = out.prefix;
+// Stage 2a: the route flown so far up to the current waypoint, from the state's `visited`,
+// else from the previous route, else the start alone. `here` is the current waypoint.
+Route flown_prefix(const Mission& mission, const Mission& m, const MissionState& state,
+                   const std::optional<Route>& previous, Refs& refs, NodeIndex here,
+                   const std::string& here_path) {
+  const std::string& src = state.source;
+  Route prefix;
   if (!state.visited.empty()) {
     for (std::size_t k = 0; k < state.visited.size(); ++k) {
       NodeIndex v = mission.find(state.visited[k]);
-      if (v < 0) v = refs.node(state.visited[k], visited_path(k));  // throws
+      if (v < 0) v = refs.node(state.visited[k], visited_path(state, k));  // throws
       prefix.nodes.push_back(v);
     }
     if (prefix.nodes.back() != here) {
-      fail(here_path, fmt::format("\"{}\" is not the last visited waypoint \"{}\"",
-                                  m.waypoint(here).id, state.visited.back()));
+      fail(src, here_path,
+           fmt::format("\"{}\" is not the last visited waypoint \"{}\"", m.waypoint(here).id,
+                       state.visited.back()));
     }
   } else if (previous) {
     std::optional<std::size_t> p;
@@ -345,7 +344,7 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
       if (previous->nodes[k] == here) p = k;
     }
     if (!p) {
-      fail("$.visited",
+      fail(src, "$.visited",
            fmt::format("missing, and the current waypoint \"{}\" is not on the previous "
                        "route, so the executed part is unknown",
                        m.waypoint(here).id));
@@ -359,34 +358,58 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
   } else if (here == mission.start()) {
     prefix.nodes = {here};
   } else {
-    fail("$.visited",
+    fail(src, "$.visited",
          "required when the vehicle is not at the start and no previous route is given");
   }
   if (prefix.nodes.front() != mission.start()) {
-    fail("$.visited[0]", fmt::format("must be the mission start \"{}\", got \"{}\"", base.start,
-                                     m.waypoint(prefix.nodes.front()).id));
+    fail(src, "$.visited[0]",
+         fmt::format("must be the mission start \"{}\", got \"{}\"", mission.spec().start,
+                     m.waypoint(prefix.nodes.front()).id));
   }
-  std::vector<char> seen(n, 0);
+  return prefix;
+}
+
+// Stage 2: the executed part (the prefix flown, where the vehicle is, the time it has left).
+void resolve_executed_part(const Mission& mission, const MissionState& state,
+                           const std::optional<Route>& previous, Refs& refs, ResolvedState& out) {
+  const std::string& src = state.source;
+  const Mission& m = *out.updated;
+  NodeIndex here = mission.start();
+  std::string here_path = "$.position";
+  if (state.at) {
+    here = refs.node(*state.at, "$.position.at");
+    here_path = "$.position.at";
+  } else if (state.on_edge) {
+    here = refs.node(state.on_edge->from, state.on_edge->path + ".from");
+    here_path = state.on_edge->path + ".from";
+  } else if (!state.visited.empty()) {
+    here = refs.node(state.visited.back(), visited_path(state, state.visited.size() - 1));
+  }
+  Route& prefix = out.prefix;
+  prefix = flown_prefix(mission, m, state, previous, refs, here, here_path);
+  std::vector<char> seen(mission.size(), 0);
   auto visit = [&](std::size_t k, auto&& path) {
     const NodeIndex v = prefix.nodes[k];
     const bool closing = k > 0 && v == prefix.nodes.front() && mission.closed_tour();
     if (k > 0 && !m.has_edge(prefix.nodes[k - 1], v)) {
-      fail(path(), fmt::format("no edge \"{}\"-\"{}\" in the mission",
-                               m.waypoint(prefix.nodes[k - 1]).id, m.waypoint(v).id));
+      fail(src, path(),
+           fmt::format("no edge \"{}\"-\"{}\" in the mission", m.waypoint(prefix.nodes[k - 1]).id,
+                       m.waypoint(v).id));
     }
     if (seen[static_cast<std::size_t>(v)] && !closing) {
-      fail(path(), fmt::format("waypoint \"{}\" visited twice", m.waypoint(v).id));
+      fail(src, path(), fmt::format("waypoint \"{}\" visited twice", m.waypoint(v).id));
     }
     seen[static_cast<std::size_t>(v)] = 1;
   };
   for (std::size_t k = 0; k < prefix.nodes.size(); ++k)
-    visit(k, [&, k] { return visited_path(k); });
+    visit(k, [&, k] { return visited_path(state, k); });
   out.elapsed_at_current = state.elapsed;
   if (state.on_edge) {
     const NodeIndex to = refs.node(state.on_edge->to, state.on_edge->path + ".to");
     if (!m.has_edge(here, to)) {
-      fail(state.on_edge->path, fmt::format("no edge \"{}\"-\"{}\" in the mission",
-                                            m.waypoint(here).id, m.waypoint(to).id));
+      fail(src, state.on_edge->path,
+           fmt::format("no edge \"{}\"-\"{}\" in the mission", m.waypoint(here).id,
+                       m.waypoint(to).id));
     }
     out.elapsed_at_current += (1.0 - state.on_edge->fraction) * m.leg_time(here, to);
     prefix.nodes.push_back(to);
@@ -399,13 +422,19 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
   out.finished = prefix.nodes.size() > 1 && here == m.destination();
   const bool closing_allowed = m.closed_tour() && m.destination() == prefix.nodes.front();
   if (!out.finished && seen[static_cast<std::size_t>(m.destination())] && !closing_allowed) {
-    fail("$.destination",
+    fail(src, "$.destination",
          fmt::format("\"{}\" has already been visited", m.waypoint(m.destination()).id));
   }
-  out.phases.prefix = lap();
+}
 
-  // 3. What is left to plan: the updated mission edited again (its edge indices are those
-  // of the slots: the mission's edges, then the new ones).
+// Stage 3: what is left to plan: the updated mission edited again (its edge indices are
+// those of the slots: the mission's edges, then the new ones).
+std::shared_ptr<const Mission> residual_mission(const MissionState& state, Refs& refs,
+                                                const ResolvedState& out) {
+  const Mission& m = *out.updated;
+  const std::size_t n = m.size();
+  const NodeIndex here = out.current;
+  const Route& prefix = out.prefix;
   MissionEdit r;
   r.name = m.name() + " (residual)";
   r.start = out.finished ? m.destination() : here;
@@ -449,7 +478,27 @@ ResolvedState resolve_state(const Mission& mission, const MissionState& state,
     t[b * n + a] = kInfinity;
     r.transit_time_matrix = std::move(t);
   }
-  out.residual = std::make_shared<const Mission>(m, r);
+  return std::make_shared<const Mission>(m, r);
+}
+
+}  // namespace
+
+ResolvedState resolve_state(const Mission& mission, const MissionState& state,
+                            const std::optional<Route>& previous) {
+  using Clock = std::chrono::steady_clock;
+  auto lap = [t = Clock::now()]() mutable {
+    const auto now = Clock::now();
+    const double s = std::chrono::duration<double>(now - t).count();
+    t = now;
+    return s;
+  };
+  Refs refs(mission, state.source);
+  ResolvedState out;
+  out.updated = updated_mission(mission, state, refs);
+  out.phases.update = lap();
+  resolve_executed_part(mission, state, previous, refs, out);
+  out.phases.prefix = lap();
+  out.residual = residual_mission(state, refs, out);
   out.phases.residual = lap();
   return out;
 }
