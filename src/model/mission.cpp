@@ -113,6 +113,100 @@ class Checker {
   const MissionSpec& spec_;
 };
 
+// Which entry of a MissionEdit (if any) replaces each parent edge's and waypoint's task:
+// the last one given; -1: none.
+struct EditSlots {
+  std::vector<std::int32_t> edge;
+  std::vector<std::int32_t> node;
+};
+
+bool in_range(std::int64_t i, std::size_t size) {
+  return i >= 0 && static_cast<std::size_t>(i) < size;
+}
+
+EditSlots edit_slots(std::size_t waypoints, std::size_t parent_edges, const MissionEdit& edit) {
+  if (!edit.removed_edges.empty() && edit.removed_edges.size() != parent_edges) {
+    throw InternalError(fmt::format("MissionEdit: {} removal flags for {} edges",
+                                    edit.removed_edges.size(), parent_edges));
+  }
+  EditSlots slots{std::vector<std::int32_t>(parent_edges, -1),
+                  std::vector<std::int32_t>(waypoints, -1)};
+  for (std::size_t q = 0; q < edit.edge_tasks.size(); ++q) {
+    const EdgeIndex e = edit.edge_tasks[q].first;
+    if (!in_range(e, parent_edges)) {
+      throw InternalError(fmt::format("MissionEdit: no edge {} in the parent mission", e));
+    }
+    slots.edge[static_cast<std::size_t>(e)] = static_cast<std::int32_t>(q);
+  }
+  for (std::size_t q = 0; q < edit.waypoint_tasks.size(); ++q) {
+    const NodeIndex i = edit.waypoint_tasks[q].first;
+    if (!in_range(i, waypoints)) {
+      throw InternalError(fmt::format("MissionEdit: no waypoint {} in the parent mission", i));
+    }
+    slots.node[static_cast<std::size_t>(i)] = static_cast<std::int32_t>(q);
+  }
+  return slots;
+}
+
+bool edge_removed(const MissionEdit& edit, std::size_t k) {
+  return !edit.removed_edges.empty() && edit.removed_edges[k] != 0;
+}
+
+// The edited spec: the parent's copied, with the edit's tasks, removals and scalars applied
+// (start and destination are set by the caller, which checks them).
+MissionSpec edited_spec(const MissionSpec& ps, const MissionEdit& edit, const EditSlots& slots) {
+  MissionSpec spec;
+  spec.source = ps.source;
+  spec.name = edit.name ? *edit.name : ps.name;
+  spec.speed = ps.speed;
+  spec.time_available = edit.time_available ? *edit.time_available : ps.time_available;
+  spec.allow_transit = ps.allow_transit;
+  spec.description = ps.description;
+  spec.origin = ps.origin;
+  spec.environment = ps.environment;
+  spec.distance_matrix = ps.distance_matrix;
+  spec.transit_time_matrix =
+      edit.transit_time_matrix ? edit.transit_time_matrix : ps.transit_time_matrix;
+  spec.waypoints_path = ps.waypoints_path;
+  spec.edges_path = ps.edges_path;
+  spec.waypoints = ps.waypoints;
+  for (std::size_t i = 0; i < spec.waypoints.size(); ++i) {
+    if (slots.node[i] >= 0) {
+      spec.waypoints[i].task = edit.waypoint_tasks[static_cast<std::size_t>(slots.node[i])].second;
+    }
+  }
+  std::size_t kept = 0;
+  for (std::size_t k = 0; k < ps.edges.size(); ++k) kept += edge_removed(edit, k) ? 0 : 1;
+  spec.edges.reserve(kept);
+  for (std::size_t k = 0; k < ps.edges.size(); ++k) {
+    if (edge_removed(edit, k)) continue;
+    spec.edges.push_back(ps.edges[k]);
+    if (slots.edge[k] >= 0) {
+      spec.edges.back().task = edit.edge_tasks[static_cast<std::size_t>(slots.edge[k])].second;
+    }
+  }
+  return spec;
+}
+
+// Every task id of the spec once at most (a changed task's new id may repeat another).
+void check_task_ids_unique(const MissionSpec& spec, const Checker& check) {
+  IdSet task_ids;
+  for (std::size_t i = 0; i < spec.waypoints.size(); ++i) {
+    const auto& t = spec.waypoints[i].task;
+    if (t && !t->id.empty() && !task_ids.insert(t->id)) {
+      check.fail(Where(spec.waypoints_path, i) / ".task" / ".id",
+                 "duplicate task id \"" + t->id + "\"");
+    }
+  }
+  for (std::size_t k = 0; k < spec.edges.size(); ++k) {
+    const auto& t = spec.edges[k].task;
+    if (t && !t->id.empty() && !task_ids.insert(t->id)) {
+      check.fail(Where(spec.edges_path, k) / ".task" / ".id",
+                 "duplicate task id \"" + t->id + "\"");
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<TaskProblem> task_problem(const TaskSpec& t) {
@@ -284,64 +378,12 @@ Mission::Mission(const Mission& parent, const MissionEdit& edit) {
   const MissionSpec& ps = parent.spec_;
   const std::size_t n = ps.waypoints.size();
   const std::size_t parent_edges = parent.edges_.size();
-  if (!edit.removed_edges.empty() && edit.removed_edges.size() != parent_edges) {
-    throw InternalError(fmt::format("MissionEdit: {} removal flags for {} edges",
-                                    edit.removed_edges.size(), parent_edges));
-  }
-  auto in_range = [](std::int64_t i, std::size_t size) {
-    return i >= 0 && static_cast<std::size_t>(i) < size;
-  };
-  // Which edit (if any) replaces each parent edge's and waypoint's task: the last one given.
-  std::vector<std::int32_t> edge_edit(parent_edges, -1);
-  for (std::size_t q = 0; q < edit.edge_tasks.size(); ++q) {
-    const EdgeIndex e = edit.edge_tasks[q].first;
-    if (!in_range(e, parent_edges)) {
-      throw InternalError(fmt::format("MissionEdit: no edge {} in the parent mission", e));
-    }
-    edge_edit[static_cast<std::size_t>(e)] = static_cast<std::int32_t>(q);
-  }
-  std::vector<std::int32_t> node_edit(n, -1);
-  for (std::size_t q = 0; q < edit.waypoint_tasks.size(); ++q) {
-    const NodeIndex i = edit.waypoint_tasks[q].first;
-    if (!in_range(i, n)) {
-      throw InternalError(fmt::format("MissionEdit: no waypoint {} in the parent mission", i));
-    }
-    node_edit[idx(i)] = static_cast<std::int32_t>(q);
-  }
-  auto removed = [&](std::size_t k) {
-    return !edit.removed_edges.empty() && edit.removed_edges[k] != 0;
-  };
-
-  // The edited spec: the parent's copied, with the edit applied.
-  spec_.source = ps.source;
-  spec_.name = edit.name ? *edit.name : ps.name;
-  spec_.speed = ps.speed;
-  spec_.time_available = edit.time_available ? *edit.time_available : ps.time_available;
-  spec_.allow_transit = ps.allow_transit;
-  spec_.description = ps.description;
-  spec_.origin = ps.origin;
-  spec_.environment = ps.environment;
-  spec_.distance_matrix = ps.distance_matrix;
-  spec_.transit_time_matrix =
-      edit.transit_time_matrix ? edit.transit_time_matrix : ps.transit_time_matrix;
-  spec_.waypoints_path = ps.waypoints_path;
-  spec_.edges_path = ps.edges_path;
-  spec_.waypoints = ps.waypoints;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (node_edit[i] >= 0) {
-      spec_.waypoints[i].task = edit.waypoint_tasks[static_cast<std::size_t>(node_edit[i])].second;
-    }
-  }
-  std::size_t kept = 0;
-  for (std::size_t k = 0; k < parent_edges; ++k) kept += removed(k) ? 0 : 1;
-  spec_.edges.reserve(kept);
-  for (std::size_t k = 0; k < parent_edges; ++k) {
-    if (removed(k)) continue;
-    spec_.edges.push_back(ps.edges[k]);
-    if (edge_edit[k] >= 0) {
-      spec_.edges.back().task = edit.edge_tasks[static_cast<std::size_t>(edge_edit[k])].second;
-    }
-  }
+  const EditSlots slots = edit_slots(n, parent_edges, edit);
+  const std::vector<std::int32_t>& edge_edit = slots.edge;
+  const std::vector<std::int32_t>& node_edit = slots.node;
+  auto removed = [&](std::size_t k) { return edge_removed(edit, k); };
+  spec_ = edited_spec(ps, edit, slots);
+  const std::size_t kept = spec_.edges.size();
 
   // Checks of what the edit changed, in the order the full validation makes them.
   const Checker check(spec_);
@@ -427,23 +469,7 @@ Mission::Mission(const Mission& parent, const MissionEdit& edit) {
     has_edge_tasks_ = has_edge_tasks_ || e.has_task;
     edges_.push_back(std::move(e));
   }
-  if (new_ids) {
-    IdSet task_ids;
-    for (std::size_t i = 0; i < n; ++i) {
-      const auto& t = spec_.waypoints[i].task;
-      if (t && !t->id.empty() && !task_ids.insert(t->id)) {
-        check.fail(Where(spec_.waypoints_path, i) / ".task" / ".id",
-                   "duplicate task id \"" + t->id + "\"");
-      }
-    }
-    for (std::size_t k = 0; k < spec_.edges.size(); ++k) {
-      const auto& t = spec_.edges[k].task;
-      if (t && !t->id.empty() && !task_ids.insert(t->id)) {
-        check.fail(Where(spec_.edges_path, k) / ".task" / ".id",
-                   "duplicate task id \"" + t->id + "\"");
-      }
-    }
-  }
+  if (new_ids) check_task_ids_unique(spec_, check);
   build_adjacency(degree);
 }
 
