@@ -9,11 +9,11 @@
 
 #include "auvplan/model/mission.hpp"
 #include "auvplan/model/rng.hpp"
-#include "auvplan/planners/search/leg_table.hpp"
-#include "auvplan/planners/search/local_search.hpp"
-#include "auvplan/planners/search/moves.hpp"
-#include "auvplan/planners/search/neighbours.hpp"
-#include "auvplan/planners/search/search_route.hpp"
+#include "planners/search/leg_table.hpp"
+#include "planners/search/local_search.hpp"
+#include "planners/search/moves.hpp"
+#include "planners/search/neighbours.hpp"
+#include "planners/search/search_route.hpp"
 #include "paper_missions.hpp"
 
 namespace {

@@ -10,7 +10,7 @@ auvplan_library(auvplan_io DIRS io
                 LINKS auvplan_core nlohmann_json::nlohmann_json)
 # Planner families.
 auvplan_library(auvplan_paper DIRS planners/paper LINKS auvplan_core)
-auvplan_library(auvplan_search DIRS planners/search LINKS auvplan_core)
+auvplan_library(auvplan_search DIRS planners/search planners/search/operators LINKS auvplan_core)
 auvplan_library(auvplan_exact DIRS planners/exact
                 LINKS auvplan_core auvplan_search PkgConfig::CBC PkgConfig::CLP)
 # Tour merging: the ILS's elite routes merged by the exact planner ("auto").

@@ -1,4 +1,4 @@
-#include "auvplan/planners/search/construct.hpp"
+#include "planners/search/construct.hpp"
 
 #include <algorithm>
 #include <functional>

@@ -1,4 +1,4 @@
-#include "auvplan/planners/search/crossover.hpp"
+#include "planners/search/crossover.hpp"
 
 namespace auvplan::search {
 

@@ -13,10 +13,10 @@
 #include "auvplan/model/errors.hpp"
 #include "auvplan/model/rng.hpp"
 #include "auvplan/planners/params.hpp"
-#include "auvplan/planners/search/construct.hpp"
-#include "auvplan/planners/search/crossover.hpp"
-#include "auvplan/planners/search/moves.hpp"
-#include "auvplan/planners/search/neighbours.hpp"
+#include "planners/search/construct.hpp"
+#include "planners/search/crossover.hpp"
+#include "planners/search/local_search.hpp"
+#include "planners/search/neighbours.hpp"
 
 namespace auvplan {
 namespace search {

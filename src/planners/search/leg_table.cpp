@@ -1,4 +1,4 @@
-#include "auvplan/planners/search/leg_table.hpp"
+#include "planners/search/leg_table.hpp"
 
 #include "auvplan/model/quickest_times.hpp"
 

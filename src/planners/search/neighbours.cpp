@@ -1,4 +1,4 @@
-#include "auvplan/planners/search/neighbours.hpp"
+#include "planners/search/neighbours.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "auvplan/planners/search/search_route.hpp"
+#include "planners/search/search_route.hpp"
 
 #include <algorithm>
 #include <cmath>

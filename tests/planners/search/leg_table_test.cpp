@@ -1,6 +1,6 @@
 // LegTable::reachable() against enumeration: a waypoint it rules out is on no route that
 // fits, and one on a fitting route is never ruled out.
-#include "auvplan/planners/search/leg_table.hpp"
+#include "planners/search/leg_table.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,14 +1,14 @@
 // The local search's kept insertion bests (add() remembers every free waypoint's best
 // insertion from one call to the next) must choose exactly what a fresh scan chooses,
 // whatever happened to the route in between.
-#include "auvplan/planners/search/local_search.hpp"
+#include "planners/search/local_search.hpp"
 
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "auvplan/model/rng.hpp"
-#include "auvplan/planners/search/moves.hpp"
+#include "planners/search/moves.hpp"
 #include "planners/search/search_fixtures.hpp"
 
 namespace auvplan::search {

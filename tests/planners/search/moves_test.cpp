@@ -1,13 +1,13 @@
 // Every move's O(1) delta must equal the change measured after applying it.
-#include "auvplan/planners/search/moves.hpp"
+#include "planners/search/moves.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "auvplan/planners/search/leg_table.hpp"
-#include "auvplan/planners/search/search_route.hpp"
+#include "planners/search/leg_table.hpp"
+#include "planners/search/search_route.hpp"
 #include "planners/search/search_fixtures.hpp"
 
 namespace auvplan::search {

@@ -1,6 +1,6 @@
 // Candidate lists: the nearest legs, and the most profitable legs (weight minus a rate
 // times time) that the auto planner's reordering moves use on edge-profit missions.
-#include "auvplan/planners/search/neighbours.hpp"
+#include "planners/search/neighbours.hpp"
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "auvplan/planners/search/leg_table.hpp"
+#include "planners/search/leg_table.hpp"
 #include "planners/search/search_fixtures.hpp"
 
 namespace auvplan::search {

@@ -10,9 +10,24 @@
 
 #include "auvplan/planners/params.hpp"
 #include "auvplan/planners/planner.hpp"
-#include "auvplan/planners/search/local_search.hpp"
 
 namespace auvplan::search {
+
+/// The local search's own parameters (part of IlsParams).
+struct LocalSearchParams {
+  int or_opt_max = 3;             ///< longest segment Or-opt moves
+  double perturb_fraction = 0.3;  ///< largest share of the route one perturbation removes
+  int perturb_max = 12;           ///< and at most this many waypoints
+  /// Reordering moves (2-opt, Or-opt, swap) accept dw - rate * dt > 0, rate being this
+  /// factor times the route's weight per time: time saved is worth weight (0: lexicographic).
+  double exchange_rate = 1.0;
+  /// Perturbations include a spatial ruin (a waypoint and its nearest visited neighbours).
+  bool spatial_ruin = true;
+  /// Moves on runs of two waypoints: drop two consecutive ones, pay for an insertion with
+  /// them, or put one in their place. With profits on edges two waypoints joined by a heavy
+  /// edge often come and go together.
+  bool run_moves = false;
+};
 
 /// Whether any edge carries a profit (the paper's missions), which sets several defaults.
 bool has_edge_profits(const Mission& mission);

@@ -9,8 +9,8 @@
 #include <array>
 #include <cstdint>
 
-#include "auvplan/planners/search/leg_table.hpp"
-#include "auvplan/planners/search/search_route.hpp"
+#include "planners/search/leg_table.hpp"
+#include "planners/search/search_route.hpp"
 
 namespace auvplan::search {
 

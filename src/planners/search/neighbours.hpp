@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "auvplan/model/mission.hpp"
-#include "auvplan/planners/search/leg_table.hpp"
+#include "planners/search/leg_table.hpp"
 
 namespace auvplan::search {
 

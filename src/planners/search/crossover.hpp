@@ -4,8 +4,8 @@
 // visited skipped, legs that do not exist bridged by skipping.
 
 #include "auvplan/model/rng.hpp"
-#include "auvplan/planners/search/leg_table.hpp"
-#include "auvplan/planners/search/search_route.hpp"
+#include "planners/search/leg_table.hpp"
+#include "planners/search/search_route.hpp"
 
 namespace auvplan::search {
 

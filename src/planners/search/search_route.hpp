@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "auvplan/model/route.hpp"
-#include "auvplan/planners/search/leg_table.hpp"
+#include "planners/search/leg_table.hpp"
 
 namespace auvplan::search {
 
