@@ -14,29 +14,13 @@
 #include "auvplan/model/rng.hpp"
 #include "auvplan/planners/params.hpp"
 #include "planners/search/construct.hpp"
-#include "planners/search/crossover.hpp"
+#include "planners/search/ils_worker.hpp"
 #include "planners/search/local_search.hpp"
 #include "planners/search/neighbours.hpp"
 
 namespace auvplan {
 namespace search {
 namespace {
-
-// Longest convergence history kept per thread (entries beyond it are not recorded).
-constexpr std::size_t kMaxHistory = 1U << 18U;
-
-bool better(const SearchRoute& a, const SearchRoute& b) {
-  return a.weight() > b.weight() + kWeightEps ||
-         (a.weight() >= b.weight() - kWeightEps && a.time() < b.time() - kTimeEps);
-}
-
-struct Worker {
-  SearchRoute best;
-  std::vector<SearchRoute> pool;  // the elite routes at the end (asked for by tour merging)
-  std::int64_t iterations = 0;
-  std::vector<double> history;
-  std::exception_ptr error;
-};
 
 int automatic_neighbours(std::size_t n) { return n <= 150 ? 0 : 24; }
 
@@ -109,12 +93,117 @@ SolveResult IteratedLocalSearch::solve(const Mission& mission, const StopConditi
   return solve(mission, stop, options, nullptr);
 }
 
+namespace {
+
+/// The local search's parameters with the automatic ones resolved for this mission.
+LocalSearchParams resolve_search_params(const IlsParams& params, bool edge_profits) {
+  LocalSearchParams search = params.search;
+  // With profits on edges the order of the waypoints decides the weight, and moving segments
+  // of three waypoints costs a third of the search time for little gain: on the paper's G1
+  // missions Or-opt up to 2 finds the optimum about twice as often in the same time. Node
+  // profit instances (Tsiligirides, OPLib) keep segments of 3.
+  search.or_opt_max = params.or_opt >= 0 ? params.or_opt : (edge_profits ? 2 : 3);
+  // Spatial ruin: a clear gain on node-profit instances (OPLib pr226-gen1: 115 -> 124 of
+  // 126 at 1 s), mixed on the paper's edge-profit missions (G2 better, G1 worse).
+  search.spatial_ruin = params.spatial_ruin >= 0 ? params.spatial_ruin == 1 : !edge_profits;
+  search.run_moves = params.run_moves >= 0 ? params.run_moves == 1 : edge_profits;
+  return search;
+}
+
+/// The route the search starts from: the previous plan when it can be salvaged (warm),
+/// else the quickest route; a result when there is nothing to search (no route fits).
+struct Start {
+  SearchRoute route;
+  bool warm = false;
+  std::optional<SolveResult> done;
+};
+
+Start start_route(const Mission& mission, const LegTable& table, const SolveOptions& options,
+                  const StopCondition& stop, LocalSearch& ls) {
+  Start s;
+  if (options.warm_start) {
+    if (const auto warm = salvage(mission, table, *options.warm_start)) {
+      s.route.assign(table, warm->nodes, warm->modes);
+      s.warm = ls.repair(s.route);
+    }
+  }
+  if (s.warm) return s;
+  const StartRoute quick = quickest_route(mission, table);
+  SolveResult result;
+  result.planner = "ils";
+  if (quick.nodes.empty()) {
+    result.status = SolveStatus::Infeasible;  // no route exists at all
+    result.seconds = stop.elapsed();
+    s.done = result;
+    return s;
+  }
+  s.route.assign(table, quick.nodes, quick.modes);
+  if (s.route.time() > table.budget()) {
+    result.status = quick.quickest ? SolveStatus::Infeasible : SolveStatus::NoFeasible;
+    result.route = s.route.to_route();
+    result.seconds = stop.elapsed();
+    s.done = result;
+  }
+  return s;
+}
+
+/// Runs every worker, worker 0 on this thread; rethrows the first worker's error.
+void run_workers(std::vector<IlsWorker>& workers, bool keep_pools) {
+  {
+    std::vector<std::jthread> threads;
+    threads.reserve(workers.size() - 1);
+    for (std::size_t t = 1; t < workers.size(); ++t) {
+      threads.emplace_back([&workers, t, keep_pools] { workers[t].run(keep_pools); });
+    }
+    workers[0].run(keep_pools);
+  }
+  for (const IlsWorker& w : workers) {
+    if (w.error) std::rethrow_exception(w.error);
+  }
+}
+
+/// The best route of all threads (ties: the lowest index), the iterations and the
+/// convergence: entry k is minus the best weight any thread held after its k-th iteration.
+void collect(const std::vector<IlsWorker>& workers, const SearchRoute& start,
+             const Mission& mission, const LegTable& table, SolveResult& result,
+             std::vector<Route>* elite) {
+  std::size_t winner = 0;
+  for (std::size_t t = 1; t < workers.size(); ++t) {
+    if (better(workers[t].best, workers[winner].best)) winner = t;
+  }
+  const SearchRoute& best = workers[winner].best;
+  if (best.time() > table.budget()) {
+    throw InternalError(fmt::format("auto planner: best route takes {} s of {} s", best.time(),
+                                    mission.time_available()));
+  }
+  result.route = best.to_route();
+  if (elite != nullptr) {
+    for (const IlsWorker& w : workers) {
+      for (const SearchRoute& r : w.pool) elite->push_back(r.to_route());
+    }
+  }
+  result.found_feasible = true;
+  result.status = SolveStatus::Feasible;
+  std::size_t longest = 0;
+  for (const IlsWorker& w : workers) {
+    result.iterations += w.iterations;
+    longest = std::max(longest, w.history.size());
+  }
+  result.convergence.assign(longest, -best.weight());
+  for (std::size_t k = 0; k < longest; ++k) {
+    double top = start.weight();
+    for (const IlsWorker& w : workers) {
+      if (!w.history.empty()) top = std::max(top, w.history[std::min(k, w.history.size() - 1)]);
+    }
+    result.convergence[k] = -top;
+  }
+}
+
+}  // namespace
+
 SolveResult IteratedLocalSearch::solve(const Mission& mission, const StopCondition& stop,
                                        const SolveOptions& options, std::vector<Route>* elite) {
   if (elite != nullptr) elite->clear();
-  const bool keep_pools = elite != nullptr;
-  SolveResult result;
-  result.planner = "ils";
   const LegTable table(mission);
   // One ranking of the legs for both candidate lists (the longer one, cut for the other).
   const int insert_k =
@@ -129,17 +218,7 @@ SolveResult IteratedLocalSearch::solve(const Mission& mission, const StopConditi
   const NeighbourLists narrower(mission, wider, insert_wider ? reorder_k : insert_k);
   const NeighbourLists& neighbours = insert_wider ? wider : narrower;
   const NeighbourLists& reorder = insert_wider ? narrower : wider;
-  LocalSearchParams search_params = params_.search;
-  // With profits on edges the order of the waypoints decides the weight, and moving segments
-  // of three waypoints costs a third of the search time for little gain: on the paper's G1
-  // missions Or-opt up to 2 finds the optimum about twice as often in the same time. Node
-  // profit instances (Tsiligirides, OPLib) keep segments of 3.
-  search_params.or_opt_max = params_.or_opt >= 0 ? params_.or_opt : (edge_profits ? 2 : 3);
-  // Spatial ruin: a clear gain on node-profit instances (OPLib pr226-gen1: 115 -> 124 of
-  // 126 at 1 s), mixed on the paper's edge-profit missions (G2 better, G1 worse).
-  search_params.spatial_ruin =
-      params_.spatial_ruin >= 0 ? params_.spatial_ruin == 1 : !edge_profits;
-  search_params.run_moves = params_.run_moves >= 0 ? params_.run_moves == 1 : edge_profits;
+  const LocalSearchParams search_params = resolve_search_params(params_, edge_profits);
   // Fresh pool routes: likewise (G1 seed 3 9 -> 7 / 10 and G2 seed 1 233.9 -> 233.1 mean
   // at the targets' budgets with them; G1 seed 2 and G2 seeds 2, 3 a little better).
   const double fresh_noise =
@@ -158,30 +237,9 @@ SolveResult IteratedLocalSearch::solve(const Mission& mission, const StopConditi
   }
   ls.set_clock(&limits);
 
-  // Starting point: the previous plan when it can be salvaged, else the quickest route.
-  SearchRoute start;
-  bool have_start = false;  // true: warm-started
-  if (options.warm_start) {
-    if (const auto warm = salvage(mission, table, *options.warm_start)) {
-      start.assign(table, warm->nodes, warm->modes);
-      have_start = ls.repair(start);
-    }
-  }
-  if (!have_start) {
-    const StartRoute quick = quickest_route(mission, table);
-    if (quick.nodes.empty()) {
-      result.status = SolveStatus::Infeasible;  // no route exists at all
-      result.seconds = stop.elapsed();
-      return result;
-    }
-    start.assign(table, quick.nodes, quick.modes);
-    if (start.time() > table.budget()) {
-      result.status = quick.quickest ? SolveStatus::Infeasible : SolveStatus::NoFeasible;
-      result.route = start.to_route();
-      result.seconds = stop.elapsed();
-      return result;
-    }
-  }
+  Start begin = start_route(mission, table, options, stop, ls);
+  if (begin.done) return *begin.done;
+  SearchRoute& start = begin.route;
   const SearchRoute base = start;  // before the local search: the seed of fresh routes
   ls.mark_all(start);
   ls.optimise(start);
@@ -197,191 +255,30 @@ SolveResult IteratedLocalSearch::solve(const Mission& mission, const StopConditi
     const double rate = table.budget() > 0.0 ? start.weight() / table.budget() : 0.0;
     profitable.emplace(mission, table, reorder_k, rate, neighbours.full() ? nullptr : &neighbours);
   }
-  const NeighbourLists& reorder_lists = profitable ? *profitable : reorder;
-  const int threads = std::max(1, options.threads);
-  std::vector<Worker> workers(static_cast<std::size_t>(threads));
   std::atomic<bool> target_reached{false};
+  const IlsSetup setup{table,
+                       neighbours,
+                       profitable ? *profitable : reorder,
+                       search_params,
+                       params_,
+                       start,
+                       base,
+                       begin.warm,
+                       fresh_noise,
+                       accept,
+                       limits,
+                       options.seed,
+                       options.verbose,
+                       &target_reached};
+  std::vector<IlsWorker> workers;
+  const int threads = std::max(1, options.threads);
+  workers.reserve(static_cast<std::size_t>(threads));
+  for (int t = 0; t < threads; ++t) workers.emplace_back(setup, t);
+  run_workers(workers, elite != nullptr);
 
-  auto run = [&](int index) {
-    Worker& w = workers[static_cast<std::size_t>(index)];
-    try {
-      LocalSearch search(table, neighbours, reorder_lists, search_params);
-      search.set_clock(&limits);
-      Rng rng = Rng::stream(options.seed, static_cast<std::uint64_t>(index));
-      const auto pool_size = static_cast<std::size_t>(params_.pool);
-      std::vector<SearchRoute> pool;
-      pool.reserve(pool_size);
-      pool.push_back(start);
-      SearchRoute candidate = start;
-      std::vector<NodeIndex> scratch;
-      w.best = start;
-      auto improve = [&](SearchRoute& r) {
-        if (!search.repair(r)) return false;
-        search.set_noise(&rng, params_.noise);
-        search.optimise(r);
-        search.release_tabu();
-        search.set_noise(nullptr, 0.0);
-        search.optimise(r);
-        return true;
-      };
-      auto fresh = [&](SearchRoute& r) {
-        // From a random anchor (pinned during the first search) the route grows in another
-        // region than ratio insertion from the start alone would take it.
-        if (rng.chance(params_.anchor) && (!search.force_random(r, rng) || !search.repair(r))) {
-          r = base;
-        }
-        search.mark_all(r);
-        search.set_noise(&rng, fresh_noise);
-        search.optimise(r);
-        search.release_tabu();
-        search.set_noise(nullptr, 0.0);
-        search.optimise(r);
-      };
-      auto duplicate = [&](const SearchRoute& r) {
-        for (const SearchRoute& q : pool) {
-          if (std::abs(q.weight() - r.weight()) <= kWeightEps &&
-              std::abs(q.time() - r.time()) <= kTimeEps) {
-            return true;
-          }
-        }
-        return false;
-      };
-      std::int64_t idle = 0;
-      for (std::int64_t it = 0;; ++it) {
-        if (target_reached.load(std::memory_order_relaxed) ||
-            limits.should_stop(it, idle, w.best.weight())) {
-          // Stopping with no iterations counted means the target weight was reached (or
-          // the run was cancelled): the other threads can stop too.
-          if (limits.should_stop(0, 0, w.best.weight()) && !limits.time_is_up()) {
-            target_reached.store(true, std::memory_order_relaxed);
-          }
-          break;
-        }
-        ++w.iterations;
-        // A warm start is usually close to a good route: a short run gains more from
-        // iterating on it than from filling the pool with perturbed copies of it first
-        // (re-planning bench, 40 iterations: pool 1 98.75 %, 8 98.40 % of the reference).
-        const std::size_t capacity =
-            have_start && params_.warm_grow > 0
-                ? std::min(pool_size, static_cast<std::size_t>(1 + it / params_.warm_grow))
-                : pool_size;
-        if (pool.size() < capacity) {
-          // Fill the elite pool: every other member a perturbed copy of the start (warm: of
-          // the best so far, the pool growing as the run goes), the others fresh routes built
-          // from the bare start by noisy ratio insertion (diversity for the recombination).
-          const SearchRoute& origin = have_start ? w.best : start;
-          if (pool.size() % 2 == 1 && fresh_noise > 0.0) {
-            candidate = base;
-            fresh(candidate);
-          } else {
-            candidate = origin;
-            search.perturb(candidate, rng);
-            if (!improve(candidate)) candidate = origin;
-          }
-          if (duplicate(candidate)) {
-            candidate = origin;
-            search.perturb(candidate, rng);
-            if (!improve(candidate)) candidate = origin;
-          }
-          pool.push_back(candidate);
-        } else if (pool.size() >= 2 && rng.chance(params_.crossover)) {
-          const std::size_t i = rng.below(pool.size());
-          std::size_t j = rng.below(pool.size() - 1);
-          if (j >= i) ++j;
-          const bool child = crossover(table, pool[i], pool[j], rng, scratch, candidate);
-          if (child) search.mark_all(candidate);
-          if (!child || !improve(candidate)) {
-            candidate = pool[i];
-          }
-          std::size_t worst = 0;
-          for (std::size_t q = 1; q < pool.size(); ++q) {
-            if (better(pool[worst], pool[q])) worst = q;
-          }
-          if (better(candidate, pool[worst]) && !duplicate(candidate)) pool[worst] = candidate;
-        } else {
-          const std::size_t i = rng.below(pool.size());
-          candidate = pool[i];
-          search.perturb(candidate, rng);
-          if (!improve(candidate)) candidate = pool[i];
-          const bool keep = !better(pool[i], candidate) ||
-                            candidate.weight() >= pool[i].weight() * (1.0 - accept);
-          if (keep && (pool.size() == 1 || !duplicate(candidate))) pool[i] = candidate;
-        }
-        if (better(candidate, w.best)) {
-          w.best = candidate;
-          idle = 0;
-          if (options.verbose && index == 0) {
-            fmt::print(stderr, "auto: iteration {} weight {:.4f} time {:.1f} ({:.3f} s)\n", it,
-                       w.best.weight(), w.best.time(), limits.elapsed());
-          }
-        } else {
-          ++idle;
-        }
-        if (idle > 0 && idle % params_.restart == 0) {
-          // Bring the best back into the pool in place of the worst member.
-          std::size_t worst = 0;
-          for (std::size_t q = 1; q < pool.size(); ++q) {
-            if (better(pool[worst], pool[q])) worst = q;
-          }
-          if (!duplicate(w.best)) pool[worst] = w.best;
-          if (fresh_noise > 0.0 && pool.size() >= 3) {
-            // And a fresh route in place of a random member other than the best.
-            std::size_t q = rng.below(pool.size());
-            if (!better(w.best, pool[q]) && !better(pool[q], w.best)) q = (q + 1) % pool.size();
-            candidate = base;
-            fresh(candidate);
-            if (!duplicate(candidate)) pool[q] = candidate;
-          }
-        }
-        if (w.history.size() < kMaxHistory) w.history.push_back(w.best.weight());
-      }
-      if (keep_pools) w.pool = std::move(pool);
-    } catch (...) {
-      w.error = std::current_exception();
-    }
-  };
-
-  {
-    std::vector<std::jthread> pool;
-    pool.reserve(static_cast<std::size_t>(threads - 1));
-    for (int t = 1; t < threads; ++t) pool.emplace_back(run, t);
-    run(0);
-  }
-  for (const Worker& w : workers) {
-    if (w.error) std::rethrow_exception(w.error);
-  }
-
-  std::size_t winner = 0;
-  for (std::size_t t = 1; t < workers.size(); ++t) {
-    if (better(workers[t].best, workers[winner].best)) winner = t;
-  }
-  const SearchRoute& best = workers[winner].best;
-  if (best.time() > table.budget()) {
-    throw InternalError(fmt::format("auto planner: best route takes {} s of {} s", best.time(),
-                                    mission.time_available()));
-  }
-  result.route = best.to_route();
-  if (elite != nullptr) {
-    for (const Worker& w : workers) {
-      for (const SearchRoute& r : w.pool) elite->push_back(r.to_route());
-    }
-  }
-  result.found_feasible = true;
-  result.status = SolveStatus::Feasible;
-  std::size_t longest = 0;
-  for (const Worker& w : workers) {
-    result.iterations += w.iterations;
-    longest = std::max(longest, w.history.size());
-  }
-  // Entry k: minus the best weight any thread held after its k-th iteration.
-  result.convergence.assign(longest, -best.weight());
-  for (std::size_t k = 0; k < longest; ++k) {
-    double top = start.weight();
-    for (const Worker& w : workers) {
-      if (!w.history.empty()) top = std::max(top, w.history[std::min(k, w.history.size() - 1)]);
-    }
-    result.convergence[k] = -top;
-  }
+  SolveResult result;
+  result.planner = "ils";
+  collect(workers, start, mission, table, result, elite);
   result.seconds = stop.elapsed();
   return result;
 }
