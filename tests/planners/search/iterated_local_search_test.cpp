@@ -6,6 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <functional>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "auvplan/eval/validator.hpp"
 #include "auvplan/model/errors.hpp"
@@ -377,11 +383,115 @@ TEST(IteratedLocalSearch, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(make_iterated_local_search({{"colour", "blue"}}), InputError);
   EXPECT_THROW(make_iterated_local_search({{"pool", "0"}}), InputError);
   EXPECT_THROW(make_iterated_local_search({{"accept", "x"}}), InputError);
-  EXPECT_NO_THROW(make_iterated_local_search({{"pool", "2"}, {"neighbours", "5"}, {"rate", "0"}}));
   EXPECT_THROW(make_iterated_local_search({{"or_opt", "9"}}), InputError);
   EXPECT_THROW(make_iterated_local_search({{"or_opt", "-2"}}), InputError);
   EXPECT_EQ(search::IlsParams::parse({}).or_opt, -1);  // automatic
   EXPECT_EQ(search::IlsParams::parse({{"or_opt", "0"}}).or_opt, 0);
+}
+
+TEST(IteratedLocalSearch, EveryDeclaredParameterReachesItsField) {
+  // One non-default value per key, and the field it must land in.
+  using Get = std::function<double(const IlsParams&)>;
+  const std::map<std::string, std::pair<std::string, Get>> cases = {
+      {"neighbours", {"5", [](const IlsParams& p) { return p.neighbours; }}},
+      {"reorder_neighbours", {"7", [](const IlsParams& p) { return p.reorder_neighbours; }}},
+      {"or_opt", {"1", [](const IlsParams& p) { return p.or_opt; }}},
+      {"perturb", {"0.5", [](const IlsParams& p) { return p.search.perturb_fraction; }}},
+      {"perturb_max", {"20", [](const IlsParams& p) { return p.search.perturb_max; }}},
+      {"rate", {"0", [](const IlsParams& p) { return p.search.exchange_rate; }}},
+      {"spatial_ruin", {"1", [](const IlsParams& p) { return p.spatial_ruin; }}},
+      {"run_moves", {"0", [](const IlsParams& p) { return p.run_moves; }}},
+      {"accept", {"0.05", [](const IlsParams& p) { return p.accept; }}},
+      {"pool", {"2", [](const IlsParams& p) { return static_cast<double>(p.pool); }}},
+      {"crossover", {"0.6", [](const IlsParams& p) { return p.crossover; }}},
+      {"noise", {"0.5", [](const IlsParams& p) { return p.noise; }}},
+      {"anchor", {"0.25", [](const IlsParams& p) { return p.anchor; }}},
+      {"fresh_noise", {"2", [](const IlsParams& p) { return p.fresh_noise; }}},
+      {"warm_grow", {"7", [](const IlsParams& p) { return static_cast<double>(p.warm_grow); }}},
+      {"restart", {"30", [](const IlsParams& p) { return static_cast<double>(p.restart); }}},
+      {"stall", {"99", [](const IlsParams& p) { return static_cast<double>(p.stall); }}},
+      {"default_time", {"2.5", [](const IlsParams& p) { return p.default_time; }}},
+      {"rank", {"0", [](const IlsParams& p) { return p.rank; }}},
+  };
+  std::set<std::string> declared;
+  for (const ParamSpec& spec : ils_param_table().specs()) declared.insert(spec.name);
+  std::set<std::string> tested;
+  for (const auto& [key, value_and_field] : cases) tested.insert(key);
+  EXPECT_EQ(declared, tested) << "a declared parameter without a case here, or a stale case";
+  const IlsParams defaults;
+  for (const auto& [key, value_and_field] : cases) {
+    const auto& [value, field] = value_and_field;
+    const IlsParams parsed = IlsParams::parse({{key, value}});
+    EXPECT_DOUBLE_EQ(field(parsed), std::stod(value)) << key;
+    EXPECT_NE(field(defaults), std::stod(value)) << key << ": the case must change the default";
+  }
+}
+
+TEST(IteratedLocalSearch, SearchParametersChangeTheSearch) {
+  // A parameter parsed and then ignored would give the default run's route and convergence
+  // (same seed, same iterations).
+  RandomMissionOptions o;
+  o.waypoints = 30;
+  o.budget_share = 0.3;
+  o.node_tasks = true;
+  const Mission m = random_mission(9191, o);
+  // Edge profits here: spatial ruin and fresh routes are off by default, so `anchor` and
+  // `restart`'s fresh route are compared against runs with fresh routes on.
+  const PlannerParams none;
+  const PlannerParams fresh = {{"fresh_noise", "1"}};
+  const std::vector<std::pair<PlannerParams, PlannerParams>> changed = {
+      {none, {{"neighbours", "4"}}},
+      {none, {{"reorder_neighbours", "3"}}},
+      {none, {{"or_opt", "1"}}},
+      {none, {{"perturb", "0.8"}}},
+      {none, {{"perturb_max", "2"}}},
+      {none, {{"rate", "0"}}},
+      {none, {{"spatial_ruin", "1"}}},
+      {none, {{"run_moves", "0"}}},
+      {none, {{"accept", "0"}}},
+      {none, {{"pool", "2"}}},
+      {none, {{"crossover", "0"}}},
+      {none, {{"noise", "3"}}},
+      {none, {{"fresh_noise", "1"}}},
+      {none, {{"rank", "0"}}},
+      {fresh, {{"fresh_noise", "1"}, {"anchor", "0"}}},
+      {fresh, {{"fresh_noise", "1"}, {"restart", "5"}}},
+  };
+  for (const auto& [base, params] : changed) {
+    const SolveResult plain = solve(m, 200, 3, 1, std::nullopt, base);
+    const SolveResult r = solve(m, 200, 3, 1, std::nullopt, params);
+    std::string key;
+    for (const auto& [k, v] : params) key += k + "=" + v + " ";
+    ASSERT_TRUE(validate(m, r.route).ok()) << key;
+    EXPECT_TRUE(r.route != plain.route || r.convergence != plain.convergence)
+        << key << " ran the search it replaces";
+  }
+}
+
+TEST(IteratedLocalSearch, PoolBoundsTheEliteRoutes) {
+  const Mission m = thirty_waypoints(5151);
+  for (const int pool : {1, 2, 8}) {
+    IteratedLocalSearch ils(IlsParams::parse({{"pool", std::to_string(pool)}}));
+    StopCondition stop;
+    stop.with_max_iterations(100);
+    SolveOptions options;
+    options.threads = 2;
+    std::vector<Route> elite;
+    ils.solve(m, stop, options, &elite);
+    // Each of the two threads keeps at most `pool` routes, and fills its pool in 100
+    // iterations on a mission with this many different routes.
+    EXPECT_EQ(elite.size(), static_cast<std::size_t>(2 * pool)) << "pool " << pool;
+  }
+}
+
+TEST(IteratedLocalSearch, DefaultTimeEndsARunGivenNoLimit) {
+  // With a stall limit that never ends the run, default_time does.
+  const Mission m = thirty_waypoints(6161);
+  auto planner = make_iterated_local_search({{"stall", "1000000000"}, {"default_time", "0.05"}});
+  const SolveResult r = planner->solve(m, StopCondition{}, SolveOptions{});
+  EXPECT_TRUE(r.found_feasible);
+  EXPECT_GE(r.seconds, 0.05);
+  EXPECT_LT(r.seconds, 2.0);
 }
 
 TEST(IteratedLocalSearch, NeighbourListsStillGiveValidRoutes) {

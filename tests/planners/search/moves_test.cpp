@@ -7,39 +7,19 @@
 #include <cmath>
 
 #include "planners/search/leg_table.hpp"
-#include "planners/search/search_route.hpp"
+#include "planners/search/operator_fixtures.hpp"
 #include "planners/search/search_fixtures.hpp"
+#include "planners/search/search_route.hpp"
 
 namespace auvplan::search {
 namespace {
 
 using testing::random_mission;
+using testing::random_modes;
+using testing::random_route;
 using testing::RandomMissionOptions;
 
 constexpr double kTol = 1e-6;
-
-/// A random simple route over the mission's complete graph (start..destination).
-std::vector<NodeIndex> random_route(const Mission& m, Rng& rng, int interior) {
-  std::vector<NodeIndex> middle;
-  for (NodeIndex v = 0; v < static_cast<NodeIndex>(m.size()); ++v) {
-    if (v != m.start() && v != m.destination()) middle.push_back(v);
-  }
-  rng.shuffle(std::span<NodeIndex>(middle));
-  middle.resize(static_cast<std::size_t>(std::min<int>(interior, static_cast<int>(middle.size()))));
-  std::vector<NodeIndex> nodes{m.start()};
-  nodes.insert(nodes.end(), middle.begin(), middle.end());
-  nodes.push_back(m.destination());
-  return nodes;
-}
-
-std::vector<std::uint8_t> random_modes(const LegTable& t, const std::vector<NodeIndex>& nodes,
-                                       Rng& rng) {
-  std::vector<std::uint8_t> modes(nodes.size() - 1, kTask);
-  for (std::size_t p = 0; p + 1 < nodes.size(); ++p) {
-    modes[p] = t.has_choice(nodes[p], nodes[p + 1]) && rng.chance(0.5) ? kTransit : kTask;
-  }
-  return modes;
-}
 
 void expect_delta(const SearchRoute& before, const SearchRoute& after, const Delta& d,
                   const char* move) {
