@@ -33,19 +33,6 @@ struct SolveOptions {
   CostParams cost;                  ///< for planners that optimise the paper's cost
   std::optional<Route> warm_start;  ///< a route to start from (re-planning, exact)
   bool verbose = false;             ///< progress lines on stderr
-  /// exact: called once, when the root's cut loop ends; a better route it returns becomes
-  /// the incumbent before root fixing (tour merging runs the search on the core the root
-  /// loop leaves idle, docs/planner-auto.md).
-  std::function<std::optional<Route>()> root_incumbent;
-  /// exact: the edges its root LP starts from (with the warm start's); the others join by
-  /// pricing, so the result is still the whole mission's (tour merging's unions,
-  /// docs/planner-exact.md). Empty: every edge.
-  std::vector<EdgeIndex> core_edges;
-  /// exact, with core_edges: only the edges that would raise the root LP join it, and the
-  /// search, its status and its bound are those of the mission with the core and them
-  /// alone (tour merging's merges on short budgets: a union and the legs it lacks that
-  /// the LP sees, docs/planner-auto.md).
-  bool core_only = false;
 };
 
 struct SolveResult {

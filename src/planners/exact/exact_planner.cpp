@@ -67,7 +67,6 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
       if (stop.has_time_limit()) limit = std::min(limit, 0.2 * std::max(0.0, stop.remaining()));
       sub.with_time_limit(limit);
       SolveOptions o = options;
-      o.root_incumbent = {};
       o.warm_start.reset();
       o.verbose = false;
       const SolveResult r = planner->solve(mission, sub, o);
@@ -174,7 +173,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
 }
 
 SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& stop,
-                                const SolveOptions& options) {
+                                const SolveOptions& options, const ExactRequest& request) {
   SolveResult result;
   result.planner = "exact";
   const exact::OpModel model(mission);
@@ -190,7 +189,7 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   offer(mission, model.shortest_route(), "shortest path", best);
   heuristic_start(mission, model, stop, options, params_, best);
   std::vector<double> warm = encode_best(model, best);
-  std::vector<EdgeIndex> core_edges = options.core_edges;
+  std::vector<EdgeIndex> core_edges = request.core_edges;
   const std::int64_t per_waypoint =
       params_.core >= 0 ? params_.core
                         : (mission.edges().size() > kAutoCoreFrom ? kAutoCoreEdges : 0);
@@ -206,12 +205,12 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
         best.source.empty() ? "none" : best.source);
   }
 
-  // A route found beside the root loop (SolveOptions::root_incumbent) joins as the warm
+  // A route found beside the root loop (ExactRequest::root_incumbent) joins as the warm
   // start when it is better.
   std::function<void(std::vector<double>&, double&)> late_warm;
-  if (options.root_incumbent) {
+  if (request.root_incumbent) {
     late_warm = [&](std::vector<double>& vector, double& weight) {
-      const std::optional<Route> route = options.root_incumbent();
+      const std::optional<Route> route = request.root_incumbent();
       if (!route || !offer(mission, *route, "beside the root", best)) return;
       std::vector<double> v = encode_best(model, best);
       if (v.empty() || best.weight <= weight) return;
@@ -220,7 +219,7 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     };
   }
   // The search on the core alone only for a core the caller gave.
-  const bool core_only = options.core_only && !options.core_edges.empty();
+  const bool core_only = request.core_only && !request.core_edges.empty();
   const exact::CbcOutcome out =
       exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose, options.threads,
                      late_warm, start_core(mission, model, core_edges, best.route), core_only);

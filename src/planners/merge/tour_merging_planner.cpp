@@ -123,8 +123,10 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
                        const StopCondition& stop, const SolveOptions& options) {
   MergeChain chain;
   chain.report = start_report;
-  auto exact =
-      make_exact_planner({{"warm_start", "false"}, {"lean", plan.lean ? "true" : "false"}});
+  ExactParams params;
+  params.warm_start = false;
+  params.lean = plan.lean;
+  ExactPlanner exact(params);
   SolveOptions o = options;
   o.verbose = false;
   o.threads = plan.threads;
@@ -138,13 +140,14 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
     if (w > plan.first_widen && sub.edges().size() == edges) break;  // nothing new
     edges = sub.edges().size();
     const bool priced = plan.price != Pricing::None;
-    o.core_edges.clear();
-    o.core_only = plan.price == Pricing::Union;
+    ExactRequest request;
+    request.core_only = plan.price == Pricing::Union;
     if (priced) {
-      o.core_edges = travelled_edges(mission, routes);
-      o.core_edges.insert(o.core_edges.end(), extra.begin(), extra.end());
-      std::sort(o.core_edges.begin(), o.core_edges.end());
-      o.core_edges.erase(std::unique(o.core_edges.begin(), o.core_edges.end()), o.core_edges.end());
+      request.core_edges = travelled_edges(mission, routes);
+      std::vector<EdgeIndex>& core = request.core_edges;
+      core.insert(core.end(), extra.begin(), extra.end());
+      std::sort(core.begin(), core.end());
+      core.erase(std::unique(core.begin(), core.end()), core.end());
     }
     const double built = stop.elapsed();
     o.warm_start = chain.route ? *chain.route : start;
@@ -152,11 +155,10 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
     if (plan.beside_root != nullptr && plan.threads >= 2) {
       beside.emplace(*plan.beside_root, sub, *o.warm_start, stop,
                      options.seed + static_cast<std::uint64_t>(chain.merges));
-      o.root_incumbent = [&beside] { return beside->take(); };
+      request.root_incumbent = [&beside] { return beside->take(); };
     }
-    const SolveResult merged = exact->solve(priced ? mission : sub, stop, o);
+    const SolveResult merged = exact.solve(priced ? mission : sub, stop, o, request);
     if (beside) beside->take();  // stopped, if the merge never asked
-    o.root_incumbent = {};
     ++chain.merges;
     if (merged.found_feasible) {
       const ValidationReport report = validate(mission, merged.route);

@@ -29,6 +29,13 @@ SolveResult solve_exact(const Mission& m, StopCondition stop = StopCondition{},
   return planner->solve(m, stop, options);
 }
 
+// The exact planner's own API, as tour merging calls it.
+SolveResult solve_exact(const Mission& m, const PlannerParams& params, const SolveOptions& options,
+                        const ExactRequest& request) {
+  ExactPlanner planner(parse_exact_params(params));
+  return planner.solve(m, StopCondition{}, options, request);
+}
+
 // A tour of OPLib berlin52-gen4-60 (optimum 2089) collecting 2085.
 Route berlin52_route_of_2085(const Mission& m) {
   Route warm;
@@ -42,13 +49,14 @@ Route berlin52_route_of_2085(const Mission& m) {
 
 // Compares the exact planner with brute force on `count` random missions of one kind.
 void check_against_brute_force(const RandomKind& kind, std::uint64_t first_seed, int count,
-                               const PlannerParams& params = {}, const SolveOptions& options = {}) {
+                               const PlannerParams& params = {}, const SolveOptions& options = {},
+                               const ExactRequest& request = {}) {
   int feasible = 0;
   for (int k = 0; k < count; ++k) {
     const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(k);
     const Mission m(test_exact::random_spec(kind, seed));
     const double optimum = BruteForce(m).solve();
-    const SolveResult r = solve_exact(m, StopCondition{}, params, options);
+    const SolveResult r = solve_exact(m, params, options, request);
     SCOPED_TRACE(fmt::format("seed {} n {} closed {} transit {} asymmetric {} nodes {}", seed,
                              kind.n, kind.closed, kind.allow_transit, kind.asymmetric,
                              kind.node_tasks));
@@ -229,14 +237,14 @@ TEST(ExactPlanner, RootLpFromACoreMatchesBruteForce) {
     SolveOptions two;
     two.threads = 2;
     check_against_brute_force({.n = 7, .closed = true}, 4900, 15, cold, two);
-    SolveOptions one_edge;
+    ExactRequest one_edge;
     one_edge.core_edges = {0};
-    check_against_brute_force({.n = 8}, 5000, 15, {{"lean", lean}, {"warm_start", "false"}},
+    check_against_brute_force({.n = 8}, 5000, 15, {{"lean", lean}, {"warm_start", "false"}}, {},
                               one_edge);
   }
 }
 
-// SolveOptions::core_only (tour merging's merges priced on their unions): the search is
+// ExactRequest::core_only (tour merging's merges priced on their unions): the search is
 // over the core and the edges its root LP prices in, so an optimal result lies between the
 // core's own optimum and the mission's, and on some missions pricing brings in a leg the
 // core lacks: the result then beats the core's optimum, which no search on it alone could.
@@ -250,16 +258,16 @@ TEST(ExactPlanner, CoreOnlySearchesTheCoreAndWhatItsRootLpPricesIn) {
       const double optimum = BruteForce(m).solve();
       if (optimum == -kInfinity) continue;
       // Every waypoint's most profitable edge, ranked at the optimum's rate.
-      SolveOptions options;
-      options.core_edges = profitable_edges(m, 1, optimum / m.time_available());
-      options.core_only = true;
+      ExactRequest request;
+      request.core_edges = profitable_edges(m, 1, optimum / m.time_available());
+      request.core_only = true;
       const double core_optimum =
-          BruteForce(merge::union_mission(m, {}, options.core_edges)).solve();
+          BruteForce(merge::union_mission(m, {}, request.core_edges)).solve();
       for (const char* lean : {"false", "true"}) {
         SCOPED_TRACE(fmt::format("seed {} closed {} nodes {} lean {}", seed, kind.closed,
                                  kind.node_tasks, lean));
         const SolveResult r =
-            solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"lean", lean}}, options);
+            solve_exact(m, {{"warm_start", "false"}, {"lean", lean}}, {}, request);
         if (!r.found_feasible) {
           // Only when the core has no route either (a tour's core holds no shortest path).
           EXPECT_EQ(core_optimum, -kInfinity);
@@ -281,7 +289,7 @@ TEST(ExactPlanner, CoreOnlySearchesTheCoreAndWhatItsRootLpPricesIn) {
   EXPECT_GT(beat, 0);
 }
 
-// A route handed in when the root loop ends (SolveOptions::root_incumbent, tour merging's
+// A route handed in when the root loop ends (ExactRequest::root_incumbent, tour merging's
 // search beside the root) is asked for once; an optimal one, an invalid one or none leaves
 // the search exact.
 TEST(ExactPlanner, RootIncumbentIsAskedOnceAndKeepsTheSearchExact) {
@@ -302,13 +310,13 @@ TEST(ExactPlanner, RootIncumbentIsAskedOnceAndKeepsTheSearchExact) {
       for (const char* lean : {"false", "true"}) {
         SCOPED_TRACE(fmt::format("seed {} lean {} handed {}", seed, lean, handed.has_value()));
         int asked = 0;
-        SolveOptions options;
-        options.root_incumbent = [&] {
+        ExactRequest request;
+        request.root_incumbent = [&] {
           ++asked;
           return handed;
         };
         const SolveResult r =
-            solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"lean", lean}}, options);
+            solve_exact(m, {{"warm_start", "false"}, {"lean", lean}}, {}, request);
         EXPECT_EQ(asked, 1);
         ASSERT_EQ(r.status, SolveStatus::Optimal);
         const ValidationReport report = validate(m, r.route);

@@ -4,8 +4,11 @@
 // parameters: docs/planner-exact.md.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string_view>
+#include <vector>
 
 #include "auvplan/planners/params.hpp"
 #include "auvplan/planners/planner.hpp"
@@ -72,6 +75,23 @@ ExactParams parse_exact_params(const PlannerParams& params);
 /// "exact" for the registry.
 std::unique_ptr<Planner> make_exact_planner(const PlannerParams& params);
 
+/// What a caller that knows the mission's structure (tour merging) may ask of one solve
+/// beyond SolveOptions.
+struct ExactRequest {
+  /// The edges the root LP starts from (with the warm start's); the others join by pricing,
+  /// so the result is still the whole mission's (tour merging's unions,
+  /// docs/planner-exact.md). Empty: ExactParams::core decides.
+  std::vector<EdgeIndex> core_edges;
+  /// With core_edges: only the edges that would raise the root LP join it, and the search,
+  /// its status and its bound are those of the mission with the core and them alone (a
+  /// union and the legs it lacks that the LP sees, docs/planner-auto.md).
+  bool core_only = false;
+  /// Called once, when the root's cut loop ends; a better route it returns becomes the
+  /// incumbent before root fixing (tour merging runs the search on the cores the root loop
+  /// leaves idle).
+  std::function<std::optional<Route>()> root_incumbent;
+};
+
 class ExactPlanner final : public Planner {
  public:
   explicit ExactPlanner(ExactParams params) : params_(params) {}
@@ -79,7 +99,11 @@ class ExactPlanner final : public Planner {
   /// Statuses: Optimal (bound == weight), Feasible (stopped with a gap; result.bound is the
   /// best bound), Infeasible (proven: no route fits), Timeout (stopped with no route).
   SolveResult solve(const Mission& mission, const StopCondition& stop,
-                    const SolveOptions& options) override;
+                    const SolveOptions& options) override {
+    return solve(mission, stop, options, ExactRequest{});
+  }
+  SolveResult solve(const Mission& mission, const StopCondition& stop, const SolveOptions& options,
+                    const ExactRequest& request);
 
  private:
   ExactParams params_;
