@@ -1,8 +1,8 @@
-// Google Benchmark of a branch-and-cut node's LP re-solve, as the lean tree does it: one
+// Google Benchmark of a branch-and-cut node's LP re-solve, as the own tree does it: one
 // column fixed at 0 or 1, re-solved from the basis the LP holds, then freed again. The LP
 // is the root LP (model rows and root cuts) of a sparse paper-style mission the size of a
-// tour-merging union: 50 waypoints, about 150 edges. DenseLp (the lean tree's) against
-// CLP's resolve() (docs/planner-exact.md, "The lean tree").
+// tour-merging union: 50 waypoints, about 150 edges. DenseLp (the own tree's) against
+// CLP's resolve() (docs/planner-exact.md).
 #include <benchmark/benchmark.h>
 #include <fmt/format.h>
 

@@ -13,9 +13,6 @@
 #include <CbcHeuristicRINS.hpp>
 #include <CbcSimpleInteger.hpp>
 #include <CglCutGenerator.hpp>
-#include <CglGomory.hpp>
-#include <CglKnapsackCover.hpp>
-#include <CglZeroHalf.hpp>
 #include <CoinPackedMatrix.hpp>
 #include <CoinPackedVector.hpp>
 #include <OsiClpSolverInterface.hpp>
@@ -30,8 +27,8 @@
 #include "auvplan/eval/validator.hpp"
 #include "clp_bridge.hpp"
 #include "dense_lp.hpp"
-#include "lean_search.hpp"
 #include "lp_rounding.hpp"
+#include "own_tree.hpp"
 #include "pricing.hpp"
 #include "search_state.hpp"
 #include "separation.hpp"
@@ -40,7 +37,6 @@ namespace auvplan::exact {
 namespace {
 
 constexpr double kStepTolerance = 1e-4;
-constexpr double kProbeGap = 0.005;       // a "wide" relative root gap (probing, branching)
 constexpr std::int64_t kHardStrong = 10;  // strong-branching candidates after escalation
 constexpr double kZeroDual = 1e-9;        // a root cut with a smaller dual value leaves the LP
 constexpr std::int64_t kPurgeEvery = 10;  // root rounds between purges of slack cuts
@@ -49,13 +45,13 @@ constexpr std::int64_t kDenseRootIterations = 5000;
 constexpr int kLostSearches = 3;  // searches again after one that may have lost a better route
 constexpr double kPriceTolerance = 1e-7;  // a pair joins the core below this reduced cost
 constexpr std::size_t kPriceBatch = 100;  // pairs that join a round of pricing, at most
-// The automatic blossoms_with_gsecs of the lean tree: after 30 root rounds a round that finds
+// The automatic blossoms_with_gsecs of the own tree: after 30 root rounds a round that finds
 // GSECs separates blossoms too. G2 mission 3's unions end their root loops after 40-70
 // rounds instead of 170-235 (at 0.11-0.13 s instead of 0.17-0.19 s, the same bound); tour
 // merging at 0.3 s, two threads, G2 missions 1-10, seeds 1-20: 179 / 200 optima against
 // 171. From the first round: mission 10 lost (7 -> 4 / 10). CBC's searches keep GSECs first
 // (OPLib n <= 100 without pr76-gen4-70: 27.3 s against 25.7 s).
-constexpr std::int64_t kLeanBlossomsWithGsecsAfter = 30;
+constexpr std::int64_t kOwnTreeBlossomsWithGsecsAfter = 30;
 
 // Whether every weight is an integer (then so is every route's weight).
 bool integral_objective(const OpModel& model) {
@@ -241,7 +237,7 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   shared->separator.set_recording(true);
   shared->separator.set_blossoms_with_gsecs_after(
       params.blossoms_with_gsecs >= 0 ? params.blossoms_with_gsecs
-                                      : (params.lean ? kLeanBlossomsWithGsecsAfter : -1));
+                                      : (params.own_tree ? kOwnTreeBlossomsWithGsecsAfter : -1));
   // With a start core, the LP starts on its columns and the root prices the others in
   // (pricing.hpp); the separator writes its cuts on the core until then.
   std::optional<CorePricing> pricing;
@@ -350,8 +346,8 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   };
   auto dense_cut_loop = [&](std::vector<SparseRow>& keep, bool stay) -> std::optional<bool> {
     if (!dense) {
-      const bool dense_root =
-          params.lean_dense && (params.dense_root == 1 || (params.dense_root == -1 && params.lean));
+      const bool dense_root = params.dense_lp && (params.dense_root == 1 ||
+                                                  (params.dense_root == -1 && params.own_tree));
       if (!dense_root || !solver.isProvenOptimal() || solver.getNumRows() > kDenseRootRows) {
         return std::nullopt;
       }
@@ -517,71 +513,6 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     }
     out.fixed_one = static_cast<std::int64_t>(fixed_one.size());
   }
-  // Probing: y_i set to 0 (then to 1) with a short cutting-plane loop; when the bound falls
-  // below incumbent + step, no better route has that value and y_i is fixed to the other.
-  // Only when the root gap is large (above 0.5 %; the paper's missions mostly close in a
-  // few nodes), and within twice the root loop's time. Off by default (docs/planner-exact.md).
-  const bool wide_gap =
-      out.root_bound - warm_weight - step > kProbeGap * std::max(1.0, std::abs(warm_weight));
-  if (params.probe && wide_gap && !fixed.empty() && root_complete && solver.isProvenOptimal()) {
-    for (int c = 0; c < ncols; ++c) {
-      if (fixed[static_cast<std::size_t>(c)] != 0 && lp_col(c) >= 0) {
-        solver.setColUpper(lp_col(c), 0.0);
-      }
-    }
-    for (const int c : fixed_one) solver.setColLower(lp_col(c), 1.0);
-    const double target = warm_weight + step - 1e-6;
-    // Probing gets at most twice the time to the end of the root loop, a tenth of the time
-    // left and 5 s; its cuts help the later probes but leave the LP at the end (kept, they
-    // made the tree's nodes slow).
-    const double probe_start = stop.elapsed();
-    const double probe_end =
-        probe_start + std::min({5.0, 2.0 * out.root_seconds,
-                                stop.has_time_limit() ? 0.1 * stop.remaining() : 5.0});
-    const int base_rows = solver.getNumRows();
-    std::vector<int> extra;
-    for (NodeIndex i = 0; i < static_cast<NodeIndex>(model.nodes()); ++i) {
-      const int c = model.node_col(i);
-      if (c < 0 || cols[static_cast<std::size_t>(c)].lb != 0.0 || lp_col(c) < 0) continue;
-      const int lc = lp_col(c);
-      if (fixed[static_cast<std::size_t>(c)] != 0 || solver.getColLower()[lc] > 0.5) continue;
-      if (stop.should_stop(0) || stop.elapsed() > probe_end) break;
-      for (const double v : {0.0, 1.0}) {
-        solver.setColBounds(lc, v, v);
-        solver.resolve();
-        for (int round = 0;
-             round < 8 && solver.isProvenOptimal() && -solver.getObjValue() >= target; ++round) {
-          root_cuts.clear();
-          if (shared->separator.separate(shared->expand(solver.getColSolution(), full_x),
-                                         root_cuts) == 0) {
-            break;
-          }
-          for (SparseRow& r : root_cuts) shared->to_lp(r);
-          add_rows(solver, root_cuts);
-          shared->cuts += static_cast<std::int64_t>(root_cuts.size());
-          solver.resolve();
-        }
-        const bool pruned = !solver.isProvenOptimal() || -solver.getObjValue() < target;
-        solver.setColBounds(lc, 0.0, 1.0);
-        if (!pruned) continue;
-        ++out.probed;
-        if (v == 0.0) {
-          solver.setColLower(lc, 1.0);
-          fixed_one.push_back(c);
-        } else {
-          solver.setColUpper(lc, 0.0);
-          fixed[static_cast<std::size_t>(c)] = 1;
-          ++out.fixed;
-        }
-        break;
-      }
-    }
-    extra.resize(static_cast<std::size_t>(solver.getNumRows() - base_rows));
-    for (std::size_t k = 0; k < extra.size(); ++k) extra[k] = base_rows + static_cast<int>(k);
-    if (!extra.empty()) solver.deleteRows(static_cast<int>(extra.size()), extra.data());
-    solver.resolve();
-    out.probe_seconds = stop.elapsed() - probe_start;
-  }
   // Only the root cuts with a non-zero dual value at the root LP stay (the others, also the
   // degenerate binding ones, are separated again when violated; the root bound is the
   // same), rewritten in their sparsest form on the columns left: the fixed columns, zero in
@@ -690,12 +621,6 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
     CbcCutGenerator* g = cbc.cutGenerator(cbc.numberCutGenerators() - 1);
     g->setMustCallAgain(true);
     g->setGlobalCuts(true);
-    CglKnapsackCover cover;
-    if (params.cover) cbc.addCutGenerator(&cover, 1, "cover");
-    CglZeroHalf zerohalf;
-    if (params.zerohalf) cbc.addCutGenerator(&zerohalf, 1, "zerohalf");
-    CglGomory gomory;
-    if (params.gomory) cbc.addCutGenerator(&gomory, 1, "gomory");
     CbcCompareObjective best_first;
     if (params.best_first) cbc.setNodeComparison(best_first);
     Guard guard(shared);
@@ -794,22 +719,22 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
   // "optimal" 2085, the optimum is 2089): it searches again, from the best route so far. A
   // search that still loses one, or is stopped, keeps the kill in its bound.
   auto lost_better = [&] { return shared->killed_bound > shared->best_weight + step + 1e-9; };
-  auto lean_pass = [&] {
-    const LeanOutcome lean =
-        lean_search(solver, *shared, step, params.y_first != 0, params.lean_dense, threads);
-    out.nodes += lean.nodes;
-    shared->node_offset += lean.nodes;
-    out.lean = true;
-    out.lean_dense = lean.dense;
-    out.lean_fallbacks = lean.fallbacks;
+  auto own_tree_pass = [&] {
+    const OwnTreeOutcome tree =
+        own_tree_search(solver, *shared, step, params.y_first != 0, params.dense_lp, threads);
+    out.nodes += tree.nodes;
+    shared->node_offset += tree.nodes;
+    out.own_tree = true;
+    out.own_tree_dense = tree.dense;
+    out.dense_fallbacks = tree.fallbacks;
     Pass p;
-    p.finished = lean.finished;
-    p.bound = lean.bound;
+    p.finished = tree.finished;
+    p.bound = tree.bound;
     return p;
   };
   Pass pass;
-  if (params.lean) {
-    pass = lean_pass();
+  if (params.own_tree) {
+    pass = own_tree_pass();
   } else {
     pass = search(false, automatic && !stop.should_stop(0) ? params.escalate : -1);
     if (automatic && pass.node_limit && !stop.should_stop(0)) {
@@ -824,12 +749,12 @@ CbcOutcome run_cbc(const OpModel& model, std::vector<double> warm, double warm_w
       ++out.searched_again;
       pass = search(out.escalated, -1);
     }
-    // CBC still losing a heavier candidate: the lean tree, which cuts off an integral
+    // CBC still losing a heavier candidate: the own tree, which cuts off an integral
     // non-route instead of fathoming its node, ends the proof (OPLib berlin52-gen4-60: three
     // searches again, each killing a 2090, left the bound at 2090; the optimum is 2089).
     if (pass.finished && lost_better() && !stop.should_stop(0)) {
       learn_lost();
-      pass = lean_pass();
+      pass = own_tree_pass();
     }
   }
   if (lost_better()) {

@@ -27,8 +27,6 @@ struct CbcOutcome {
       0;  ///< root cuts with a dual value at the root LP (the rest dropped)
   std::int64_t root_cut_elements = 0;  ///< their non-zeros on the columns left
   std::int64_t fixed_one = 0;          ///< columns fixed to 1 by root reduced costs
-  double probe_seconds = 0.0;          ///< time spent probing
-  std::int64_t probed = 0;             ///< node columns fixed by probing
   std::int64_t fixed = 0;              ///< columns fixed to 0 by root reduced costs
   double lp_bound = kInfinity;         ///< LP relaxation before any cut
   double root_bound = kInfinity;       ///< LP bound after the root's cutting-plane loop
@@ -38,15 +36,15 @@ struct CbcOutcome {
   bool escalated = false;
   /// Searches run again because a killed candidate may have taken a better route with it.
   std::int64_t searched_again = 0;
-  bool lean = false;                ///< the lean tree searched (lean_search.hpp), not CBC
-  bool lean_dense = false;          ///< its node LPs on DenseLp
-  std::int64_t lean_fallbacks = 0;  ///< DenseLp solves re-solved by CLP
-  std::int64_t priced = 0;          ///< pairs that joined the start core (pricing.hpp)
+  bool own_tree = false;             ///< the own tree searched (own_tree.hpp), not CBC
+  bool own_tree_dense = false;       ///< its node LPs on DenseLp
+  std::int64_t dense_fallbacks = 0;  ///< DenseLp solves re-solved by CLP
+  std::int64_t priced = 0;           ///< pairs that joined the start core (pricing.hpp)
 };
 
 /// Runs CBC single-threaded (CBC 2.10's threaded search aborts with lazy cuts) within
-/// stop's time limit. `warm` is a 0/1 vector of a feasible route (may be empty). The lean
-/// tree (params.lean) runs on `threads` workers.
+/// stop's time limit. `warm` is a 0/1 vector of a feasible route (may be empty). The own
+/// tree (params.own_tree) runs on `threads` workers.
 /// `improve_warm`, when set, is called once when the root's cut loop ends and may replace
 /// `warm` and its weight by a better route's. `start_core` (a mask over the model's columns;
 /// empty: all) is where the root LP starts: the other edges join it as pricing asks

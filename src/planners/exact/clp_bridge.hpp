@@ -1,6 +1,6 @@
 #pragma once
 // Between CLP's LP and the dense dual simplex (dense_lp.hpp): a copy of CLP's LP with its
-// basis, and a dense basis handed back to CLP, so that the root's cut loop and the lean
+// basis, and a dense basis handed back to CLP, so that the root's cut loop and the own
 // tree's nodes can run on the dense LP and CLP takes over where it stops.
 
 #include <OsiClpSolverInterface.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// A bounded dual simplex for the small LPs of the lean branch-and-cut tree: min c x subject
+// A bounded dual simplex for the small LPs of the own branch-and-cut tree: min c x subject
 // to lo_r <= a_r x <= hi_r and l <= x <= u, with the basis inverse held as an explicit dense
 // matrix. A node of the tree changes a few column bounds or appends a few cut rows, and the
 // dual simplex goes on from the basis it holds: no start-up, no factorization to rebuild.
@@ -10,7 +10,7 @@
 // refactoring inverts only the block of the basic columns and the tight rows. Not a
 // general LP solver: when a basis goes singular or
 // a solve runs out of iterations it says so (Status::Failed) and the caller falls back to
-// CLP; docs/planner-exact.md, "lean tree".
+// CLP; docs/planner-exact.md.
 
 #include <cstdint>
 #include <memory>

@@ -127,7 +127,6 @@ const ParamTable<ExactParams>& exact_param_table() {
                    "strong-branching candidates (-1: 0, then 10 after escalation)", A)
           .boolean("best_first", &P::best_first, "open nodes by best bound (else CBC's order)", A)
           .boolean("rc_fixing", &P::rc_fixing, "fix columns by the root's reduced costs", A)
-          .boolean("cover", &P::cover, "CGL lifted knapsack covers on the budget row", A)
           .boolean("blossom", &P::blossom, "2-matching (blossom) inequalities", A)
           .boolean("blossom_exact", &P::blossom_exact, "exact (Gomory-Hu) blossoms at the root", A)
           .integer("trust", &P::trust, 0, 1000,
@@ -135,10 +134,6 @@ const ParamTable<ExactParams>& exact_param_table() {
           .integer("passes", &P::passes, 1, 1000, "cut passes a tree node", A)
           .boolean("warm_incumbent", &P::warm_incumbent,
                    "the warm route is CBC's incumbent (else only a cutoff)", A)
-          .boolean("probe", &P::probe, "fix waypoint variables by probing both values at the root",
-                   A)
-          .boolean("zerohalf", &P::zerohalf, "CGL {0,1/2}-Chvatal-Gomory cuts", A)
-          .boolean("gomory", &P::gomory, "CGL Gomory mixed-integer cuts", A)
           .integer("y_first", &P::y_first, -1, 1,
                    "branch on waypoints before travel: 1 yes, 0 no, -1 until escalation", A)
           .integer("escalate", &P::escalate, 1, kLots, "nodes before the strong-branching search",
@@ -149,13 +144,15 @@ const ParamTable<ExactParams>& exact_param_table() {
                    "root rounds after which slack cuts leave the LP every 10 rounds", A)
           .integer("dense_purge", &P::dense_purge, 0, kLots,
                    "rows above which the dense root loop drops slack cuts each round (0: never)", A)
-          .boolean("lean", &P::lean,
-                   "the lean tree (one LP solve a node) instead of CBC's, for small models", A)
-          .boolean("lean_dense", &P::lean_dense,
-                   "the lean tree's node LPs on the dense dual simplex (root LP <= 150 rows)", A)
+          .boolean("own_tree", &P::own_tree,
+                   "the own branch-and-bound tree (one LP solve a node) instead of CBC's, for "
+                   "small models",
+                   A)
+          .boolean("dense_lp", &P::dense_lp,
+                   "the own tree's node LPs on the dense dual simplex (root LP <= 150 rows)", A)
           .integer("dense_root", &P::dense_root, -1, 1,
                    "the root's cut loop on the dense dual simplex: 1 always, 0 never, -1 with the "
-                   "lean tree",
+                   "own tree",
                    A)
           .integer("core", &P::core, -1, 1000000,
                    "root LP on every waypoint's `core` most profitable edges, the rest priced in "
@@ -243,15 +240,15 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     std::cerr << fmt::format(
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), "
         "{} candidates rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at "
-        "the root ({} waypoints by probing in {:.2f} s), {} root cuts kept ({} non-zeros), root "
+        "the root, {} root cuts kept ({} non-zeros), root "
         "loop {} rounds to {:.2f} s{}{}{}{}\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
         out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.fixed_one,
-        out.probed, out.probe_seconds, out.root_cuts_kept, out.root_cut_elements, out.root_rounds,
-        out.root_seconds, out.escalated ? ", escalated to strong branching" : "",
-        out.lean ? fmt::format(", lean tree on {} LPs ({} fallbacks to CLP)",
-                               out.lean_dense ? "dense" : "CLP", out.lean_fallbacks)
-                 : "",
+        out.root_cuts_kept, out.root_cut_elements, out.root_rounds, out.root_seconds,
+        out.escalated ? ", escalated to strong branching" : "",
+        out.own_tree ? fmt::format(", own tree on {} LPs ({} fallbacks to CLP)",
+                                   out.own_tree_dense ? "dense" : "CLP", out.dense_fallbacks)
+                     : "",
         out.searched_again > 0
             ? fmt::format(", searched again {} times (a rejected candidate outweighed the best)",
                           out.searched_again)

@@ -1,6 +1,6 @@
 #pragma once
 // Rounding of an LP solution into a route, the primal heuristic of both branch-and-cut
-// trees (CBC's and the lean one).
+// trees (CBC's and the own one).
 
 #include <cstdint>
 #include <vector>

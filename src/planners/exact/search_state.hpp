@@ -1,6 +1,6 @@
 #pragma once
 // What a branch-and-cut over an OpModel keeps while it searches, whichever tree runs it
-// (CBC's in cbc_search.cpp, the lean one in lean_search.cpp), and the one way rows reach
+// (CBC's in cbc_search.cpp, the own one in own_tree.cpp), and the one way rows reach
 // the LP.
 
 #include <OsiClpSolverInterface.hpp>
@@ -16,8 +16,8 @@ namespace auvplan::exact {
 
 /// The state of one branch-and-cut over an OpModel: the separator, the best route so far,
 /// counters, and the map between the model's columns and the LP's (the core). CBC's clones
-/// of the cut generator, the event handler and the heuristic share it; the lean search
-/// (lean_search.hpp) uses it alone.
+/// of the cut generator, the event handler and the heuristic share it; the own tree
+/// (own_tree.hpp) uses it alone.
 struct SearchState {
   const OpModel* model = nullptr;
   const StopCondition* stop = nullptr;

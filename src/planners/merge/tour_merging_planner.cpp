@@ -44,7 +44,7 @@ double worth_per_second(const ValidationReport& best, const Mission& mission) {
   return mission.time_available() > 0.0 ? best.weight / mission.time_available() : 0.0;
 }
 
-// A chain of merges: the exact planner (lean tree, no `auto` start of its own) on the union
+// A chain of merges: the exact planner (own tree, no `auto` start of its own) on the union
 // of `routes`, widened by `first_widen` edges a waypoint (0: the union itself), warm-started
 // with `start`; then, while each merge proves its union's optimum before `stop` ends, on the
 // union widened by `widen` edges a waypoint (after a first widened one: twice as many).
@@ -108,11 +108,11 @@ enum class Pricing {
 
 // How a chain of merges runs.
 struct ChainPlan {
-  int first_widen = 0;  ///< the first union widened by this many edges a waypoint (0: none)
-  int widen = 0;        ///< then by this many, doubling while proven (0: no widening)
-  bool lean = true;     ///< the exact planner's lean tree (else CBC's)
+  int first_widen = 0;   ///< the first union widened by this many edges a waypoint (0: none)
+  int widen = 0;         ///< then by this many, doubling while proven (0: no widening)
+  bool own_tree = true;  ///< the exact planner's own tree (else CBC's)
   Pricing price = Pricing::None;
-  int threads = 1;  ///< the lean tree's threads
+  int threads = 1;  ///< the own tree's threads
   /// The ILS that searches the union beside each root loop (with threads >= 2), or none.
   search::IteratedLocalSearch* beside_root = nullptr;
   std::string label;  ///< the start of its --verbose lines
@@ -125,7 +125,7 @@ MergeChain merge_chain(const Mission& mission, const std::vector<Route>& routes,
   chain.report = start_report;
   ExactParams params;
   params.warm_start = false;
-  params.lean = plan.lean;
+  params.own_tree = plan.own_tree;
   ExactPlanner exact(params);
   SolveOptions o = options;
   o.verbose = false;
@@ -211,12 +211,14 @@ const ParamTable<TourMergingParams>& tour_merging_param_table() {
           .integer("widen", &P::widen, 0, 100000,
                    "edges a waypoint a proven union is widened by, then twice as many (0: none)",
                    ParamLevel::Advanced)
-          .boolean("lean", &P::lean, "the merges' tree: the exact planner's lean tree (else CBC's)",
+          .boolean("own_tree", &P::own_tree,
+                   "the merges' tree: the exact planner's own tree (else CBC's)",
                    ParamLevel::Advanced)
           .boolean("side", &P::side,
                    "with tree off and two threads, a second chain of merges beside the first",
                    ParamLevel::Advanced)
-          .boolean("tree", &P::tree, "with two or more threads, the merges' tree on all of them",
+          .boolean("shared_tree", &P::shared_tree,
+                   "with two or more threads, the merges' tree on all of them",
                    ParamLevel::Advanced)
           .integer("first_widen", &P::first_widen, -1, 100000,
                    "the first merge's union widened by this many edges a waypoint (-1: automatic)",
@@ -348,7 +350,7 @@ SolveResult TourMergingPlanner::solve(const Mission& mission, const StopConditio
     const double merge_end =
         stop.elapsed() + std::min(params_.merge_share * budget, kMergeShareOfRest * rest);
     // Both threads in one tree, or a tree on each of two chains.
-    const bool one_tree = params_.tree && params_.lean && options.threads >= 2;
+    const bool one_tree = params_.shared_tree && params_.own_tree && options.threads >= 2;
     const bool side = !one_tree && params_.side && params_.widen > 0 && options.threads >= 2;
     const Pricing priced =
         params_.price >= 0
@@ -364,7 +366,7 @@ SolveResult TourMergingPlanner::solve(const Mission& mission, const StopConditio
                                             ? params_.first_widen
                                             : (one_tree ? std::min(params_.widen, kFirstWiden) : 0),
                          .widen = params_.widen,
-                         .lean = params_.lean,
+                         .own_tree = params_.own_tree,
                          .price = priced,
                          .threads = one_tree ? options.threads : 1,
                          .beside_root = one_tree && params_.root_search ? &ils_ : nullptr,
@@ -379,7 +381,7 @@ SolveResult TourMergingPlanner::solve(const Mission& mission, const StopConditio
           const StopCondition own = stop.on_this_thread(seconds);
           const ChainPlan wide{.first_widen = params_.widen,
                                .widen = params_.widen,
-                               .lean = params_.lean,
+                               .own_tree = params_.own_tree,
                                .price = priced,
                                .label = "beside: "};
           second = merge_chain(mission, routes, result.route, *best_report, wide, own, options);

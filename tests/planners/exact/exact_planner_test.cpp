@@ -119,40 +119,30 @@ TEST(ExactPlanner, GuardedCbcHeuristicsMatchBruteForce) {
 }
 
 // Every switch of a bound-affecting feature must keep the search exact: CBC's node order,
-// root reduced-cost fixing, blossom cuts, CGL knapsack covers.
+// root reduced-cost fixing, blossom cuts.
 TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
   const PlannerParams plain = {
-      {"best_first", "false"}, {"rc_fixing", "false"}, {"blossom", "false"}, {"cover", "true"}};
+      {"best_first", "false"}, {"rc_fixing", "false"}, {"blossom", "false"}};
   check_against_brute_force({.n = 8, .node_tasks = true}, 1200, 15, plain);
   check_against_brute_force({.n = 7, .closed = true}, 1300, 15, plain);
   const PlannerParams blossom_only = {{"rc_fixing", "false"}, {"warm_start", "false"}};
   check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 1400,
                             15, blossom_only);
-  // Exact blossoms, CGL zero-half and Gomory cuts, with and without root fixing (which also
-  // drops the fixed columns from CBC's LP).
-  const PlannerParams extra = {{"blossom_exact", "true"}, {"zerohalf", "true"}, {"gomory", "true"}};
-  check_against_brute_force({.n = 8, .node_tasks = true}, 1500, 15, extra);
-  check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 1600,
-                            15, extra);
+  // Exact blossoms without root fixing (which also drops the fixed columns from CBC's LP).
   const PlannerParams exact_no_fixing = {{"blossom_exact", "true"}, {"rc_fixing", "false"}};
   check_against_brute_force({.n = 7, .closed = true}, 1700, 15, exact_no_fixing);
   // Blossoms separated with the GSECs from the first root round, on both trees.
-  for (const char* lean : {"false", "true"}) {
-    const PlannerParams combined = {{"blossoms_with_gsecs", "0"}, {"lean", lean}};
+  for (const char* own_tree : {"false", "true"}) {
+    const PlannerParams combined = {{"blossoms_with_gsecs", "0"}, {"own_tree", own_tree}};
     check_against_brute_force({.n = 8, .node_tasks = true}, 1800, 15, combined);
     check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 1850, 15, combined);
   }
-  // The root loop on the dense LP before CBC's tree, and on CLP before the lean one.
-  for (const auto& [lean, dense_root] : {std::pair{"false", "1"}, std::pair{"true", "0"}}) {
-    const PlannerParams root = {{"lean", lean}, {"dense_root", dense_root}};
+  // The root loop on the dense LP before CBC's tree, and on CLP before the own one.
+  for (const auto& [own_tree, dense_root] : {std::pair{"false", "1"}, std::pair{"true", "0"}}) {
+    const PlannerParams root = {{"own_tree", own_tree}, {"dense_root", dense_root}};
     check_against_brute_force({.n = 8, .node_tasks = true}, 1900, 15, root);
     check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 1950, 15, root);
   }
-  // Root probing fixes waypoints to 0 or 1.
-  const PlannerParams probe = {{"probe", "true"}};
-  check_against_brute_force({.n = 8, .node_tasks = true}, 2200, 15, probe);
-  check_against_brute_force({.n = 8, .edge_tasks = false, .node_tasks = true, .closed = true}, 2300,
-                            15, probe);
   // Escalation after one node to the strong-branching search without priorities (two CBC
   // searches, the second from the first's incumbent), fixed branching choices, no exact
   // blossoms, exact blossoms at the root only.
@@ -184,35 +174,36 @@ TEST(ExactPlanner, FeatureSwitchesMatchBruteForce) {
   check_against_brute_force({.n = 7, .closed = true}, 1950, 15, cutoff_only);
 }
 
-// The lean tree (one LP solve a node: tour merging's), on its dense LP and on CLP, keeps the
+// The own tree (one LP solve a node: tour merging's), on its dense LP and on CLP, keeps the
 // search exact on every kind of mission, with and without the `auto` warm start.
-TEST(ExactPlanner, LeanTreeMatchesBruteForce) {
+TEST(ExactPlanner, OwnTreeMatchesBruteForce) {
   for (const char* dense : {"true", "false"}) {
-    SCOPED_TRACE(fmt::format("lean_dense {}", dense));
-    const PlannerParams lean = {{"lean", "true"}, {"lean_dense", dense}};
-    check_against_brute_force({.n = 7}, 3000, 20, lean);
-    check_against_brute_force({.n = 8, .node_tasks = true}, 3100, 15, lean);
-    check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 3200, 15, lean);
-    check_against_brute_force({.n = 6, .node_tasks = true, .allow_transit = true}, 3300, 15, lean);
-    check_against_brute_force({.n = 8, .edge_probability = 0.4}, 3400, 15, lean);
+    SCOPED_TRACE(fmt::format("dense_lp {}", dense));
+    const PlannerParams own_tree = {{"own_tree", "true"}, {"dense_lp", dense}};
+    check_against_brute_force({.n = 7}, 3000, 20, own_tree);
+    check_against_brute_force({.n = 8, .node_tasks = true}, 3100, 15, own_tree);
+    check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 3200, 15, own_tree);
+    check_against_brute_force({.n = 6, .node_tasks = true, .allow_transit = true}, 3300, 15,
+                              own_tree);
+    check_against_brute_force({.n = 8, .edge_probability = 0.4}, 3400, 15, own_tree);
     check_against_brute_force(
         {.n = 8, .edge_probability = 0.8, .edge_tasks = false, .node_tasks = true, .closed = true},
-        3500, 15, lean);
+        3500, 15, own_tree);
     const PlannerParams cold = {
-        {"lean", "true"}, {"lean_dense", dense}, {"warm_start", "false"}, {"y_first", "0"}};
+        {"own_tree", "true"}, {"dense_lp", dense}, {"warm_start", "false"}, {"y_first", "0"}};
     check_against_brute_force({.n = 8, .node_tasks = true}, 3600, 15, cold);
     check_against_brute_force({.n = 7, .closed = true}, 3700, 15, cold);
   }
 }
 
-// Two workers sharing the lean tree's open nodes (tour merging on two threads) keep it exact.
-TEST(ExactPlanner, LeanTreeOnTwoThreadsMatchesBruteForce) {
+// Two workers sharing the own tree's open nodes (tour merging on two threads) keep it exact.
+TEST(ExactPlanner, OwnTreeOnTwoThreadsMatchesBruteForce) {
   SolveOptions two;
   two.threads = 2;
   for (const char* dense : {"true", "false"}) {
-    SCOPED_TRACE(fmt::format("lean_dense {}", dense));
+    SCOPED_TRACE(fmt::format("dense_lp {}", dense));
     const PlannerParams cold = {
-        {"lean", "true"}, {"lean_dense", dense}, {"warm_start", "false"}, {"y_first", "0"}};
+        {"own_tree", "true"}, {"dense_lp", dense}, {"warm_start", "false"}, {"y_first", "0"}};
     check_against_brute_force({.n = 8, .node_tasks = true}, 3800, 15, cold, two);
     check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 3900, 15, cold, two);
     check_against_brute_force({.n = 8, .edge_probability = 0.4}, 4000, 15, cold, two);
@@ -221,26 +212,26 @@ TEST(ExactPlanner, LeanTreeOnTwoThreadsMatchesBruteForce) {
 
 // The root LP started on a small core (each waypoint's most profitable edge, or one given
 // edge) prices the other edges in: still the optimum and its proof, on every kind of mission,
-// on CBC's tree and on the lean one (one and two threads).
+// on CBC's tree and on the own one (one and two threads).
 TEST(ExactPlanner, RootLpFromACoreMatchesBruteForce) {
-  for (const char* lean : {"false", "true"}) {
-    SCOPED_TRACE(fmt::format("lean {}", lean));
-    const PlannerParams core = {{"core", "1"}, {"lean", lean}};
+  for (const char* own_tree : {"false", "true"}) {
+    SCOPED_TRACE(fmt::format("own_tree {}", own_tree));
+    const PlannerParams core = {{"core", "1"}, {"own_tree", own_tree}};
     check_against_brute_force({.n = 7}, 4300, 20, core);
     check_against_brute_force({.n = 8, .node_tasks = true}, 4400, 15, core);
     check_against_brute_force({.n = 7, .closed = true, .asymmetric = true}, 4500, 15, core);
     check_against_brute_force({.n = 6, .node_tasks = true, .allow_transit = true}, 4600, 15, core);
     check_against_brute_force({.n = 8, .edge_probability = 0.5}, 4700, 15, core);
     const PlannerParams cold = {
-        {"core", "1"}, {"lean", lean}, {"warm_start", "false"}, {"y_first", "0"}};
+        {"core", "1"}, {"own_tree", own_tree}, {"warm_start", "false"}, {"y_first", "0"}};
     check_against_brute_force({.n = 8, .node_tasks = true}, 4800, 15, cold);
     SolveOptions two;
     two.threads = 2;
     check_against_brute_force({.n = 7, .closed = true}, 4900, 15, cold, two);
     ExactRequest one_edge;
     one_edge.core_edges = {0};
-    check_against_brute_force({.n = 8}, 5000, 15, {{"lean", lean}, {"warm_start", "false"}}, {},
-                              one_edge);
+    check_against_brute_force({.n = 8}, 5000, 15, {{"own_tree", own_tree}, {"warm_start", "false"}},
+                              {}, one_edge);
   }
 }
 
@@ -263,11 +254,11 @@ TEST(ExactPlanner, CoreOnlySearchesTheCoreAndWhatItsRootLpPricesIn) {
       request.core_only = true;
       const double core_optimum =
           BruteForce(merge::union_mission(m, {}, request.core_edges)).solve();
-      for (const char* lean : {"false", "true"}) {
-        SCOPED_TRACE(fmt::format("seed {} closed {} nodes {} lean {}", seed, kind.closed,
-                                 kind.node_tasks, lean));
+      for (const char* own_tree : {"false", "true"}) {
+        SCOPED_TRACE(fmt::format("seed {} closed {} nodes {} own_tree {}", seed, kind.closed,
+                                 kind.node_tasks, own_tree));
         const SolveResult r =
-            solve_exact(m, {{"warm_start", "false"}, {"lean", lean}}, {}, request);
+            solve_exact(m, {{"warm_start", "false"}, {"own_tree", own_tree}}, {}, request);
         if (!r.found_feasible) {
           // Only when the core has no route either (a tour's core holds no shortest path).
           EXPECT_EQ(core_optimum, -kInfinity);
@@ -307,8 +298,9 @@ TEST(ExactPlanner, RootIncumbentIsAskedOnceAndKeepsTheSearchExact) {
     for (const std::optional<Route>& handed :
          {std::optional<Route>(first.route), std::optional<Route>(invalid),
           std::optional<Route>()}) {
-      for (const char* lean : {"false", "true"}) {
-        SCOPED_TRACE(fmt::format("seed {} lean {} handed {}", seed, lean, handed.has_value()));
+      for (const char* own_tree : {"false", "true"}) {
+        SCOPED_TRACE(
+            fmt::format("seed {} own_tree {} handed {}", seed, own_tree, handed.has_value()));
         int asked = 0;
         ExactRequest request;
         request.root_incumbent = [&] {
@@ -316,7 +308,7 @@ TEST(ExactPlanner, RootIncumbentIsAskedOnceAndKeepsTheSearchExact) {
           return handed;
         };
         const SolveResult r =
-            solve_exact(m, {{"warm_start", "false"}, {"lean", lean}}, {}, request);
+            solve_exact(m, {{"warm_start", "false"}, {"own_tree", own_tree}}, {}, request);
         EXPECT_EQ(asked, 1);
         ASSERT_EQ(r.status, SolveStatus::Optimal);
         const ValidationReport report = validate(m, r.route);
@@ -330,18 +322,18 @@ TEST(ExactPlanner, RootIncumbentIsAskedOnceAndKeepsTheSearchExact) {
 
 // A larger tree: OPLib berlin52-gen4-60 from a warm start of 2085 (optimum 2089), whose
 // LPs gain and lose many cuts on the way.
-TEST(ExactPlanner, LeanTreeProvesAnOplibOptimum) {
+TEST(ExactPlanner, OwnTreeProvesAnOplibOptimum) {
   const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
   const Route warm = berlin52_route_of_2085(m);
   SolveOptions options;
   options.warm_start = warm;
   for (const int threads : {1, 2}) {
     for (const char* dense : {"true", "false"}) {
-      SCOPED_TRACE(fmt::format("lean_dense {}, {} threads", dense, threads));
+      SCOPED_TRACE(fmt::format("dense_lp {}, {} threads", dense, threads));
       options.threads = threads;
-      const SolveResult r =
-          solve_exact(m, StopCondition{},
-                      {{"warm_start", "false"}, {"lean", "true"}, {"lean_dense", dense}}, options);
+      const SolveResult r = solve_exact(
+          m, StopCondition{}, {{"warm_start", "false"}, {"own_tree", "true"}, {"dense_lp", dense}},
+          options);
       EXPECT_EQ(r.status, SolveStatus::Optimal);
       EXPECT_NEAR(validate(m, r.route).weight, 2089.0, 1e-9);
       EXPECT_NEAR(r.bound, 2089.0, 1e-9);
@@ -350,9 +342,9 @@ TEST(ExactPlanner, LeanTreeProvesAnOplibOptimum) {
 }
 
 // A paper-style union graph (100 waypoints, about 7 % of G2's edges, as tour merging's
-// unions): its root LP has 154 and 168 rows, which the lean tree's nodes solve on the dense LP
+// unions): its root LP has 154 and 168 rows, which the own tree's nodes solve on the dense LP
 // (up to 300 rows), on one and two threads, to CBC's optimum.
-TEST(ExactPlanner, LeanTreeOnDenseLpsOfUnionSizeMatchesCbc) {
+TEST(ExactPlanner, OwnTreeOnDenseLpsOfUnionSizeMatchesCbc) {
   for (const std::uint64_t seed : {6U, 9U}) {
     MissionSpec spec = test_exact::paper_spec(100, seed);
     Rng rng(seed + 100);
@@ -366,35 +358,36 @@ TEST(ExactPlanner, LeanTreeOnDenseLpsOfUnionSizeMatchesCbc) {
       options.threads = threads;
       options.verbose = true;
       testing::internal::CaptureStderr();
-      const SolveResult lean =
-          solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"lean", "true"}}, options);
+      const SolveResult own_tree =
+          solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"own_tree", "true"}}, options);
       const std::string log = testing::internal::GetCapturedStderr();
-      EXPECT_NE(log.find("lean tree on dense LPs"), std::string::npos) << log;
-      ASSERT_EQ(lean.status, SolveStatus::Optimal);
-      const ValidationReport report = validate(m, lean.route);
+      EXPECT_NE(log.find("own tree on dense LPs"), std::string::npos) << log;
+      ASSERT_EQ(own_tree.status, SolveStatus::Optimal);
+      const ValidationReport report = validate(m, own_tree.route);
       ASSERT_TRUE(report.ok()) << report.summary();
       EXPECT_NEAR(report.weight, validate(m, cbc.route).weight, 1e-6);
     }
   }
 }
 
-// Stopped by a node limit, the lean tree returns its best route and a valid bound (the
+// Stopped by a node limit, the own tree returns its best route and a valid bound (the
 // optimum, 2089, is never above it), on both LPs; a time limit alike.
-TEST(ExactPlanner, LeanTreeStoppedEarlyKeepsAValidBound) {
+TEST(ExactPlanner, OwnTreeStoppedEarlyKeepsAValidBound) {
   const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
   SolveOptions options;
   options.warm_start = berlin52_route_of_2085(m);
   for (const int threads : {1, 2})
     for (const char* dense : {"true", "false"}) {
-      SCOPED_TRACE(fmt::format("lean_dense {}, {} threads", dense, threads));
+      SCOPED_TRACE(fmt::format("dense_lp {}, {} threads", dense, threads));
       options.threads = threads;
-      const PlannerParams lean = {{"warm_start", "false"}, {"lean", "true"}, {"lean_dense", dense}};
+      const PlannerParams own_tree = {
+          {"warm_start", "false"}, {"own_tree", "true"}, {"dense_lp", dense}};
       StopCondition nodes;
       nodes.with_max_iterations(5);
       StopCondition clock;
       clock.with_time_limit(0.02);
       for (const StopCondition& stop : {nodes, clock}) {
-        const SolveResult r = solve_exact(m, stop, lean, options);
+        const SolveResult r = solve_exact(m, stop, own_tree, options);
         ASSERT_TRUE(r.found_feasible);
         const ValidationReport report = validate(m, r.route);
         ASSERT_TRUE(report.ok()) << report.summary();
@@ -403,7 +396,7 @@ TEST(ExactPlanner, LeanTreeStoppedEarlyKeepsAValidBound) {
         EXPECT_GE(r.bound, 2089.0 - 1e-9);
         EXPECT_TRUE(std::isfinite(r.bound));
       }
-      EXPECT_LE(solve_exact(m, nodes, lean, options).iterations, 5);
+      EXPECT_LE(solve_exact(m, nodes, own_tree, options).iterations, 5);
     }
 }
 
@@ -526,9 +519,9 @@ TEST(ExactPlanner, KilledCandidateDoesNotLoseTheOptimum) {
 
 // From berlin52-gen4-60's optimum (2089) as the warm start, CBC's searches keep killing an
 // integral non-route of 2090, fathoming its node each time; after three searches again the
-// lean tree, which cuts such a point off instead, ends the proof (before: "feasible", bound
+// own tree, which cuts such a point off instead, ends the proof (before: "feasible", bound
 // 2090).
-TEST(ExactPlanner, CbcLosingHeavierCandidatesHandsTheProofToTheLeanTree) {
+TEST(ExactPlanner, CbcLosingHeavierCandidatesHandsTheProofToTheOwnTree) {
   const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
   Route warm;
   for (const int id : {1,  22, 18, 3,  21, 30, 23, 20, 50, 16, 47, 26, 27, 28, 25, 4,  6,  5, 24,

@@ -297,9 +297,9 @@ TEST(TourMergingPlanner, TwoThreadsMergeInOneTreeOrInTwoChains) {
   RandomMissionOptions o;
   o.waypoints = 9;
   const std::vector<std::pair<std::string, PlannerParams>> variants = {
-      {"one tree, the search beside its root loops", {{"tree", "1"}}},
-      {"one tree alone", {{"tree", "1"}, {"root_search", "0"}}},
-      {"two chains", {{"tree", "0"}}}};
+      {"one tree, the search beside its root loops", {{"shared_tree", "1"}}},
+      {"one tree alone", {{"shared_tree", "1"}, {"root_search", "0"}}},
+      {"two chains", {{"shared_tree", "0"}}}};
   for (const auto& [name, params] : variants) {
     SCOPED_TRACE(name);
     int proofs = 0;
@@ -364,9 +364,9 @@ TEST(TourMergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
   EXPECT_NO_THROW(make_planner("auto", {{"start_share", "-1"}}));
   EXPECT_THROW(make_planner("auto", {{"widen", "-1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"side", "2"}}), InputError);
-  EXPECT_THROW(make_planner("auto", {{"tree", "-1"}}), InputError);
+  EXPECT_THROW(make_planner("auto", {{"shared_tree", "-1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"first_widen", "-2"}}), InputError);
-  EXPECT_NO_THROW(make_planner("auto", {{"tree", "0"}, {"first_widen", "3"}}));
+  EXPECT_NO_THROW(make_planner("auto", {{"shared_tree", "0"}, {"first_widen", "3"}}));
   EXPECT_THROW(make_planner("auto", {{"root_search", "2"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"price", "3"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"price", "-2"}}), InputError);
@@ -397,7 +397,7 @@ TEST(PlanStarts, EachStartAsksForItsTimePerEdgeWithinTheShares) {
   EXPECT_NEAR(g2_default.slice, 4.5e-6 * 4886, 1e-12);
   EXPECT_EQ(plan_starts(4886, 0.3, defaults, 0, 1).count, 4);
   TourMergingParams chains;
-  chains.tree = false;
+  chains.shared_tree = false;
   EXPECT_EQ(plan_starts(4886, 0.3, chains, 0, 2).count, 4);
 
   TourMergingParams p;  // 4 starts, start_share 0.3

@@ -26,16 +26,12 @@ struct ExactParams {
   std::int64_t log = 0;  ///< log: CBC log level (0-3), stderr
   bool best_first = true;     ///< best_first: open nodes by best bound (else CBC's default)
   bool rc_fixing = true;      ///< rc_fixing: fix columns by root reduced costs
-  bool cover = false;         ///< cover: CGL lifted knapsack covers on the budget row
   bool blossom = true;        ///< blossom: 2-matching (blossom) inequalities
   bool blossom_exact = true;  ///< blossom_exact: exact (Gomory-Hu) blossoms at the root
   std::int64_t trust = 10;    ///< trust: CBC's strong branchings before trusting pseudo-costs
   std::int64_t passes = 50;   ///< passes: cut passes per tree node
   bool warm_incumbent =
-      true;               ///< warm_incumbent: the warm route is CBC's incumbent (else a cutoff)
-  bool probe = false;     ///< probe: fix y_i by probing both values at the root
-  bool zerohalf = false;  ///< zerohalf: CGL {0,1/2}-Chvatal-Gomory cuts
-  bool gomory = false;    ///< gomory: CGL Gomory mixed-integer cuts
+      true;  ///< warm_incumbent: the warm route is CBC's incumbent (else a cutoff)
   std::int64_t y_first =
       -1;  ///< y_first: 1 branch on waypoints before travel, 0 not, -1 until escalation
   std::int64_t escalate =
@@ -47,14 +43,17 @@ struct ExactParams {
   /// dense_purge: rows above which the root loop on the dense LP drops its slack cuts after
   /// each round (0: never)
   std::int64_t dense_purge = 300;
-  /// lean: the lean tree (one LP solve a node, no strong branching) instead of CBC's; for
-  /// small models such as tour merging's unions (docs/planner-exact.md)
-  bool lean = false;
-  /// lean_dense: the lean tree's node LPs on the dense dual simplex when the root LP has at
-  /// most 150 rows (else, or when it fails, on CLP)
-  bool lean_dense = true;
-  /// dense_root: the root's cut loop on the dense dual simplex (with lean_dense); -1: with
-  /// the lean tree only (tour merging's unions); CBC's trees then start from CLP's own root
+  /// own_tree: the planner's own branch-and-bound (own_tree.cpp: one LP re-solve a node,
+  /// lazy cuts, no strong branching) instead of CBC's tree, for small models such as tour
+  /// merging's unions. "Own tree" names that search only, and tour merging's `own_tree` key
+  /// means the same; "CBC's tree" is the other; `dense_lp` is the LP solver either may use.
+  bool own_tree = false;
+  /// dense_lp: small LPs on the dense dual simplex (dense_lp.hpp): the own tree's node LPs
+  /// when the root LP has at most 150 rows (else, or when it fails, CLP), and the root's cut
+  /// loop as `dense_root` says
+  bool dense_lp = true;
+  /// dense_root: the root's cut loop on the dense dual simplex (with dense_lp); -1: with
+  /// the own tree only (tour merging's unions); CBC's trees then start from CLP's own root
   /// (OPLib pr76-gen4-70 proven in 29 s against 70 s from the dense loop's, the same G1 and
   /// G2 medians; docs/planner-exact.md, "Dense root loop"); 0: never; 1: always
   std::int64_t dense_root = -1;
@@ -63,7 +62,7 @@ struct ExactParams {
   /// kAutoCoreEdges a waypoint on missions of more than kAutoCoreFrom edges, else every edge
   std::int64_t core = -1;
   /// blossoms_with_gsecs: root cut rounds after which a round that finds GSECs also
-  /// separates blossoms (docs/planner-exact.md, "Separation"); -1: 30 with the lean tree
+  /// separates blossoms (docs/planner-exact.md, "Separation"); -1: 30 with the own tree
   /// (tour merging's long root loops), never with CBC's; 0 and up: that many rounds
   std::int64_t blossoms_with_gsecs = -1;
 };

@@ -1,4 +1,4 @@
-#include "lean_search.hpp"
+#include "own_tree.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -498,8 +498,8 @@ WorkerCounts run_worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchS
 
 }  // namespace
 
-LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, double step,
-                        bool y_first, bool dense, int threads) {
+OwnTreeOutcome own_tree_search(OsiClpSolverInterface& solver, SearchState& state, double step,
+                               bool y_first, bool dense, int threads) {
   // Exact (Gomory-Hu) blossoms cost more than they save in a tree, as in CBC's first search.
   state.separator.set_exact_blossoms(false);
   SharedTree tree(state, step);
@@ -515,7 +515,7 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
   std::vector<std::unique_ptr<SearchState>> locals;
   for (int k = 0; k < helpers; ++k) {
     lps.emplace_back(dynamic_cast<OsiClpSolverInterface*>(solver.clone()));
-    if (!lps.back()) throw InternalError("lean tree: a copy of the LP is not a CLP LP");
+    if (!lps.back()) throw InternalError("own tree: a copy of the LP is not a CLP LP");
     locals.push_back(std::make_unique<SearchState>(state));
   }
   std::vector<WorkerCounts> counts(static_cast<std::size_t>(helpers) + 1);
@@ -545,7 +545,7 @@ LeanOutcome lean_search(OsiClpSolverInterface& solver, SearchState& state, doubl
     if (e) std::rethrow_exception(e);
   }
 
-  LeanOutcome out;
+  OwnTreeOutcome out;
   out.nodes = tree.nodes.load();
   for (const WorkerCounts& c : counts) {
     state.cuts += c.cuts;
