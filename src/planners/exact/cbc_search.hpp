@@ -1,7 +1,9 @@
 #pragma once
-// Branch-and-cut on CBC for an OpModel: lazy cuts through a CglCutGenerator, and an event
-// handler that rejects every candidate incumbent that is not a route (CBC checks heuristic
-// and strong-branching solutions only against the rows already in the LP).
+// Branch-and-cut for an OpModel, in three stages: the root (root_loop.hpp: the cut loop,
+// pricing, the fixings), then the tree: CBC's, with lazy cuts through a CglCutGenerator and
+// an event handler that rejects every candidate incumbent that is not a route (CBC checks
+// heuristic and strong-branching solutions only against the rows already in the LP), or
+// the own tree (own_tree.hpp).
 
 #include <cstdint>
 #include <functional>
