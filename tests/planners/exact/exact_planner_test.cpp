@@ -550,8 +550,68 @@ TEST(ExactPlanner, RejectsUnknownAndOutOfRangeParameters) {
   EXPECT_THROW(make_planner("exact", {{"purge_from", "0"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"core", "-2"}}), InputError);
   EXPECT_THROW(make_planner("exact", {{"blossoms_with_gsecs", "-2"}}), InputError);
-  EXPECT_NO_THROW(make_planner("exact", {{"core", "-1"}}));
-  EXPECT_NO_THROW(make_planner("exact", {{"gap", "0.01"}, {"log", "0"}}));
+}
+
+// The --verbose summary of one run.
+std::string exact_log(const Mission& m, const StopCondition& stop, const PlannerParams& params,
+                      SolveOptions options = {}) {
+  options.verbose = true;
+  testing::internal::CaptureStdout();  // CBC's log, at level 1 with --verbose
+  testing::internal::CaptureStderr();
+  solve_exact(m, stop, params, options);
+  testing::internal::GetCapturedStdout();
+  return testing::internal::GetCapturedStderr();
+}
+
+// core -1 (automatic) starts the root LP on a core on a mission of more than 2000 edges (a
+// paper-style mission of 100 waypoints has 4950), core 0 on every edge, core 3 on a core.
+TEST(ExactPlanner, CoreKeyChoosesTheRootLpsStartingEdges) {
+  const Mission m(test_exact::paper_spec(100, 2));
+  ASSERT_GT(m.edges().size(), 2000U);
+  StopCondition one_node;
+  one_node.with_max_iterations(1);
+  const PlannerParams cold = {{"warm_start", "false"}};
+  auto with = [&](const char* core) {
+    PlannerParams p = cold;
+    p["core"] = core;
+    return exact_log(m, one_node, p);
+  };
+  const std::string automatic = with("-1");
+  EXPECT_NE(automatic.find("root LP from"), std::string::npos) << automatic;
+  const std::string every = with("0");
+  EXPECT_EQ(every.find("root LP from"), std::string::npos) << every;
+  const std::string three = with("3");
+  EXPECT_NE(three.find("root LP from"), std::string::npos) << three;
+}
+
+// gap 0.01 stops the search within 1 % of its bound: from berlin52-gen4-60's 2085 (the
+// optimum 2089 is 0.2 % above) fewer nodes than the proof takes, and no proof.
+TEST(ExactPlanner, GapKeyStopsWithinTheGap) {
+  const Mission m = load_problem(std::string(AUVPLAN_TEST_DATA) + "/good/berlin52-gen4-60.oplib");
+  SolveOptions options;
+  options.warm_start = berlin52_route_of_2085(m);
+  const SolveResult proof = solve_exact(m, StopCondition{}, {{"warm_start", "false"}}, options);
+  ASSERT_EQ(proof.status, SolveStatus::Optimal);
+  const SolveResult gap =
+      solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"gap", "0.01"}}, options);
+  ASSERT_TRUE(gap.found_feasible);
+  const double weight = validate(m, gap.route).weight;
+  EXPECT_GE(gap.bound, 2089.0 - 1e-9);
+  EXPECT_LE(gap.bound - weight, 0.01 * gap.bound + 1e-9);
+  EXPECT_LT(gap.iterations, proof.iterations);
+}
+
+// log 1 prints CBC's own log; log 0 (the default) prints none of it.
+TEST(ExactPlanner, LogKeyPrintsCbcsLog) {
+  const Mission m(test_exact::random_spec({.n = 8, .node_tasks = true}, 4101));
+  auto output = [&](const char* level) {
+    testing::internal::CaptureStdout();
+    testing::internal::CaptureStderr();
+    solve_exact(m, StopCondition{}, {{"warm_start", "false"}, {"log", level}});
+    return testing::internal::GetCapturedStdout() + testing::internal::GetCapturedStderr();
+  };
+  EXPECT_NE(output("1").find("Cbc"), std::string::npos);
+  EXPECT_EQ(output("0").find("Cbc"), std::string::npos);
 }
 
 // Paper-style G1/G2 proof times, run only on demand (AUVPLAN_EXACT_BENCH=1): prints, never

@@ -354,24 +354,64 @@ TEST(TourMergingPlanner, NoRouteFitsIsInfeasible) {
   EXPECT_EQ(r.status, SolveStatus::Infeasible);
 }
 
+// The merges' --verbose lines of one run (one thread), which say how each merge ran.
+std::string merge_log(const Mission& m, const PlannerParams& params) {
+  StopCondition stop;
+  stop.with_time_limit(0.3);
+  stop.with_cpu_clock();  // the starts and merges the same however loaded the machine
+  SolveOptions o;
+  o.verbose = true;
+  testing::internal::CaptureStderr();
+  make_planner("auto", params)->solve(m, stop, o);
+  return testing::internal::GetCapturedStderr();
+}
+
+TEST(TourMergingPlanner, MergeWidenAndPriceKeysChangeHowTheMergesRun) {
+  RandomMissionOptions o;
+  o.waypoints = 12;
+  const Mission m = random_mission(21, o);
+  const std::string off = merge_log(m, {{"merge", "0"}});
+  EXPECT_EQ(off.find("merged"), std::string::npos) << off;  // the ILS alone
+  const std::string plain = merge_log(m, {{"merge", "1"}, {"price", "0"}, {"widen", "0"}});
+  EXPECT_NE(plain.find("starts"), std::string::npos) << plain;
+  EXPECT_NE(plain.find("; merged "), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("priced"), std::string::npos) << plain;
+  EXPECT_EQ(plain.find("widened"), std::string::npos) << plain;
+  const std::string wide = merge_log(m, {{"merge", "1"}, {"first_widen", "3"}, {"widen", "0"}});
+  EXPECT_NE(wide.find("widened by 3 edges a waypoint, merged"), std::string::npos) << wide;
+  const std::string on_union = merge_log(m, {{"merge", "1"}, {"price", "2"}});
+  EXPECT_NE(on_union.find(" edges, priced ("), std::string::npos) << on_union;
+  const std::string on_mission = merge_log(m, {{"merge", "1"}, {"price", "1"}});
+  EXPECT_NE(on_mission.find(", the rest priced"), std::string::npos) << on_mission;
+}
+
 TEST(TourMergingPlanner, ParametersOfBothLayersAreCheckedTogether) {
-  EXPECT_NO_THROW(make_planner("auto", {{"starts", "6"}, {"pool", "4"}, {"merge", "0"}}));
+  // Both layers' keys in one set: the merge's reach the plan of the starts, the search's its
+  // own struct.
+  const TourMergingParams both =
+      TourMergingParams::parse({{"starts", "6"}, {"pool", "4"}, {"merge", "0"}});
+  EXPECT_EQ(plan_starts(1000, 10.0, both).count, 6);
+  EXPECT_EQ(plan_starts(1000, 10.0, TourMergingParams{}).count, 4);
+  EXPECT_EQ(both.search.pool, 4);
+  EXPECT_EQ(both.merge, 0);
   EXPECT_THROW(make_planner("auto", {{"starts", "1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"merge", "2"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"start_share", "1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"start_share", "0.005"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"start_share", "-0.5"}}), InputError);
-  EXPECT_NO_THROW(make_planner("auto", {{"start_share", "-1"}}));
+  // start_share -1 is automatic: 0.2 with the shared tree on two threads, else 0.3.
+  const TourMergingParams automatic = TourMergingParams::parse({{"start_share", "-1"}});
+  EXPECT_EQ(automatic.starts_share(2), 0.2);
+  EXPECT_EQ(automatic.starts_share(1), 0.3);
+  EXPECT_EQ(TourMergingParams::parse({{"start_share", "0.5"}}).starts_share(2), 0.5);
   EXPECT_THROW(make_planner("auto", {{"widen", "-1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"side", "2"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"shared_tree", "-1"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"first_widen", "-2"}}), InputError);
-  EXPECT_NO_THROW(make_planner("auto", {{"shared_tree", "0"}, {"first_widen", "3"}}));
+  EXPECT_EQ(TourMergingParams::parse({{"shared_tree", "0"}}).starts_share(2), 0.3);
   EXPECT_THROW(make_planner("auto", {{"root_search", "2"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"price", "3"}}), InputError);
   EXPECT_THROW(make_planner("auto", {{"price", "-2"}}), InputError);
-  EXPECT_NO_THROW(make_planner("auto", {{"price", "-1"}}));
-  EXPECT_NO_THROW(make_planner("auto", {{"price", "2"}}));
   try {
     make_planner("auto", {{"colour", "blue"}});
     FAIL() << "an unknown key was accepted";
