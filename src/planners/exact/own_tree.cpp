@@ -297,203 +297,249 @@ struct WorkerCounts {
 };
 
 // One worker of the tree on its own LP (`solver`: the root LP, or a copy of it) and its
-// own separator (in `local`, a copy of the search state but for the best route), from
-// `plunge` (the root for the first worker, nothing for the others).
-WorkerCounts run_worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchState& local,
-                        std::optional<OpenNode> plunge, bool y_first, bool dense) {
-  const OpModel& model = *local.model;
-  const StopCondition& stop = *local.stop;
-  const int ncols = local.lp_columns();
-  const std::vector<double> lo0(solver.getColLower(), solver.getColLower() + ncols);
-  const std::vector<double> hi0(solver.getColUpper(), solver.getColUpper() + ncols);
-  std::vector<std::uint8_t> is_node(static_cast<std::size_t>(ncols), 0);
-  for (int k = 0; k < ncols; ++k) {
-    const Column& c =
-        model.columns()[static_cast<std::size_t>(local.core[static_cast<std::size_t>(k)])];
-    is_node[static_cast<std::size_t>(k)] = c.kind == ColumnKind::Node ? 1 : 0;
+// own separator (in `local`, a copy of the search state but for the best route).
+class Worker {
+ public:
+  Worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchState& local, bool y_first,
+         bool dense)
+      : tree_(tree),
+        local_(local),
+        model_(*local.model),
+        stop_(*local.stop),
+        y_first_(y_first),
+        ncols_(local.lp_columns()),
+        lo0_(solver.getColLower(), solver.getColLower() + ncols_),
+        hi0_(solver.getColUpper(), solver.getColUpper() + ncols_),
+        is_node_(static_cast<std::size_t>(ncols_), 0),
+        base_rows_(solver.getNumRows()),
+        lp_(solver, dense),
+        costs_(ncols_),
+        // The rounding on the core's edges (all of them unless pricing or the root's reduced
+        // costs left some out: on a whole G2 mission it would otherwise try all 4886).
+        rounding_(model_, local.core_edges()),
+        have_lo_(lo0_),
+        have_hi_(hi0_),
+        want_lo_(lo0_),
+        want_hi_(hi0_) {
+    for (int k = 0; k < ncols_; ++k) {
+      const Column& c =
+          model_.columns()[static_cast<std::size_t>(local.core[static_cast<std::size_t>(k)])];
+      is_node_[static_cast<std::size_t>(k)] = c.kind == ColumnKind::Node ? 1 : 0;
+    }
   }
-  const int base_rows = solver.getNumRows();
-  NodeLp lp(solver, dense);
-  // The tree's cuts that are slack at a node's LP solution leave when there are more than
-  // kMinTreeCuts: every re-solve drags them along (a G1 union on CLP: 0.5 ms a re-solve with
-  // 90 rows, 3.7 ms with 785).
-  auto purge = [&] {
-    if (lp.rows() - base_rows > kMinTreeCuts) lp.purge_slack_rows(base_rows);
-  };
-  WorkerCounts counts;
-  PseudoCosts costs(ncols);
-  // The rounding on the core's edges (all of them unless pricing or the root's reduced
-  // costs left some out: on a whole G2 mission it would otherwise try all 4886).
-  LpRounding rounding(model, local.core_edges());
-  std::vector<SparseRow> cuts;
-  std::vector<double> full;
-  std::vector<int> applied;  // columns whose bounds the current node changed
-  std::vector<int> changed;  // scratch, per node: columns whose bounds may differ
-  std::vector<double> xs;    // scratch, per node: its LP solution
-  std::vector<double> have_lo = lo0, have_hi = hi0, want_lo = lo0, want_hi = hi0;
-  auto pruned_at = [&] { return tree.pruned_at(); };
-  auto should_stop = [&] {
-    return tree.stopped.load(std::memory_order_relaxed) ||
-           stop.should_stop(local.node_offset + tree.nodes.load(std::memory_order_relaxed), 0,
-                            tree.best.load(std::memory_order_relaxed));
-  };
 
-  bool held = plunge.has_value();
-  std::vector<Fix> last_fixes;
-  for (;;) {
-    OpenNode node;
-    if (plunge) {
-      node = std::move(*plunge);
-      plunge.reset();
-    } else {
-      std::optional<OpenNode> next = tree.take(held, last_fixes);
-      held = next.has_value();
-      if (!next) break;
-      node = std::move(*next);
+  // Searches from `plunge` (the root for the first worker, nothing for the others), then
+  // from the tree's open nodes until none is left or the search stops.
+  WorkerCounts run(std::optional<OpenNode> plunge) {
+    bool held = plunge.has_value();
+    std::vector<Fix> last_fixes;
+    for (;;) {
+      OpenNode node;
+      if (plunge) {
+        node = std::move(*plunge);
+        plunge.reset();
+      } else {
+        std::optional<OpenNode> next = tree_.take(held, last_fixes);
+        held = next.has_value();
+        if (!next) break;
+        node = std::move(*next);
+      }
+      if (node.bound <= pruned_at()) continue;
+      last_fixes = node.fixes;
+      // The node counts before the stop is asked, so that workers never pass a node limit.
+      const std::int64_t before = tree_.nodes.fetch_add(1);
+      if (tree_.stopped.load() || stop_.should_stop(local_.node_offset + before, 0,
+                                                    tree_.best.load(std::memory_order_relaxed))) {
+        tree_.nodes.fetch_sub(1);
+        tree_.stop_with(std::move(node));
+        break;
+      }
+      apply_bounds(node);
+      double objective = 0.0;
+      bool integral = false;
+      const NodeEnd end = cut_node(node, objective, integral);
+      if (end == NodeEnd::Stopped) break;
+      if (end == NodeEnd::Pruned) continue;
+      plunge = settle(std::move(node), objective, integral);
     }
-    if (node.bound <= pruned_at()) continue;
-    last_fixes = node.fixes;
-    // The node counts before the stop is asked, so that workers never pass a node limit.
-    const std::int64_t before = tree.nodes.fetch_add(1);
-    if (tree.stopped.load() || stop.should_stop(local.node_offset + before, 0,
-                                                tree.best.load(std::memory_order_relaxed))) {
-      tree.nodes.fetch_sub(1);
-      tree.stop_with(std::move(node));
-      break;
+    if (held) {
+      // Stopped while holding a node (it is open again): no longer busy.
+      const std::lock_guard lock(tree_.mutex);
+      --tree_.busy;
     }
-    // The node's bounds: only those that differ from the LP's change.
-    for (const int c : applied) {
-      want_lo[static_cast<std::size_t>(c)] = lo0[static_cast<std::size_t>(c)];
-      want_hi[static_cast<std::size_t>(c)] = hi0[static_cast<std::size_t>(c)];
+    for (const int c : applied_) {
+      lp_.set_bounds(c, lo0_[static_cast<std::size_t>(c)], hi0_[static_cast<std::size_t>(c)]);
     }
-    changed.assign(applied.begin(), applied.end());
-    applied.clear();
+    counts_.fallbacks = lp_.fallbacks();
+    counts_.dense = lp_.dense();
+    return counts_;
+  }
+
+ private:
+  enum class NodeEnd { Solved, Pruned, Stopped };
+
+  double pruned_at() const { return tree_.pruned_at(); }
+  bool should_stop() const {
+    return tree_.stopped.load(std::memory_order_relaxed) ||
+           stop_.should_stop(local_.node_offset + tree_.nodes.load(std::memory_order_relaxed), 0,
+                             tree_.best.load(std::memory_order_relaxed));
+  }
+
+  // The node's bounds: only those that differ from the LP's change.
+  void apply_bounds(const OpenNode& node) {
+    for (const int c : applied_) {
+      want_lo_[static_cast<std::size_t>(c)] = lo0_[static_cast<std::size_t>(c)];
+      want_hi_[static_cast<std::size_t>(c)] = hi0_[static_cast<std::size_t>(c)];
+    }
+    changed_.assign(applied_.begin(), applied_.end());
+    applied_.clear();
     for (const Fix& f : node.fixes) {
-      want_lo[static_cast<std::size_t>(f.column)] = f.value;
-      want_hi[static_cast<std::size_t>(f.column)] = f.value;
-      applied.push_back(f.column);
-      changed.push_back(f.column);
+      want_lo_[static_cast<std::size_t>(f.column)] = f.value;
+      want_hi_[static_cast<std::size_t>(f.column)] = f.value;
+      applied_.push_back(f.column);
+      changed_.push_back(f.column);
     }
-    for (const int c : changed) {
+    for (const int c : changed_) {
       const auto cu = static_cast<std::size_t>(c);
-      if (have_lo[cu] == want_lo[cu] && have_hi[cu] == want_hi[cu]) continue;
-      have_lo[cu] = want_lo[cu];
-      have_hi[cu] = want_hi[cu];
-      lp.set_bounds(c, want_lo[cu], want_hi[cu]);
+      if (have_lo_[cu] == want_lo_[cu] && have_hi_[cu] == want_hi_[cu]) continue;
+      have_lo_[cu] = want_lo_[cu];
+      have_hi_[cu] = want_hi_[cu];
+      lp_.set_bounds(c, want_lo_[cu], want_hi_[cu]);
     }
+  }
 
-    // The node's LP, cut until no cut is violated (an integral point always, a fractional
-    // one for kCutRounds re-solves at most).
-    bool prune = false;
-    bool integral = false;
-    bool stopped = false;
-    double objective = 0.0;
+  // The node's LP, cut until no cut is violated (an integral point always, a fractional
+  // one for kCutRounds re-solves at most). Solved: `objective` and `integral` are the LP's.
+  NodeEnd cut_node(const OpenNode& node, double& objective, bool& integral) {
     for (int round = 0;; ++round) {
-      const NodeLp::Result result = lp.solve();
+      const NodeLp::Result result = lp_.solve();
       if (result != NodeLp::Result::Optimal) {
-        if (result == NodeLp::Result::Unsure) tree.give_up(node.bound);
-        prune = true;
-        break;
+        if (result == NodeLp::Result::Unsure) tree_.give_up(node.bound);
+        return NodeEnd::Pruned;
       }
-      objective = -lp.objective();
+      objective = -lp_.objective();
       if (round == 0 && !node.fixes.empty() && node.bound < kInfinity) {
-        costs.record(node.fixes.back(), node.moved, node.bound - objective);
+        costs_.record(node.fixes.back(), node.moved, node.bound - objective);
       }
-      if (objective <= pruned_at()) {
-        prune = true;
-        break;
-      }
-      const double* x = lp.solution();
+      if (objective <= pruned_at()) return NodeEnd::Pruned;
+      const double* x = lp_.solution();
       integral =
-          std::all_of(x, x + ncols, [](double v) { return v < kIntegral || v > 1.0 - kIntegral; });
-      if (!integral && round >= kCutRounds) break;
-      cuts.clear();
-      if (local.separator.separate(local.expand(x, full), cuts) == 0) break;
+          std::all_of(x, x + ncols_, [](double v) { return v < kIntegral || v > 1.0 - kIntegral; });
+      if (!integral && round >= kCutRounds) return NodeEnd::Solved;
+      cuts_.clear();
+      if (local_.separator.separate(local_.expand(x, full_), cuts_) == 0) return NodeEnd::Solved;
       if (round >= kIntegralRounds) {
-        tree.give_up(node.bound);
-        prune = true;
-        break;
+        tree_.give_up(node.bound);
+        return NodeEnd::Pruned;
       }
-      for (SparseRow& r : cuts) local.to_lp(r);
-      lp.add_rows(cuts);
-      counts.cuts += static_cast<std::int64_t>(cuts.size());
+      for (SparseRow& r : cuts_) local_.to_lp(r);
+      lp_.add_rows(cuts_);
+      counts_.cuts += static_cast<std::int64_t>(cuts_.size());
       if (should_stop()) {
-        tree.give_up(node.bound);
-        tree.stop_all();
-        stopped = true;
-        break;
+        tree_.give_up(node.bound);
+        tree_.stop_all();
+        return NodeEnd::Stopped;
       }
     }
-    if (stopped) break;
-    if (prune) continue;
-    xs.assign(lp.solution(), lp.solution() + ncols);
-    // Reduced-cost fixing for the node's subtree: a column whose reduced cost alone takes
-    // the bound to the best route (+ step) keeps its value below this node.
-    if (tree.best.load(std::memory_order_relaxed) > -kInfinity) {
-      const double gap = objective - pruned_at();
-      const double* rc = lp.reduced_costs();
-      for (int k = 0; k < ncols; ++k) {
-        if (have_lo[static_cast<std::size_t>(k)] == have_hi[static_cast<std::size_t>(k)]) continue;
-        if (xs[static_cast<std::size_t>(k)] < kIntegral && rc[k] > gap) {
-          node.fixes.push_back({k, 0.0});
-        } else if (xs[static_cast<std::size_t>(k)] > 1.0 - kIntegral && -rc[k] > gap) {
-          node.fixes.push_back({k, 1.0});
-        }
+  }
+
+  // Reduced-cost fixing for the node's subtree: a column whose reduced cost alone takes
+  // the bound to the best route (+ step) keeps its value below this node.
+  void fix_by_reduced_costs(OpenNode& node, double objective) {
+    if (tree_.best.load(std::memory_order_relaxed) <= -kInfinity) return;
+    const double gap = objective - pruned_at();
+    const double* rc = lp_.reduced_costs();
+    for (int k = 0; k < ncols_; ++k) {
+      if (have_lo_[static_cast<std::size_t>(k)] == have_hi_[static_cast<std::size_t>(k)]) continue;
+      if (xs_[static_cast<std::size_t>(k)] < kIntegral && rc[k] > gap) {
+        node.fixes.push_back({k, 0.0});
+      } else if (xs_[static_cast<std::size_t>(k)] > 1.0 - kIntegral && -rc[k] > gap) {
+        node.fixes.push_back({k, 1.0});
       }
     }
-    purge();
-    const double* x = xs.data();
-    const double* xf = local.expand(x, full);
-    if (integral) {
-      // No cut is violated, so this is a route (the separator cuts off every other
-      // integral point); one that is not is a killed candidate, as in CBC's guard.
-      if (!tree.offer(model.extract_route(xf))) tree.kill(objective);
-      continue;
-    }
-    // The rounding, throttled like CBC's heuristic after many calls without a better route.
-    const std::int64_t interval = 1 + std::min<std::int64_t>(199, local.heuristic_fails / 10);
-    if (++local.heuristic_ticks % interval == 0) {
-      const bool better = tree.offer(rounding.round(xf));
-      local.heuristic_fails = better ? 0 : local.heuristic_fails + 1;
-      if (better && objective <= pruned_at()) continue;
-    }
-    // Branch on the fractional waypoint (y_first) or column of the best pseudo-cost score;
-    // the nearer value first.
+  }
+
+  // The fractional waypoint (y_first) or column of the best pseudo-cost score; -1: none.
+  int branch_column(const double* x) const {
     int column = -1;
     double best_score = -1.0;
-    for (int pass = y_first ? 0 : 1; pass < 2 && column < 0; ++pass) {
-      for (int k = 0; k < ncols; ++k) {
-        if (pass == 0 && is_node[static_cast<std::size_t>(k)] == 0) continue;
+    for (int pass = y_first_ ? 0 : 1; pass < 2 && column < 0; ++pass) {
+      for (int k = 0; k < ncols_; ++k) {
+        if (pass == 0 && is_node_[static_cast<std::size_t>(k)] == 0) continue;
         if (x[k] < kIntegral || x[k] > 1.0 - kIntegral) continue;
-        const double score = costs.score(k, x[k]);
+        const double score = costs_.score(k, x[k]);
         if (score > best_score) {
           best_score = score;
           column = k;
         }
       }
     }
-    if (column < 0) continue;  // cannot happen: not integral
+    return column;
+  }
+
+  // After the node's LP: an integral point is offered as a route; a fractional one is
+  // rounded, then branched on, the nearer value first, which the worker plunges into.
+  std::optional<OpenNode> settle(OpenNode node, double objective, bool integral) {
+    xs_.assign(lp_.solution(), lp_.solution() + ncols_);
+    fix_by_reduced_costs(node, objective);
+    // The tree's cuts that are slack at a node's LP solution leave when there are more than
+    // kMinTreeCuts: every re-solve drags them along (a G1 union on CLP: 0.5 ms a re-solve
+    // with 90 rows, 3.7 ms with 785).
+    if (lp_.rows() - base_rows_ > kMinTreeCuts) lp_.purge_slack_rows(base_rows_);
+    const double* x = xs_.data();
+    const double* xf = local_.expand(x, full_);
+    if (integral) {
+      // No cut is violated, so this is a route (the separator cuts off every other
+      // integral point); one that is not is a killed candidate, as in CBC's guard.
+      if (!tree_.offer(model_.extract_route(xf))) tree_.kill(objective);
+      return std::nullopt;
+    }
+    // The rounding, throttled like CBC's heuristic after many calls without a better route.
+    const std::int64_t interval = 1 + std::min<std::int64_t>(199, local_.heuristic_fails / 10);
+    if (++local_.heuristic_ticks % interval == 0) {
+      const bool better = tree_.offer(rounding_.round(xf));
+      local_.heuristic_fails = better ? 0 : local_.heuristic_fails + 1;
+      if (better && objective <= pruned_at()) return std::nullopt;
+    }
+    const int column = branch_column(x);
+    if (column < 0) return std::nullopt;  // cannot happen: not integral
     const double v = x[column];
     const double nearer = v >= 0.5 ? 1.0 : 0.0;
     OpenNode other{objective, node.fixes, nearer > 0.5 ? v : 1.0 - v};
     other.fixes.push_back({column, 1.0 - nearer});
-    tree.push(std::move(other));
+    tree_.push(std::move(other));
     node.fixes.push_back({column, nearer});
     node.bound = objective;
     node.moved = nearer > 0.5 ? 1.0 - v : v;
-    plunge = std::move(node);
+    return node;
   }
-  if (held) {
-    // Stopped while holding a node (it is open again): no longer busy.
-    const std::lock_guard lock(tree.mutex);
-    --tree.busy;
-  }
-  for (const int c : applied) {
-    lp.set_bounds(c, lo0[static_cast<std::size_t>(c)], hi0[static_cast<std::size_t>(c)]);
-  }
-  counts.fallbacks = lp.fallbacks();
-  counts.dense = lp.dense();
-  return counts;
+
+  SharedTree& tree_;
+  SearchState& local_;
+  const OpModel& model_;
+  const StopCondition& stop_;
+  const bool y_first_;
+  const int ncols_;
+  const std::vector<double> lo0_;  // the LP's column bounds at the root
+  const std::vector<double> hi0_;
+  std::vector<std::uint8_t> is_node_;  // by LP column: a waypoint's
+  const int base_rows_;
+  NodeLp lp_;
+  PseudoCosts costs_;
+  LpRounding rounding_;
+  WorkerCounts counts_;
+  std::vector<SparseRow> cuts_;
+  std::vector<double> full_;
+  std::vector<int> applied_;  // columns whose bounds the current node changed
+  std::vector<int> changed_;  // scratch, per node: columns whose bounds may differ
+  std::vector<double> xs_;    // scratch, per node: its LP solution
+  std::vector<double> have_lo_, have_hi_, want_lo_, want_hi_;
+};
+
+WorkerCounts run_worker(SharedTree& tree, OsiClpSolverInterface& solver, SearchState& local,
+                        std::optional<OpenNode> plunge, bool y_first, bool dense) {
+  Worker worker(tree, solver, local, y_first, dense);
+  return worker.run(std::move(plunge));
 }
 
 }  // namespace
