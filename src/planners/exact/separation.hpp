@@ -3,7 +3,7 @@
 // nodes), edge-once cuts (directed model), task-implies-travel cuts, and generalized
 // subtour elimination constraints (GSECs), by connected components first and then by
 // minimum s-k cuts (max-flow) on the support graph of the LP solution, then 2-matching
-// (blossom) inequalities found by the odd-component heuristic.
+// (blossom) inequalities found by the odd-component heuristic (blossoms.cpp).
 
 #include <cstdint>
 #include <vector>
@@ -12,6 +12,9 @@
 #include "op_model.hpp"
 
 namespace auvplan::exact {
+
+inline constexpr double kViolation = 1e-6;  ///< a cut must be violated by more than this
+inline constexpr double kSupport = 1e-9;    ///< edges below this value are not in the support graph
 
 struct SeparationStats {
   std::int64_t rounds = 0;
@@ -64,6 +67,12 @@ class Separator {
 
  private:
   int separate_all(const double* x, std::vector<SparseRow>& out);
+  // The stages of separate_all: the logical cuts (and the support), the GSECs of the
+  // support's components away from the start, and the exact GSECs by min cuts. Each
+  // returns the cuts it added.
+  int separate_logical(std::vector<SparseRow>& out);
+  int separate_components(std::vector<SparseRow>& out);
+  int separate_gsecs_exact(std::vector<SparseRow>& out);
   void add_gsec(const std::vector<std::uint8_t>& in_s, NodeIndex k, std::vector<SparseRow>& out);
   // The GSEC of `side` (1 = S with k, 2 = the start's side, 0 = neither) in its sparsest form.
   // Returns the form written (see coefficient()).
