@@ -1,3 +1,8 @@
+// The dense dual simplex (dense_lp.hpp). One file of about 800 lines, above the ~700 the
+// project asks, for a stated reason: it is one class whose every part (the edits of rows,
+// columns and bounds, the refactorisation, the pivots) works on the same inverse and slots
+// through the vector kernels below, which are local to this file; split, they would need a
+// header of their own for no reader's gain. No function in it is above ~110 lines.
 #include "dense_lp.hpp"
 
 #include <fmt/format.h>
@@ -569,12 +574,181 @@ void DenseLp::compute_values() {
   }
 }
 
+// Leaving row: the largest infeasibility scaled by its steepest-edge weight (-1: none, the
+// basis is primal feasible).
+int DenseLp::leaving_row() const {
+  int r = -1;
+  double best = 0.0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(m_); ++i) {
+    const auto v = static_cast<std::size_t>(basic_[i]);
+    const double below = lo_[v] - x_[v];
+    const double above = x_[v] - hi_[v];
+    const double infeasibility = std::max(below, above);
+    if (infeasibility <= kPrimalTolerance * (1.0 + std::abs(x_[v]))) continue;
+    const double score = infeasibility * infeasibility / std::max(weight_[i], 1e-12);
+    if (score > best) {
+      best = score;
+      r = static_cast<int>(i);
+    }
+  }
+  return r;
+}
+
+// The pivot row alpha_j = (row r of B^-1) a_j of the nonbasic variables.
+// By columns (a gather a nonbasic column, no scattered stores): the budget row alone
+// has an entry in every edge column, and the dense rows of rho would each scatter one.
+// rho first by rows (not slots): one load an entry in the columns' loop.
+void DenseLp::compute_pivot_row(int r) {
+  const auto m = static_cast<std::size_t>(m_);
+  const double* rho = inverse_row(r);
+  work_.resize(m);
+  // The nonbasic variables with a nonzero alpha, in index order, are listed (nonzero_):
+  // the ratio test and the reduced costs' update look at no other.
+  nonzero_.clear();
+  for (std::size_t c = 0; c < m; ++c) work_[c] = rho[slot_[c]];
+  for (std::size_t j = 0; j < static_cast<std::size_t>(n_); ++j) {
+    if (pos_[j] >= 0) {
+      row_alpha_[j] = 0.0;
+      continue;
+    }
+    double s = 0.0;
+    for (const auto& [c, a] : column_entries_[j]) s += a * work_[static_cast<std::size_t>(c)];
+    row_alpha_[j] = s;
+    if (s != 0.0) nonzero_.push_back(static_cast<int>(j));
+  }
+  for (std::size_t c = 0; c < m; ++c) {
+    const std::size_t v = static_cast<std::size_t>(n_) + c;
+    row_alpha_[v] = -work_[c];
+    if (pos_[v] < 0 && work_[c] != 0.0) nonzero_.push_back(static_cast<int>(v));
+  }
+}
+
+// The ratio of nonbasic j in the ratio test (-1: none), `slack` the tolerance allowed.
+double DenseLp::ratio_of(std::size_t j, double slack, bool to_lower) const {
+  const double a = row_alpha_[j];
+  const double s = to_lower ? -a : a;  // > 0: raising x_j moves x_leave towards its bound
+  if (at_upper_[j] == 0 && s > kPivotTolerance) return (std::max(d_[j], 0.0) + slack) / s;
+  if (at_upper_[j] != 0 && s < -kPivotTolerance) return (std::max(-d_[j], 0.0) + slack) / -s;
+  return -1.0;
+}
+
+// Harris's two-pass ratio test: the largest step with every reduced cost within the
+// tolerance, then the largest pivot among the ratios within it. The entering variable,
+// kDualUnbounded, or -1 (no pivot large enough).
+int DenseLp::entering_column(bool to_lower) {
+  // The first pass keeps the variables with a ratio (in index order, as the second pass
+  // takes the first of equal pivots): the second runs over those alone.
+  double max_step = -1.0;
+  candidates_.clear();
+  for (const int jv : nonzero_) {
+    const auto j = static_cast<std::size_t>(jv);
+    if (lo_[j] == hi_[j]) continue;
+    const double t = ratio_of(j, kHarrisTolerance, to_lower);
+    if (t < 0.0) continue;
+    candidates_.push_back(static_cast<int>(j));
+    if (max_step < 0.0 || t < max_step) max_step = t;
+  }
+  if (max_step < 0.0) return kDualUnbounded;
+  int q = -1;
+  double largest = 0.0;
+  for (const int jc : candidates_) {
+    const auto j = static_cast<std::size_t>(jc);
+    const double t = ratio_of(j, 0.0, to_lower);
+    if (t < 0.0 || t > max_step) continue;
+    if (std::abs(row_alpha_[j]) > largest) {
+      largest = std::abs(row_alpha_[j]);
+      q = static_cast<int>(j);
+    }
+  }
+  return q;
+}
+
+// A reduced cost the Harris step left slightly on the wrong side of nonbasic j.
+bool DenseLp::wrong_side(std::size_t j) const {
+  if (lo_[j] == hi_[j]) return false;
+  return at_upper_[j] == 0 ? d_[j] < -kDualTolerance : d_[j] > kDualTolerance;
+}
+
+// The pivot: row r leaves (to its lower bound with `to_lower`, `delta` away from it), q
+// enters. `every`: check every nonbasic variable's side (a solve's first pivot and the one
+// after a refactorisation, which recomputes all reduced costs).
+void DenseLp::pivot_on(int r, int q, double pivot, double delta, bool to_lower, bool every) {
+  const auto m = static_cast<std::size_t>(m_);
+  const int leave = basic_[static_cast<std::size_t>(r)];
+  const auto lu = static_cast<std::size_t>(leave);
+  const auto qu = static_cast<std::size_t>(q);
+  const double theta_d = d_[qu] / row_alpha_[qu];
+  const double theta_p = delta / pivot;
+  for (std::size_t i = 0; i < m; ++i) {
+    x_[static_cast<std::size_t>(basic_[i])] -= theta_p * column_alpha_[i];
+  }
+  x_[qu] += theta_p;
+  x_[lu] = to_lower ? lo_[lu] : hi_[lu];
+  // The reduced costs, and in the same pass the ones the Harris step left slightly on the
+  // wrong side (moved after the inverse's update, below). Only the reduced costs with a
+  // nonzero alpha change; after the first check the others are on their side still (the
+  // wrong ones are moved below).
+  wrong_.clear();
+  if (every) {
+    for (std::size_t j = 0; j < static_cast<std::size_t>(n_ + m_); ++j) {
+      if (pos_[j] >= 0 || j == qu) continue;
+      if (row_alpha_[j] != 0.0) d_[j] -= theta_d * row_alpha_[j];
+      if (wrong_side(j)) wrong_.push_back(static_cast<int>(j));
+    }
+  } else {
+    for (const int jv : nonzero_) {
+      const auto j = static_cast<std::size_t>(jv);
+      if (j == qu) continue;
+      d_[j] -= theta_d * row_alpha_[j];
+      if (wrong_side(j)) wrong_.push_back(static_cast<int>(j));
+    }
+  }
+  d_[qu] = 0.0;
+  d_[lu] = -theta_d;
+  pos_[qu] = r;
+  pos_[lu] = -1;
+  at_upper_[lu] = to_lower ? 0 : 1;
+  basic_[static_cast<std::size_t>(r)] = q;
+  if (wrong_side(lu)) {
+    wrong_.insert(std::lower_bound(wrong_.begin(), wrong_.end(), leave), leave);
+  }
+  // B^-1 after the pivot, and the steepest-edge weights from its rows. Column c of B^-1
+  // is -e_i while row c's activity is basic at position i: row r is 0 in all those
+  // columns but a leaving activity's own, so the update runs over the active slots (rows
+  // with a nonbasic activity), the leaving activity's row joining them first, and an
+  // entering activity's row leaving them after (its column is then exactly -e_r).
+  if (leave >= n_) make_active(leave - n_);
+  const auto active = static_cast<std::size_t>(active_);
+  double* pr = inverse_row(r);
+  const double inv_pivot = 1.0 / pivot;
+  for (std::size_t c = 0; c < active; ++c) pr[c] *= inv_pivot;
+  weight_[static_cast<std::size_t>(r)] = dot(pr, pr, active);
+  for (std::size_t i = 0; i < m; ++i) {
+    const double f = column_alpha_[i];
+    if (i == static_cast<std::size_t>(r) || f == 0.0) continue;
+    // Another basic activity's row also has its -1 outside the active slots.
+    weight_[i] =
+        subtract_scaled(&inverse_[i * stride_], f, pr, active) + (basic_[i] >= n_ ? 1.0 : 0.0);
+  }
+  if (q >= n_) make_inactive(q - n_);
+  // Reduced costs the Harris step left slightly on the wrong side: a boxed variable
+  // moves to its other bound, any other is taken as zero.
+  for (const int jw : wrong_) {
+    const auto j = static_cast<std::size_t>(jw);
+    const double other = at_upper_[j] == 0 ? hi_[j] : lo_[j];
+    if (std::isfinite(other)) {
+      at_upper_[j] = at_upper_[j] == 0 ? 1 : 0;
+      move_nonbasic(static_cast<int>(j), other);
+    } else {
+      d_[j] = 0.0;
+    }
+  }
+}
+
 DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
   apply_pending();
-  const auto m = static_cast<std::size_t>(m_);
-  const int total = n_ + m_;
-  row_alpha_.resize(static_cast<std::size_t>(total));
-  column_alpha_.resize(m);
+  row_alpha_.resize(static_cast<std::size_t>(n_ + m_));
+  column_alpha_.resize(static_cast<std::size_t>(m_));
   const int refactor_every = std::max(kMinRefactor, 4 * m_);
   bool fresh = false;  // refactored since the last pivot
   for (std::int64_t it = 0;; ++it) {
@@ -583,172 +757,32 @@ DenseLp::Status DenseLp::solve(std::int64_t max_iterations) {
       if (!refactor()) return Status::Failed;
       fresh = true;
     }
-    // Leaving row: the largest infeasibility scaled by its steepest-edge weight.
-    int r = -1;
-    double best = 0.0;
-    for (std::size_t i = 0; i < m; ++i) {
-      const auto v = static_cast<std::size_t>(basic_[i]);
-      const double below = lo_[v] - x_[v];
-      const double above = x_[v] - hi_[v];
-      const double infeasibility = std::max(below, above);
-      if (infeasibility <= kPrimalTolerance * (1.0 + std::abs(x_[v]))) continue;
-      const double score = infeasibility * infeasibility / std::max(weight_[i], 1e-12);
-      if (score > best) {
-        best = score;
-        r = static_cast<int>(i);
-      }
-    }
+    const int r = leaving_row();
     if (r < 0) return Status::Optimal;
-    const int leave = basic_[static_cast<std::size_t>(r)];
-    const auto lu = static_cast<std::size_t>(leave);
+    const auto lu = static_cast<std::size_t>(basic_[static_cast<std::size_t>(r)]);
     const bool to_lower = x_[lu] < lo_[lu];
     const double delta = to_lower ? x_[lu] - lo_[lu] : x_[lu] - hi_[lu];
-    // The pivot row alpha_j = (row r of B^-1) a_j of the nonbasic variables.
-    // By columns (a gather a nonbasic column, no scattered stores): the budget row alone
-    // has an entry in every edge column, and the dense rows of rho would each scatter one.
-    // rho first by rows (not slots): one load an entry in the columns' loop.
-    const double* rho = inverse_row(r);
-    work_.resize(m);
-    // The nonbasic variables with a nonzero alpha, in index order, are listed (nonzero_):
-    // the ratio test and the reduced costs' update look at no other.
-    nonzero_.clear();
-    for (std::size_t c = 0; c < m; ++c) work_[c] = rho[slot_[c]];
-    for (std::size_t j = 0; j < static_cast<std::size_t>(n_); ++j) {
-      if (pos_[j] >= 0) {
-        row_alpha_[j] = 0.0;
-        continue;
-      }
-      double s = 0.0;
-      for (const auto& [c, a] : column_entries_[j]) s += a * work_[static_cast<std::size_t>(c)];
-      row_alpha_[j] = s;
-      if (s != 0.0) nonzero_.push_back(static_cast<int>(j));
-    }
-    for (std::size_t c = 0; c < m; ++c) {
-      const std::size_t v = static_cast<std::size_t>(n_) + c;
-      row_alpha_[v] = -work_[c];
-      if (pos_[v] < 0 && work_[c] != 0.0) nonzero_.push_back(static_cast<int>(v));
-    }
-    // Harris's two-pass ratio test: the largest step with every reduced cost within the
-    // tolerance, then the largest pivot among the ratios within it.
-    auto ratio_of = [&](std::size_t j, double slack) {
-      const double a = row_alpha_[j];
-      const double s = to_lower ? -a : a;  // > 0: raising x_j moves x_leave towards its bound
-      if (at_upper_[j] == 0 && s > kPivotTolerance) return (std::max(d_[j], 0.0) + slack) / s;
-      if (at_upper_[j] != 0 && s < -kPivotTolerance) return (std::max(-d_[j], 0.0) + slack) / -s;
-      return -1.0;
-    };
-    // The first pass keeps the variables with a ratio (in index order, as the second pass
-    // takes the first of equal pivots): the second runs over those alone.
-    double max_step = -1.0;
-    candidates_.clear();
-    for (const int jv : nonzero_) {
-      const auto j = static_cast<std::size_t>(jv);
-      if (lo_[j] == hi_[j]) continue;
-      const double t = ratio_of(j, kHarrisTolerance);
-      if (t < 0.0) continue;
-      candidates_.push_back(static_cast<int>(j));
-      if (max_step < 0.0 || t < max_step) max_step = t;
-    }
-    if (max_step < 0.0) {
+    compute_pivot_row(r);
+    const int q = entering_column(to_lower);
+    if (q == kDualUnbounded) {
       // Dual unbounded: the LP is infeasible, unless the updates drifted.
       if (fresh) return Status::Infeasible;
       if (!refactor()) return Status::Failed;
       fresh = true;
       continue;
     }
-    int q = -1;
-    double largest = 0.0;
-    for (const int jc : candidates_) {
-      const auto j = static_cast<std::size_t>(jc);
-      const double t = ratio_of(j, 0.0);
-      if (t < 0.0 || t > max_step) continue;
-      if (std::abs(row_alpha_[j]) > largest) {
-        largest = std::abs(row_alpha_[j]);
-        q = static_cast<int>(j);
-      }
-    }
     if (q < 0) return Status::Failed;
-    const auto qu = static_cast<std::size_t>(q);
     ftran(q, column_alpha_.data());
     const double pivot = column_alpha_[static_cast<std::size_t>(r)];
-    if (std::abs(pivot - row_alpha_[qu]) > kConsistency * (1.0 + std::abs(pivot)) ||
+    if (std::abs(pivot - row_alpha_[static_cast<std::size_t>(q)]) >
+            kConsistency * (1.0 + std::abs(pivot)) ||
         std::abs(pivot) < kPivotTolerance) {
       if (fresh) return Status::Failed;
       if (!refactor()) return Status::Failed;
       fresh = true;
       continue;
     }
-    const double theta_d = d_[qu] / row_alpha_[qu];
-    const double theta_p = delta / pivot;
-    for (std::size_t i = 0; i < m; ++i) {
-      x_[static_cast<std::size_t>(basic_[i])] -= theta_p * column_alpha_[i];
-    }
-    x_[qu] += theta_p;
-    x_[lu] = to_lower ? lo_[lu] : hi_[lu];
-    // The reduced costs, and in the same pass the ones the Harris step left slightly on the
-    // wrong side (moved after the inverse's update, below).
-    auto wrong_side = [&](std::size_t j) {
-      if (lo_[j] == hi_[j]) return false;
-      return at_upper_[j] == 0 ? d_[j] < -kDualTolerance : d_[j] > kDualTolerance;
-    };
-    // Only the reduced costs with a nonzero alpha change. A solve's first pivot and the one
-    // after a refactorisation (which recomputes them all) check every variable's side; after
-    // that the others are on their side still (the wrong ones are moved below).
-    wrong_.clear();
-    if (it == 0 || fresh) {
-      for (std::size_t j = 0; j < static_cast<std::size_t>(total); ++j) {
-        if (pos_[j] >= 0 || j == qu) continue;
-        if (row_alpha_[j] != 0.0) d_[j] -= theta_d * row_alpha_[j];
-        if (wrong_side(j)) wrong_.push_back(static_cast<int>(j));
-      }
-    } else {
-      for (const int jv : nonzero_) {
-        const auto j = static_cast<std::size_t>(jv);
-        if (j == qu) continue;
-        d_[j] -= theta_d * row_alpha_[j];
-        if (wrong_side(j)) wrong_.push_back(static_cast<int>(j));
-      }
-    }
-    d_[qu] = 0.0;
-    d_[lu] = -theta_d;
-    pos_[qu] = r;
-    pos_[lu] = -1;
-    at_upper_[lu] = to_lower ? 0 : 1;
-    basic_[static_cast<std::size_t>(r)] = q;
-    if (wrong_side(lu)) {
-      wrong_.insert(std::lower_bound(wrong_.begin(), wrong_.end(), leave), leave);
-    }
-    // B^-1 after the pivot, and the steepest-edge weights from its rows. Column c of B^-1
-    // is -e_i while row c's activity is basic at position i: row r is 0 in all those
-    // columns but a leaving activity's own, so the update runs over the active slots (rows
-    // with a nonbasic activity), the leaving activity's row joining them first, and an
-    // entering activity's row leaving them after (its column is then exactly -e_r).
-    if (leave >= n_) make_active(leave - n_);
-    const auto active = static_cast<std::size_t>(active_);
-    double* pr = inverse_row(r);
-    const double inv_pivot = 1.0 / pivot;
-    for (std::size_t c = 0; c < active; ++c) pr[c] *= inv_pivot;
-    weight_[static_cast<std::size_t>(r)] = dot(pr, pr, active);
-    for (std::size_t i = 0; i < m; ++i) {
-      const double f = column_alpha_[i];
-      if (i == static_cast<std::size_t>(r) || f == 0.0) continue;
-      // Another basic activity's row also has its -1 outside the active slots.
-      weight_[i] =
-          subtract_scaled(&inverse_[i * stride_], f, pr, active) + (basic_[i] >= n_ ? 1.0 : 0.0);
-    }
-    if (q >= n_) make_inactive(q - n_);
-    // Reduced costs the Harris step left slightly on the wrong side: a boxed variable
-    // moves to its other bound, any other is taken as zero.
-    for (const int jw : wrong_) {
-      const auto j = static_cast<std::size_t>(jw);
-      const double other = at_upper_[j] == 0 ? hi_[j] : lo_[j];
-      if (std::isfinite(other)) {
-        at_upper_[j] = at_upper_[j] == 0 ? 1 : 0;
-        move_nonbasic(static_cast<int>(j), other);
-      } else {
-        d_[j] = 0.0;
-      }
-    }
+    pivot_on(r, q, pivot, delta, to_lower, it == 0 || fresh);
     ++iterations_;
     ++since_refactor_;
     fresh = false;

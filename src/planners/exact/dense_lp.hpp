@@ -100,6 +100,14 @@ class DenseLp {
   std::int64_t iterations() const noexcept { return iterations_; }
 
  private:
+  // The steps of solve(): one dual simplex pivot.
+  static constexpr int kDualUnbounded = -2;
+  int leaving_row() const;
+  void compute_pivot_row(int r);
+  double ratio_of(std::size_t j, double slack, bool to_lower) const;
+  int entering_column(bool to_lower);
+  bool wrong_side(std::size_t j) const;
+  void pivot_on(int r, int q, double pivot, double delta, bool to_lower, bool every);
   bool refactor();
   void compute_values();
   double column_dot(int j, const double* v) const;
