@@ -37,11 +37,9 @@ constexpr double kStepTolerance = 1e-4;
 constexpr std::int64_t kHardStrong = 10;  // strong-branching candidates after escalation
 constexpr int kLostSearches = 3;  // searches again after one that may have lost a better route
 // The automatic blossoms_with_gsecs of the own tree: after 30 root rounds a round that finds
-// GSECs separates blossoms too. G2 mission 3's unions end their root loops after 40-70
-// rounds instead of 170-235 (at 0.11-0.13 s instead of 0.17-0.19 s, the same bound); tour
-// merging at 0.3 s, two threads, G2 missions 1-10, seeds 1-20: 179 / 200 optima against
-// 171. From the first round: mission 10 lost (7 -> 4 / 10). CBC's searches keep GSECs first
-// (OPLib n <= 100 without pr76-gen4-70: 27.3 s against 25.7 s).
+// GSECs separates blossoms too, which ends tour merging's long root loops in far fewer
+// rounds at the same bound; from the first round it loses optima, and CBC's searches are
+// faster with GSECs first (docs/planner-exact.md, "Separation").
 constexpr std::int64_t kOwnTreeBlossomsWithGsecsAfter = 30;
 
 // Whether every weight is an integer (then so is every route's weight).

@@ -19,9 +19,9 @@ namespace auvplan {
 namespace {
 
 constexpr double kOptimalityTolerance = 1e-6;
-// The automatic core (ExactParams::core = -1): G2 (4886 edges) proved in a median 0.68 s
-// from 5 edges a waypoint against 0.83 s from every edge; G1 (1197 edges) the same either
-// way; OPLib n <= 100 in 51 s against 53 s (docs/planner-exact.md, "Pricing").
+// The automatic core (ExactParams::core = -1): on large missions the root LP on 5 edges a
+// waypoint, the rest priced in, proves sooner than on every edge; on small ones it makes no
+// difference (docs/planner-exact.md, "Pricing").
 constexpr int kAutoCoreEdges = 5;
 constexpr std::size_t kAutoCoreFrom = 2000;
 
@@ -58,8 +58,8 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
     try {
       auto planner = make_iterated_local_search({});
       StopCondition sub;
-      // Automatic: 0.05 ms per edge, within [0.02, 0.5] s (0.1 ms made OPLib n <= 100 prove
-      // in a median 0.57 s instead of 0.35 s, and G2 in 1.37 s instead of 1.03 s).
+      // Automatic: 0.05 ms per edge, within [0.02, 0.5] s (twice as long made the proofs
+      // slower: a better start saves less than the search costs).
       double limit =
           params.warm_start_time >= 0.0
               ? params.warm_start_time
