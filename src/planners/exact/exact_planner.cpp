@@ -19,9 +19,9 @@ namespace auvplan {
 namespace {
 
 constexpr double kOptimalityTolerance = 1e-6;
-// The automatic core (ExactParams::core = -1): G2 (4886 edges) proved in a median 0.68 s
-// from 5 edges a waypoint against 0.83 s from every edge; G1 (1197 edges) the same either
-// way; OPLib n <= 100 in 51 s against 53 s (docs/planner-exact.md, "Pricing").
+// The automatic core (ExactParams::core = -1): on large missions the root LP on 5 edges a
+// waypoint, the rest priced in, proves sooner than on every edge; on small ones it makes no
+// difference (docs/planner-exact.md, "Pricing").
 constexpr int kAutoCoreEdges = 5;
 constexpr std::size_t kAutoCoreFrom = 2000;
 
@@ -58,8 +58,8 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
     try {
       auto planner = make_iterated_local_search({});
       StopCondition sub;
-      // Automatic: 0.05 ms per edge, within [0.02, 0.5] s (0.1 ms made OPLib n <= 100 prove
-      // in a median 0.57 s instead of 0.35 s, and G2 in 1.37 s instead of 1.03 s).
+      // Automatic: 0.05 ms per edge, within [0.02, 0.5] s (twice as long made the proofs
+      // slower: a better start saves less than the search costs).
       double limit =
           params.warm_start_time >= 0.0
               ? params.warm_start_time
@@ -67,7 +67,6 @@ void heuristic_start(const Mission& mission, const exact::OpModel& model, const 
       if (stop.has_time_limit()) limit = std::min(limit, 0.2 * std::max(0.0, stop.remaining()));
       sub.with_time_limit(limit);
       SolveOptions o = options;
-      o.root_incumbent = {};
       o.warm_start.reset();
       o.verbose = false;
       const SolveResult r = planner->solve(mission, sub, o);
@@ -128,7 +127,6 @@ const ParamTable<ExactParams>& exact_param_table() {
                    "strong-branching candidates (-1: 0, then 10 after escalation)", A)
           .boolean("best_first", &P::best_first, "open nodes by best bound (else CBC's order)", A)
           .boolean("rc_fixing", &P::rc_fixing, "fix columns by the root's reduced costs", A)
-          .boolean("cover", &P::cover, "CGL lifted knapsack covers on the budget row", A)
           .boolean("blossom", &P::blossom, "2-matching (blossom) inequalities", A)
           .boolean("blossom_exact", &P::blossom_exact, "exact (Gomory-Hu) blossoms at the root", A)
           .integer("trust", &P::trust, 0, 1000,
@@ -136,10 +134,6 @@ const ParamTable<ExactParams>& exact_param_table() {
           .integer("passes", &P::passes, 1, 1000, "cut passes a tree node", A)
           .boolean("warm_incumbent", &P::warm_incumbent,
                    "the warm route is CBC's incumbent (else only a cutoff)", A)
-          .boolean("probe", &P::probe, "fix waypoint variables by probing both values at the root",
-                   A)
-          .boolean("zerohalf", &P::zerohalf, "CGL {0,1/2}-Chvatal-Gomory cuts", A)
-          .boolean("gomory", &P::gomory, "CGL Gomory mixed-integer cuts", A)
           .integer("y_first", &P::y_first, -1, 1,
                    "branch on waypoints before travel: 1 yes, 0 no, -1 until escalation", A)
           .integer("escalate", &P::escalate, 1, kLots, "nodes before the strong-branching search",
@@ -150,13 +144,15 @@ const ParamTable<ExactParams>& exact_param_table() {
                    "root rounds after which slack cuts leave the LP every 10 rounds", A)
           .integer("dense_purge", &P::dense_purge, 0, kLots,
                    "rows above which the dense root loop drops slack cuts each round (0: never)", A)
-          .boolean("lean", &P::lean,
-                   "the lean tree (one LP solve a node) instead of CBC's, for small models", A)
-          .boolean("lean_dense", &P::lean_dense,
-                   "the lean tree's node LPs on the dense dual simplex (root LP <= 150 rows)", A)
+          .boolean("own_tree", &P::own_tree,
+                   "the own branch-and-bound tree (one LP solve a node) instead of CBC's, for "
+                   "small models",
+                   A)
+          .boolean("dense_lp", &P::dense_lp,
+                   "the own tree's node LPs on the dense dual simplex (root LP <= 150 rows)", A)
           .integer("dense_root", &P::dense_root, -1, 1,
                    "the root's cut loop on the dense dual simplex: 1 always, 0 never, -1 with the "
-                   "lean tree",
+                   "own tree",
                    A)
           .integer("core", &P::core, -1, 1000000,
                    "root LP on every waypoint's `core` most profitable edges, the rest priced in "
@@ -174,7 +170,7 @@ ExactParams parse_exact_params(const PlannerParams& params) {
 }
 
 SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& stop,
-                                const SolveOptions& options) {
+                                const SolveOptions& options, const ExactRequest& request) {
   SolveResult result;
   result.planner = "exact";
   const exact::OpModel model(mission);
@@ -190,7 +186,7 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
   offer(mission, model.shortest_route(), "shortest path", best);
   heuristic_start(mission, model, stop, options, params_, best);
   std::vector<double> warm = encode_best(model, best);
-  std::vector<EdgeIndex> core_edges = options.core_edges;
+  std::vector<EdgeIndex> core_edges = request.core_edges;
   const std::int64_t per_waypoint =
       params_.core >= 0 ? params_.core
                         : (mission.edges().size() > kAutoCoreFrom ? kAutoCoreEdges : 0);
@@ -206,12 +202,12 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
         best.source.empty() ? "none" : best.source);
   }
 
-  // A route found beside the root loop (SolveOptions::root_incumbent) joins as the warm
+  // A route found beside the root loop (ExactRequest::root_incumbent) joins as the warm
   // start when it is better.
   std::function<void(std::vector<double>&, double&)> late_warm;
-  if (options.root_incumbent) {
+  if (request.root_incumbent) {
     late_warm = [&](std::vector<double>& vector, double& weight) {
-      const std::optional<Route> route = options.root_incumbent();
+      const std::optional<Route> route = request.root_incumbent();
       if (!route || !offer(mission, *route, "beside the root", best)) return;
       std::vector<double> v = encode_best(model, best);
       if (v.empty() || best.weight <= weight) return;
@@ -220,7 +216,7 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     };
   }
   // The search on the core alone only for a core the caller gave.
-  const bool core_only = options.core_only && !options.core_edges.empty();
+  const bool core_only = request.core_only && !request.core_edges.empty();
   const exact::CbcOutcome out =
       exact::run_cbc(model, warm, best.weight, stop, params_, options.verbose, options.threads,
                      late_warm, start_core(mission, model, core_edges, best.route), core_only);
@@ -244,15 +240,15 @@ SolveResult ExactPlanner::solve(const Mission& mission, const StopCondition& sto
     std::cerr << fmt::format(
         "exact: {} in {:.2f} s, weight {:.4f}, bound {:.4f}, {} nodes, {} cuts ({} blossoms), "
         "{} candidates rejected, LP {:.4f}, root {:.4f}, {} columns fixed at 0 and {} at 1 at "
-        "the root ({} waypoints by probing in {:.2f} s), {} root cuts kept ({} non-zeros), root "
+        "the root, {} root cuts kept ({} non-zeros), root "
         "loop {} rounds to {:.2f} s{}{}{}{}\n",
         to_string(result.status), result.seconds, best.weight, result.bound, out.nodes, out.cuts,
         out.blossoms, out.rejected, out.lp_bound, out.root_bound, out.fixed, out.fixed_one,
-        out.probed, out.probe_seconds, out.root_cuts_kept, out.root_cut_elements, out.root_rounds,
-        out.root_seconds, out.escalated ? ", escalated to strong branching" : "",
-        out.lean ? fmt::format(", lean tree on {} LPs ({} fallbacks to CLP)",
-                               out.lean_dense ? "dense" : "CLP", out.lean_fallbacks)
-                 : "",
+        out.root_cuts_kept, out.root_cut_elements, out.root_rounds, out.root_seconds,
+        out.escalated ? ", escalated to strong branching" : "",
+        out.own_tree ? fmt::format(", own tree on {} LPs ({} fallbacks to CLP)",
+                                   out.own_tree_dense ? "dense" : "CLP", out.dense_fallbacks)
+                     : "",
         out.searched_again > 0
             ? fmt::format(", searched again {} times (a rejected candidate outweighed the best)",
                           out.searched_again)
