@@ -24,12 +24,11 @@ machine is noisy and a result must not depend on it):
             20 G missions (planner seed 1, 2 for the first ten; the mission's k and k + 1 for
             G). Compared in full: status, weight (to 1e-9), waypoint ids, iterations.
   exact     `--param warm_start=false --iterations 20000` (a node limit: the Guard and the
-            lean tree count every node against it), on the same 120 instances. Compared in
+            own tree count every node against it), on the same 120 instances. Compared in
             full, bound included. Without warm_start=false the exact planner starts from an
             `auto` run of 0.02-0.5 s of wall time, whose route depends on the machine's load;
             the greedy start it falls back to is deterministic. CBC runs single-threaded and
-            the root loop has no time test without a time limit (probing, the one timed
-            stage, is off by default), so the same binary gives the same nodes and route.
+            the root loop has no time test without a time limit, so the same binary gives the same nodes and route.
             An instance not proven within 20000 nodes keeps its deterministic best route,
             bound and status `feasible`.
   exact-warm  the exact planner as users run it (the `auto` warm start), --iterations 20000,
