@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -30,6 +31,65 @@ std::string name_list(const std::vector<std::string>& names) {
   return list;
 }
 
+// Where the mission's legs and its route plot can sample a grid: the square the plot frames
+// (waypoints and zone vertices, a little wider than their larger extent) mapped to lat/lon
+// along its sides, and the waypoints' depths. The grid reader adds cells beyond it; a leg
+// is straight in the local frame, so it stays inside the square. nullopt: no waypoints.
+std::optional<GridRegion> mission_region(const MissionSpec& spec, const LocalFrame& frame) {
+  if (spec.waypoints.empty()) return std::nullopt;
+  double xmin = std::numeric_limits<double>::infinity();
+  double xmax = -xmin;
+  double ymin = xmin;
+  double ymax = -xmin;
+  GridRegion r;
+  r.depth_min = xmin;
+  r.depth_max = -xmin;
+  auto grow = [&](const LocalPoint& p) {
+    xmin = std::min(xmin, p.x);
+    xmax = std::max(xmax, p.x);
+    ymin = std::min(ymin, p.y);
+    ymax = std::max(ymax, p.y);
+  };
+  for (const auto& w : spec.waypoints) {
+    const LocalPoint p = w.geo ? frame.to_local(*w.geo) : LocalPoint{w.x, w.y, w.z};
+    grow(p);
+    r.depth_min = std::min(r.depth_min, p.z);
+    r.depth_max = std::max(r.depth_max, p.z);
+  }
+  if (spec.environment.no_go_zones) {
+    for (const auto& zone : *spec.environment.no_go_zones) {
+      for (const auto& v : zone.polygon) {
+        grow(v.geo ? frame.to_local({v.lat, v.lon, 0.0}) : LocalPoint{v.x, v.y, 0.0});
+      }
+    }
+  }
+  // The plot's square is 1.08 times the larger extent; 1.1 keeps its edge inside.
+  const double half = 0.55 * std::max({xmax - xmin, ymax - ymin, 1.0});
+  const double cx = 0.5 * (xmin + xmax);
+  const double cy = 0.5 * (ymin + ymax);
+  const GeoPoint centre = frame.to_geo({cx, cy, 0.0});
+  r.lat_min = r.lat_max = centre.lat;
+  double west = 0.0;  // degrees from the centre's longitude, so that the seam does not matter
+  double east = 0.0;
+  constexpr int kPerSide = 64;
+  for (int k = 0; k <= kPerSide; ++k) {
+    const double t = -half + 2.0 * half * k / kPerSide;
+    for (const LocalPoint& p :
+         {LocalPoint{cx + t, cy - half, 0.0}, LocalPoint{cx + t, cy + half, 0.0},
+          LocalPoint{cx - half, cy + t, 0.0}, LocalPoint{cx + half, cy + t, 0.0}}) {
+      const GeoPoint g = frame.to_geo(p);
+      r.lat_min = std::min(r.lat_min, g.lat);
+      r.lat_max = std::max(r.lat_max, g.lat);
+      const double d = std::remainder(g.lon - centre.lon, 360.0);
+      west = std::min(west, d);
+      east = std::max(east, d);
+    }
+  }
+  r.lon_min = centre.lon + west;
+  r.lon_max = centre.lon + east;
+  return r;
+}
+
 void build_currents(const MissionSpec& spec, const CurrentsSpec& c, Environment& env) {
   env.current_step = c.step.value_or(kDefaultStep);
   if (c.type == CurrentsSpec::Type::Uniform) {
@@ -56,8 +116,9 @@ void build_currents(const MissionSpec& spec, const CurrentsSpec& c, Environment&
   const std::string v_name =
       pick(c.v, "v", {"vo", "water_v", "v", "northward_sea_water_velocity", "V"});
   const DepthInterpolation mode = c.depth_interpolation.value_or(DepthInterpolation::Linear);
-  GeoGrid u = read_netcdf_grid(file, u_name, spec.source, "$.currents.file");
-  GeoGrid v = read_netcdf_grid(file, v_name, spec.source, "$.currents.file");
+  const std::optional<GridRegion> region = mission_region(spec, frame);
+  GeoGrid u = read_netcdf_grid(file, u_name, spec.source, "$.currents.file", region);
+  GeoGrid v = read_netcdf_grid(file, v_name, spec.source, "$.currents.file", region);
   if (u.lat != v.lat || u.lon != v.lon || u.depth != v.depth) {
     throw InputError(spec.source, "$.currents.file",
                      fmt::format("\"{}\" and \"{}\" are on different grids", u_name, v_name));
@@ -68,10 +129,11 @@ void build_currents(const MissionSpec& spec, const CurrentsSpec& c, Environment&
         "are not supported yet)",
         file));
   }
-  env.current_description = fmt::format(
-      "gridded from {} ({}/{}, {} x {} lat/lon{}, depth {})", file, u_name, v_name, u.lat.size(),
-      u.lon.size(), u.depth.empty() ? "" : fmt::format(" x {} depths", u.depth.size()),
-      mode == DepthInterpolation::Linear ? "linear" : "nearest");
+  env.current_description =
+      fmt::format("gridded from {} ({}/{}, {} x {} lat/lon{}, depth {})", file, u_name, v_name,
+                  u.file_points[0], u.file_points[1],
+                  u.file_points[2] == 0 ? "" : fmt::format(" x {} depths", u.file_points[2]),
+                  mode == DepthInterpolation::Linear ? "linear" : "nearest");
   env.current = CurrentField::gridded(std::move(u), std::move(v), frame, mode);
 }
 
@@ -99,7 +161,7 @@ void build_zones(const MissionSpec& spec, const std::vector<NoGoZoneSpec>& zones
 }
 
 void build_bathymetry(const MissionSpec& spec, const BathymetrySpec& s, Environment& env) {
-  need_frame(env, spec, "$.bathymetry", "a bathymetry grid");
+  const LocalFrame& frame = need_frame(env, spec, "$.bathymetry", "a bathymetry grid");
   Bathymetry b;
   b.file = resolve_mission_path(spec, s.file);
   std::string var;
@@ -118,7 +180,8 @@ void build_bathymetry(const MissionSpec& spec, const BathymetrySpec& s, Environm
   }
   b.min_altitude = s.min_altitude;
   b.step = s.step.value_or(kDefaultStep);
-  b.grid = read_netcdf_grid(b.file, var, spec.source, "$.bathymetry.file");
+  b.grid =
+      read_netcdf_grid(b.file, var, spec.source, "$.bathymetry.file", mission_region(spec, frame));
   if (!b.grid.depth.empty() && b.grid.depth.size() > 1) {
     throw InputError(spec.source, "$.bathymetry.file",
                      fmt::format("\"{}\" has depth levels; a bathymetry grid is 2-D", var));

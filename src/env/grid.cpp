@@ -135,26 +135,88 @@ std::size_t bracket(const std::vector<double>& axis, double x) {
 
 }  // namespace
 
-GeoGrid read_netcdf_grid(const std::string& file, const std::string& variable,
-                         const std::string& source, const std::string& json_path) {
-  const NcFile nc(file, source, json_path);
-  const int var = nc.var_id(variable);
-  if (var < 0) {
-    std::string names;
-    for (const auto& n : nc.var_names()) names += (names.empty() ? "" : ", ") + n;
-    nc.fail(fmt::format("has no variable \"{}\" (variables: {})", variable, names));
+namespace {
+
+// a * b, or an InputError through `nc` when it does not fit in std::size_t.
+std::size_t checked_mul(const NcFile& nc, std::size_t a, std::size_t b, const std::string& what) {
+  std::size_t out = 0;
+  if (__builtin_mul_overflow(a, b, &out)) {
+    nc.fail(fmt::format("{} overflows a 64-bit size ({} x {})", what, a, b));
   }
+  return out;
+}
+
+// The longitude x wrapped into the 360 degrees that start at `origin`.
+double wrap_from(double origin, double x) {
+  return origin + std::fmod(std::fmod(x - origin, 360.0) + 360.0, 360.0);
+}
+
+// Index range [first, last] of ascending `axis` that holds [lo, hi] with `margin` more
+// points each side (clamped to the axis), at least two points.
+std::pair<std::size_t, std::size_t> index_range(const std::vector<double>& axis, double lo,
+                                                double hi, std::size_t margin) {
+  const std::size_t n = axis.size();
+  std::size_t a =
+      static_cast<std::size_t>(std::upper_bound(axis.begin(), axis.end(), lo) - axis.begin());
+  a = a == 0 ? 0 : a - 1;
+  std::size_t b =
+      static_cast<std::size_t>(std::lower_bound(axis.begin(), axis.end(), hi) - axis.begin());
+  b = std::min(b, n - 1);
+  a = a > margin ? a - margin : 0;
+  b = std::min(n - 1, b + margin);
+  if (a > b) std::swap(a, b);
+  if (b == a) (b + 1 < n) ? ++b : --a;
+  return {a, b};
+}
+
+constexpr std::size_t kRegionMargin = 2;
+
+// The longitude columns that hold [lo, hi]: all of them when the interval crosses the
+// seam of a global grid or wraps onto a regional grid twice.
+std::pair<std::size_t, std::size_t> lon_range(const std::vector<double>& lon, double lo,
+                                              double hi) {
+  const std::pair<std::size_t, std::size_t> all{0, lon.size() - 1};
+  if (!(hi - lo < 360.0)) return all;
+  const double first = lon.front();
+  const double last = lon.back();
+  const double step = lon[1] - lon[0];
+  double a = wrap_from(first, lo);
+  double b = a + (hi - lo);
+  if (last - first + step >= 360.0 - 1e-6) {
+    const double m = static_cast<double>(kRegionMargin) * step;
+    if (a - m < first || b + m > last) return all;
+  } else if (b >= first + 360.0) {
+    if (a <= last) return all;
+    a -= 360.0;
+    b -= 360.0;
+  }
+  return index_range(lon, a, b, kRegionMargin);
+}
+
+// Reverses a descending axis; false when it did.
+bool make_ascending(std::vector<double>& axis) {
+  if (axis.size() >= 2 && axis.front() > axis.back()) {
+    std::reverse(axis.begin(), axis.end());
+    return false;
+  }
+  return true;
+}
+
+// The dimensions of a variable as read from the file, in the file's order.
+struct FileDims {
+  std::vector<Axis> axes;
+  std::vector<std::size_t> lengths;  ///< time counts 1: only its first step is read
+};
+
+// The variable's dimensions and coordinate axes (each at most kMaxGridAxisPoints).
+FileDims read_axes(const NcFile& nc, int var, const std::string& variable, GeoGrid& g) {
   int ndims = 0;
   nc.check(nc_inq_varndims(nc.id(), var, &ndims), "inquiring the variable");
   std::vector<int> dims(static_cast<std::size_t>(ndims));
   nc.check(nc_inq_vardimid(nc.id(), var, dims.data()), "inquiring the variable's dimensions");
   int unlimited = -1;
   nc_inq_unlimdim(nc.id(), &unlimited);
-
-  GeoGrid g;
-  g.variable = variable;
-  std::vector<Axis> axes;
-  std::vector<std::size_t> lengths;
+  FileDims fd;
   std::array<int, 4> seen{};  // per Axis (Lat, Lon, Depth, Time)
   for (const int d : dims) {
     std::array<char, NC_MAX_NAME + 1> name{};
@@ -168,11 +230,15 @@ GeoGrid read_netcdf_grid(const std::string& file, const std::string& variable,
     if (++seen[static_cast<std::size_t>(a)] > 1) {
       nc.fail(fmt::format("\"{}\" has two {} dimensions", variable, name.data()));
     }
-    axes.push_back(a);
-    lengths.push_back(a == Axis::Time ? 1 : len);
+    fd.axes.push_back(a);
+    fd.lengths.push_back(a == Axis::Time ? 1 : len);
     if (a == Axis::Time) {
       g.had_time = true;
       continue;
+    }
+    if (len > kMaxGridAxisPoints) {
+      nc.fail(fmt::format("dimension \"{}\" of \"{}\" has {} points, more than the limit of {}",
+                          name.data(), variable, len, kMaxGridAxisPoints));
     }
     const int cv = nc.var_id(name.data());
     if (cv < 0) nc.fail(fmt::format("dimension \"{}\" has no coordinate variable", name.data()));
@@ -187,17 +253,11 @@ GeoGrid read_netcdf_grid(const std::string& file, const std::string& variable,
     }
     (a == Axis::Lat ? g.lat : a == Axis::Lon ? g.lon : g.depth) = std::move(values);
   }
-  if (g.lat.size() < 2 || g.lon.size() < 2) {
-    nc.fail(fmt::format("\"{}\" needs latitude and longitude dimensions of at least 2 points",
-                        variable));
-  }
+  return fd;
+}
 
-  std::size_t total = 1;
-  for (const auto l : lengths) total *= l;
-  std::vector<double> raw(total);
-  std::vector<std::size_t> start(lengths.size(), 0);
-  nc.check(nc_get_vara_double(nc.id(), var, start.data(), lengths.data(), raw.data()),
-           fmt::format("reading \"{}\"", variable));
+// Fill and missing values to NaN, packed values unpacked.
+void unpack(const NcFile& nc, int var, std::vector<double>& raw) {
   const auto fill = nc.number_attribute(var, "_FillValue");
   const auto missing = nc.number_attribute(var, "missing_value");
   const double scale = nc.number_attribute(var, "scale_factor").value_or(1.0);
@@ -211,38 +271,105 @@ GeoGrid read_netcdf_grid(const std::string& file, const std::string& variable,
       v = v * scale + offset;
     }
   }
+}
 
-  // Strides of the file's dimension order, then copy into [depth][lat][lon] ascending.
-  std::vector<std::size_t> stride(lengths.size(), 1);
-  for (std::size_t k = lengths.size(); k-- > 1;) stride[k - 1] = stride[k] * lengths[k];
-  auto stride_of = [&](Axis a) -> std::size_t {
-    for (std::size_t k = 0; k < axes.size(); ++k) {
-      if (axes[k] == a) return stride[k];
-    }
-    return 0;
-  };
-  auto ascending = [](std::vector<double>& axis) {
-    if (axis.size() >= 2 && axis.front() > axis.back()) {
-      std::reverse(axis.begin(), axis.end());
-      return false;
-    }
-    return true;
-  };
-  const bool lat_up = ascending(g.lat);
-  const bool lon_up = ascending(g.lon);
-  const bool depth_up = ascending(g.depth);
+}  // namespace
+
+GeoGrid read_netcdf_grid(const std::string& file, const std::string& variable,
+                         const std::string& source, const std::string& json_path,
+                         const std::optional<GridRegion>& region) {
+  const NcFile nc(file, source, json_path);
+  const int var = nc.var_id(variable);
+  if (var < 0) {
+    std::string names;
+    for (const auto& n : nc.var_names()) names += (names.empty() ? "" : ", ") + n;
+    nc.fail(fmt::format("has no variable \"{}\" (variables: {})", variable, names));
+  }
+  GeoGrid g;
+  g.variable = variable;
+  const FileDims fd = read_axes(nc, var, variable, g);
+  if (g.lat.size() < 2 || g.lon.size() < 2) {
+    nc.fail(fmt::format("\"{}\" needs latitude and longitude dimensions of at least 2 points",
+                        variable));
+  }
+  g.file_points = {g.lat.size(), g.lon.size(), g.depth.size()};
+  const bool lat_up = make_ascending(g.lat);
+  const bool lon_up = make_ascending(g.lon);
+  const bool depth_up = make_ascending(g.depth);
   for (auto* axis : {&g.lat, &g.lon, &g.depth}) {
     for (std::size_t k = 1; k < axis->size(); ++k) {
       if (!((*axis)[k] > (*axis)[k - 1])) nc.fail("a coordinate axis is not strictly monotonic");
     }
   }
-  const std::size_t nk = g.levels();
-  const std::size_t ni = g.lat.size();
-  const std::size_t nj = g.lon.size();
+  g.lon_origin = g.lon.front();
+
+  // The ascending index ranges to read: the region's, or everything.
+  std::pair<std::size_t, std::size_t> ri{0, g.lat.size() - 1};
+  std::pair<std::size_t, std::size_t> rj{0, g.lon.size() - 1};
+  std::pair<std::size_t, std::size_t> rk{0, g.levels() - 1};
+  if (region) {
+    ri = index_range(g.lat, region->lat_min, region->lat_max, kRegionMargin);
+    rj = lon_range(g.lon, region->lon_min, region->lon_max);
+    if (g.depth.size() >= 2) {
+      rk = index_range(g.depth, region->depth_min, region->depth_max, kRegionMargin);
+    }
+  }
+  const std::size_t ni = ri.second - ri.first + 1;
+  const std::size_t nj = rj.second - rj.first + 1;
+  const std::size_t nk = rk.second - rk.first + 1;
+  const std::size_t cells =
+      checked_mul(nc, checked_mul(nc, nk, ni, "the cell count"), nj, "the cell count");
+  if (cells > kMaxGridCells) {
+    const std::string where =
+        region ? fmt::format(
+                     " around the mission (lat {:.4f} to {:.4f}, lon {:.4f} to {:.4f}, "
+                     "depth {:g} to {:g} m)",
+                     region->lat_min, region->lat_max, region->lon_min, region->lon_max,
+                     region->depth_min, region->depth_max)
+               : std::string();
+    nc.fail(
+        fmt::format("\"{}\" has {} x {} x {} = {} cells (depth x lat x lon){}, more than "
+                    "the limit of {} cells (docs/environment.md)",
+                    variable, nk, ni, nj, cells, where, kMaxGridCells));
+  }
+
+  // The same ranges in the file's order and orientation (time: its first step).
+  std::vector<std::size_t> start(fd.axes.size(), 0);
+  std::vector<std::size_t> count(fd.lengths);
+  for (std::size_t d = 0; d < fd.axes.size(); ++d) {
+    const Axis a = fd.axes[d];
+    if (a == Axis::Time || (a == Axis::Depth && g.depth.size() < 2)) continue;
+    const auto& r = a == Axis::Lat ? ri : a == Axis::Lon ? rj : rk;
+    const bool up = a == Axis::Lat ? lat_up : a == Axis::Lon ? lon_up : depth_up;
+    start[d] = up ? r.first : fd.lengths[d] - 1 - r.second;
+    count[d] = r.second - r.first + 1;
+  }
+  std::vector<double> raw(cells);
+  nc.check(nc_get_vara_double(nc.id(), var, start.data(), count.data(), raw.data()),
+           fmt::format("reading \"{}\"", variable));
+  unpack(nc, var, raw);
+
+  // Strides of the file's dimension order, then copy into [depth][lat][lon] ascending.
+  std::vector<std::size_t> stride(count.size(), 1);
+  for (std::size_t k = count.size(); k-- > 1;) stride[k - 1] = stride[k] * count[k];
+  auto stride_of = [&](Axis a) -> std::size_t {
+    for (std::size_t k = 0; k < fd.axes.size(); ++k) {
+      if (fd.axes[k] == a) return stride[k];
+    }
+    return 0;
+  };
+  auto crop = [](std::vector<double>& axis, const std::pair<std::size_t, std::size_t>& r) {
+    if (axis.size() < 2) return;
+    axis = std::vector<double>(axis.begin() + static_cast<std::ptrdiff_t>(r.first),
+                               axis.begin() + static_cast<std::ptrdiff_t>(r.second) + 1);
+  };
+  crop(g.lat, ri);
+  crop(g.lon, rj);
+  crop(g.depth, rk);
   const std::size_t sk = stride_of(Axis::Depth);
   const std::size_t si = stride_of(Axis::Lat);
   const std::size_t sj = stride_of(Axis::Lon);
-  g.values.resize(nk * ni * nj);
+  g.values.resize(cells);
   for (std::size_t k = 0; k < nk; ++k) {
     const std::size_t fk = depth_up ? k : nk - 1 - k;
     for (std::size_t i = 0; i < ni; ++i) {
@@ -270,13 +397,16 @@ namespace {
 
 // Longitude position in the grid: (index of the left column, fraction towards the right
 // one, right column index); false when outside. A global grid wraps last -> first.
-bool lon_position(const std::vector<double>& lon, double x, std::size_t& j0, std::size_t& j1,
-                  double& f) {
+// Longitudes are wrapped from the file's first one, `origin`, even in a region of it, so
+// that the arithmetic (and the result) is the whole grid's.
+bool lon_position(const std::vector<double>& lon, double origin, double x, std::size_t& j0,
+                  std::size_t& j1, double& f) {
   const double lo = lon.front();
   const double hi = lon.back();
-  double l = lo + std::fmod(std::fmod(x - lo, 360.0) + 360.0, 360.0);
-  if (l > hi && std::abs(l - 360.0 - lo) < 1e-9) l -= 360.0;  // exactly on the first column
-  if (l <= hi) {
+  double l = wrap_from(origin, x);
+  if (l > hi && std::abs(l - 360.0 - origin) < 1e-9) l -= 360.0;  // exactly on the first column
+  // l < lo only for a region of the file's grid that does not start at its first column.
+  if (l >= lo && l <= hi) {
     j0 = bracket(lon, l);
     j1 = j0 + 1;
     f = (l - lon[j0]) / (lon[j1] - lon[j0]);
@@ -296,7 +426,8 @@ bool GeoGrid::covers(double lat_deg, double lon_deg) const {
   std::size_t j0 = 0;
   std::size_t j1 = 0;
   double f = 0.0;
-  return lat_deg >= lat.front() && lat_deg <= lat.back() && lon_position(lon, lon_deg, j0, j1, f);
+  return lat_deg >= lat.front() && lat_deg <= lat.back() &&
+         lon_position(lon, lon_wrap_origin(), lon_deg, j0, j1, f);
 }
 
 double GeoGrid::sample(double lat_deg, double lon_deg, double depth_m,
@@ -305,7 +436,7 @@ double GeoGrid::sample(double lat_deg, double lon_deg, double depth_m,
   std::size_t j0 = 0;
   std::size_t j1 = 0;
   double fx = 0.0;
-  if (!lon_position(lon, lon_deg, j0, j1, fx)) return kNaN;
+  if (!lon_position(lon, lon_wrap_origin(), lon_deg, j0, j1, fx)) return kNaN;
   const std::size_t i0 = bracket(lat, lat_deg);
   const double fy = (lat_deg - lat[i0]) / (lat[i0 + 1] - lat[i0]);
 

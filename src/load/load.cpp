@@ -1,10 +1,16 @@
 #include "auvplan/load/load.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cctype>
+#include <cerrno>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
+#include <optional>
 #include <string_view>
 
 #include "auvplan/io/files.hpp"
@@ -20,6 +26,48 @@ bool ends_with(const std::string& s, std::string_view suffix) {
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+// Enough of a file's start for detect_format, which looks at the first word only.
+constexpr std::size_t kPeekBytes = std::size_t{64} << 10;
+
+const char* format_name(ProblemFormat format) {
+  return format == ProblemFormat::Oplib ? "an OPLib/TSPLIB file" : "a Tsiligirides file";
+}
+
+InputError too_large(const std::string& source, ProblemFormat format, std::uintmax_t bytes) {
+  return InputError(source, "",
+                    fmt::format("{} of {} bytes is larger than the limit of {} MiB for that "
+                                "format (docs/formats.md)",
+                                format_name(format), bytes, kMaxTextProblemBytes >> 20));
+}
+
+// The size and first bytes of a regular file, read without blocking; nullopt for anything
+// else (a FIFO, a terminal, a file that cannot be opened: read_text_file says why).
+struct FileStart {
+  std::uintmax_t size = 0;
+  std::string head;
+};
+std::optional<FileStart> regular_file_start(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) return std::nullopt;
+  struct stat st {};
+  std::optional<FileStart> out;
+  if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode)) {
+    out.emplace();
+    out->size = static_cast<std::uintmax_t>(st.st_size);
+    out->head.resize(kPeekBytes);
+    std::size_t got = 0;
+    while (got < kPeekBytes) {
+      const ssize_t n = ::read(fd, out->head.data() + got, kPeekBytes - got);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) break;
+      got += static_cast<std::size_t>(n);
+    }
+    out->head.resize(got);
+  }
+  ::close(fd);
+  return out;
+}
+
 // Text in any format, parsed by its content (or as mission JSON when told). `mission_json`
 // says whether it was, since only that format has environment sections.
 MissionSpec spec_from_text(const std::string& text, const std::string& source,
@@ -28,6 +76,9 @@ MissionSpec spec_from_text(const std::string& text, const std::string& source,
   const ProblemFormat format =
       options.mission_json_only ? ProblemFormat::MissionJson : detect_format(text, source);
   mission_json = format == ProblemFormat::MissionJson;
+  if (!mission_json && text.size() > kMaxTextProblemBytes) {
+    throw too_large(source, format, text.size());
+  }
   switch (format) {
     case ProblemFormat::MissionJson:
       return mission_spec_from_text(text, source, {options.refuse_files});
@@ -37,6 +88,20 @@ MissionSpec spec_from_text(const std::string& text, const std::string& source,
       return tsiligirides_spec_from_text(text, source);
   }
   throw InternalError("load_problem: unhandled format");
+}
+
+// A file not named *.json. A regular file beyond the text formats' limit is refused from
+// its first bytes unless they are JSON, which is then streamed like a *.json file; anything
+// smaller, or a pipe (whose size is unknown), is read whole up to read_text_file's limit.
+MissionSpec spec_from_file(const std::string& path, bool& mission_json,
+                           std::vector<std::string>& notes) {
+  if (const auto start = regular_file_start(path); start && start->size > kMaxTextProblemBytes) {
+    const ProblemFormat format = detect_format(start->head, path);
+    if (format != ProblemFormat::MissionJson) throw too_large(path, format, start->size);
+    mission_json = true;
+    return read_mission_spec_file(path);
+  }
+  return spec_from_text(read_text_file(path), path, {}, mission_json, notes);
 }
 
 // The environment step and the Mission: what every format shares after its reader.
@@ -89,9 +154,8 @@ Mission load_problem(const std::string& path, EnvironmentReport& report) {
     // A *.json file is streamed: no copy of its text, no DOM of its edges (docs/formats.md).
     // Another file is read whole, and its text released before the Mission is built (its
     // matrices are the other large allocation).
-    MissionSpec spec = mission_json
-                           ? read_mission_spec_file(path)
-                           : spec_from_text(read_text_file(path), path, {}, mission_json, notes);
+    MissionSpec spec =
+        mission_json ? read_mission_spec_file(path) : spec_from_file(path, mission_json, notes);
     waypoints = spec.waypoints.size();
     return finish(std::move(spec), mission_json, std::move(notes), report);
   } catch (const std::bad_alloc&) {

@@ -4,12 +4,19 @@
 // Tsiligirides / Chao text) into a spec with src/io, run the environment step (src/env),
 // build the validated Mission.
 
+#include <cstddef>
 #include <string>
 
 #include "auvplan/env/prepare.hpp"
 #include "auvplan/model/mission.hpp"
 
 namespace auvplan {
+
+/// The largest OPLib/TSPLIB or Tsiligirides text the pipeline reads (64 MiB; the largest
+/// benchmark instances are under 1 MB). A regular file beyond it is refused from its first
+/// bytes, before it is read (InputError naming the file and the limit); JSON missions have
+/// no such limit of their own (they are streamed; read_text_file's applies to pipes).
+inline constexpr std::size_t kMaxTextProblemBytes = std::size_t{64} << 20;
 
 enum class ProblemFormat { MissionJson, Oplib, Tsiligirides };
 
