@@ -165,7 +165,13 @@ std::pair<std::size_t, std::size_t> index_range(const std::vector<double>& axis,
   a = a > margin ? a - margin : 0;
   b = std::min(n - 1, b + margin);
   if (a > b) std::swap(a, b);
-  if (b == a) (b + 1 < n) ? ++b : --a;
+  if (b == a) {
+    if (b + 1 < n) {
+      ++b;
+    } else {
+      --a;
+    }
+  }
   return {a, b};
 }
 

@@ -253,6 +253,16 @@ TEST(GridLimits, TheMissionsCurrentAtItsWaypointsIsTheWholeGridsCurrent) {
     EXPECT_EQ(a.east, b.east) << w.id;
     EXPECT_EQ(a.north, b.north) << w.id;
   }
+  // Along every leg too (sampled every 100 m), in both directions.
+  for (const auto& p : spec.waypoints) {
+    for (const auto& q : spec.waypoints) {
+      if (p.id == q.id) continue;
+      const LocalPoint a{p.x, p.y, p.z};
+      const LocalPoint b{q.x, q.y, q.z};
+      EXPECT_EQ(leg_transit_time(a, b, 1.5, whole), leg_transit_time(a, b, 1.5, *env.current))
+          << p.id << " -> " << q.id;
+    }
+  }
 }
 
 }  // namespace
