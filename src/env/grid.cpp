@@ -15,6 +15,7 @@ namespace auvplan {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kMaxAttributeLength = std::size_t{1} << 16;
 
 enum class Axis { Lat, Lon, Depth, Time, Unknown };
 
@@ -60,6 +61,7 @@ class NcFile {
     std::size_t len = 0;
     nc_type type = NC_NAT;
     if (nc_inq_att(id_, var, name, &type, &len) != NC_NOERR || type != NC_CHAR) return "";
+    check_attribute_length(name, len);
     std::string s(len, '\0');
     nc_get_att_text(id_, var, name, s.data());
     while (!s.empty() && s.back() == '\0') s.pop_back();
@@ -71,6 +73,7 @@ class NcFile {
     if (nc_inq_att(id_, var, name, &type, &len) != NC_NOERR || type == NC_CHAR || len < 1) {
       return std::nullopt;
     }
+    check_attribute_length(name, len);
     std::vector<double> v(len);
     if (nc_get_att_double(id_, var, name, v.data()) != NC_NOERR) return std::nullopt;
     return v[0];
@@ -82,6 +85,15 @@ class NcFile {
   }
 
  private:
+  // The attributes read here are a name or a number; a longer one is a damaged file, refused
+  // before a buffer of its declared length is allocated.
+  void check_attribute_length(const char* name, std::size_t len) const {
+    if (len > kMaxAttributeLength) {
+      fail(fmt::format("attribute \"{}\" has {} values, more than the limit of {}", name, len,
+                       kMaxAttributeLength));
+    }
+  }
+
   std::string file_;
   std::string source_;
   std::string path_;

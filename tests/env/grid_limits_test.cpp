@@ -54,6 +54,10 @@ void write_declared_grid(const std::string& file, std::size_t nk, std::size_t ni
   nc_ok(nc_def_var(id, "lon", NC_DOUBLE, 1, &dj, &vj));
   int vu = -1;
   nc_ok(nc_def_var(id, "uo", NC_FLOAT, static_cast<int>(dims.size()), dims.data(), &vu));
+  // Compressed, an evenly spaced axis of millions of points takes a few hundred KB.
+  for (const int v : {vk, vi, vj}) {
+    if (v >= 0) nc_ok(nc_def_var_deflate(id, v, 1, 1, 1));
+  }
   nc_ok(nc_enddef(id));
   if (coordinates) {
     if (nk > 0) nc_ok(nc_put_var_double(id, vk, axis(0.0, 10.0, nk).data()));
@@ -77,17 +81,36 @@ bool has(const std::string& text, const std::string& part) {
 }
 
 TEST(GridLimits, AGridWhoseCellCountOverflows64BitsIsAnInputErrorNotACrash) {
-  // 2^22 x 2^21 x 2^21 = 2^64 cells: the product wrapped to 0 and the copy wrote into an
-  // empty vector.
+  // 2^22 x 2^21 x 2^21 = 2^64 cells with valid coordinates: the product wrapped to 0 and
+  // the copy wrote into an empty vector (SIGSEGV).
   test::TempDir dir("overflow");
   const std::string file = dir.file("huge.nc");
-  write_declared_grid(file, std::size_t{1} << 22, std::size_t{1} << 21, std::size_t{1} << 21,
-                      false);
+  write_declared_grid(file, std::size_t{1} << 22, std::size_t{1} << 21, std::size_t{1} << 21, true,
+                      1e-4);
   const std::string message =
       error_of([&] { read_netcdf_grid(file, "uo", "m.json", "$.currents.file"); });
   EXPECT_TRUE(has(message, "huge.nc")) << message;
   EXPECT_TRUE(has(message, "\"uo\"")) << message;
   EXPECT_TRUE(has(message, "limit of 1048576")) << message;
+}
+
+TEST(GridLimits, AnAttributeLongerThanANumberIsRefusedBeforeItIsRead) {
+  test::TempDir dir("attribute");
+  const std::string file = dir.file("a.nc");
+  write_netcdf_grid(file, {0, 1}, {0, 1}, {}, {{"uo", "", "", {0, 0, 0, 0}}});
+  int id = -1;
+  int var = -1;
+  nc_ok(nc_open(file.c_str(), NC_WRITE, &id));
+  nc_ok(nc_redef(id));
+  nc_ok(nc_inq_varid(id, "uo", &var));
+  const std::vector<double> many(70000, 2.0);
+  nc_ok(nc_put_att_double(id, var, "scale_factor", NC_DOUBLE, many.size(), many.data()));
+  nc_ok(nc_close(id));
+  const std::string message =
+      error_of([&] { read_netcdf_grid(file, "uo", "m.json", "$.currents.file"); });
+  EXPECT_TRUE(has(message, "a.nc")) << message;
+  EXPECT_TRUE(has(message, "\"scale_factor\" has 70000 values, more than the limit of 65536"))
+      << message;
 }
 
 nlohmann::json mission_near(double lat, double lon) {
