@@ -4,10 +4,14 @@
 #include <pthread.h>
 
 #include <csignal>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <thread>
 
+#include "auvplan/model/errors.hpp"
 #include "auvplan/replan/heap.hpp"
+#include "auvplan/service/access.hpp"
 #include "auvplan/service/service.hpp"
 #include "cli/command.hpp"
 #include "cli/common.hpp"
@@ -15,7 +19,11 @@
 namespace auvplan::cli {
 namespace {
 
-int run_serve(const service::ServiceOptions& options) {
+int run_serve(service::ServiceOptions options, const std::string& token_file) {
+  // Refused before the database is opened, so that a refusal leaves no file behind.
+  if (!token_file.empty()) options.tokens = service::read_token_file(token_file);
+  service::check_exposure(options.host, options.tokens);
+
   // SIGTERM/SIGINT are taken by one thread with sigwait, which stops the server cleanly:
   // in-flight requests finish (their commits are already durable), then we exit 0.
   sigset_t signals;
@@ -24,9 +32,26 @@ int run_serve(const service::ServiceOptions& options) {
   sigaddset(&signals, SIGINT);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  service::Service svc(options);
-  service::HttpServer server(svc);
-  const int port = server.bind();
+  namespace fs = std::filesystem;
+  const bool db_existed = fs::exists(options.db);
+  std::optional<service::Service> svc;
+  std::optional<service::HttpServer> holder;
+  int port = 0;
+  try {
+    svc.emplace(options);
+    holder.emplace(*svc);
+    port = holder->bind();
+  } catch (const std::exception&) {
+    // A port in use (or a failed start) must not leave a new, empty database behind.
+    holder.reset();
+    svc.reset();
+    if (!db_existed) {
+      std::error_code ec;
+      for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(options.db + suffix, ec);
+    }
+    throw;
+  }
+  service::HttpServer& server = *holder;
   std::cout << fmt::format("auvplan serve: listening on http://{}:{} (db {})", options.host, port,
                            options.db)
             << std::endl;
@@ -47,17 +72,47 @@ const CommandRegistration registration{Command{
     "serve", "run the planning service (JSON HTTP API, SQLite store)",
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<service::ServiceOptions>();
+      auto token_file = std::make_shared<std::string>();
       sub.add_option("--db", o->db, "SQLite database file (created if missing)")->required();
       sub.add_option("--port", o->port, "TCP port (0: any free port)")
           ->check(CLI::Range(0, 65535))
           ->capture_default_str();
-      sub.add_option("--host", o->host, "address to listen on")->capture_default_str();
+      sub.add_option("--host", o->host,
+                     "address to listen on; anything but 127.0.0.0/8, ::1 or localhost needs "
+                     "--token-file")
+          ->capture_default_str();
+      sub.add_option("--token-file", *token_file,
+                     "bearer tokens, one a line (# comments); every request but GET /health "
+                     "needs \"Authorization: Bearer TOKEN\"; the file must be mode 600 or "
+                     "stricter");
       sub.add_option("--plan-time-limit", o->plan_time_limit,
                      "planning time limit per request, seconds")
           ->check(finite_in(1e-3, 1e7))
           ->capture_default_str();
       sub.add_option("--max-body", o->max_body, "request body size limit, bytes")
           ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30U))
+          ->capture_default_str();
+      sub.add_option("--request-timeout", o->request_timeout,
+                     "seconds for a whole request (head and body) from its first byte; 408 "
+                     "after")
+          ->check(finite_in(0.01, 3600))
+          ->capture_default_str();
+      sub.add_option("--idle-timeout", o->idle_timeout,
+                     "seconds a connection may wait for its next request before it is closed")
+          ->check(finite_in(0.01, 3600))
+          ->capture_default_str();
+      sub.add_option("--max-header-bytes", o->max_header_bytes,
+                     "request line and headers together, bytes (431 above)")
+          ->check(CLI::Range(std::size_t{1024}, std::size_t{1} << 20U))
+          ->capture_default_str();
+      sub.add_option("--max-headers", o->max_headers, "header lines per request (431 above)")
+          ->check(CLI::Range(std::size_t{8}, std::size_t{10000}))
+          ->capture_default_str();
+      sub.add_option("--workers", o->workers, "connections served at once (worker threads)")
+          ->check(CLI::Range(1, 1024))
+          ->capture_default_str();
+      sub.add_option("--backlog", o->backlog, "connections waiting to be accepted")
+          ->check(CLI::Range(1, 65535))
           ->capture_default_str();
       sub.add_option("--planner", o->planner, "default planner for re-planning")
           ->capture_default_str();
@@ -67,9 +122,9 @@ const CommandRegistration registration{Command{
       sub.add_option("--threads", o->threads, "planner threads per request")
           ->check(CLI::Range(1, 64))
           ->capture_default_str();
-      return [o] {
+      return [o, token_file] {
         retain_freed_memory();  // a long-running re-planning process
-        return run_serve(*o);
+        return run_serve(*o, *token_file);
       };
     }}};
 

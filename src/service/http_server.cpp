@@ -1,17 +1,34 @@
 // The service on a socket: every request goes to Service::handle; httplib's own errors
 // (unknown method, body too large) get the same JSON error shape.
+//
+// cpp-httplib 0.11 (Debian's, compiled) reads a request through a per-request SocketStream
+// whose timeout restarts on every byte, with no limit on the number or total size of the
+// headers, a listen backlog of 5 and read-ahead bytes dropped between requests. Its
+// connection loop is a virtual (process_and_close_socket, as its SSLServer overrides), so
+// GuardedServer replaces only that loop: one GuardedStream per connection enforces the
+// whole-request deadline, the head limits and a bound on the body's bytes on the wire, and
+// keeps read-ahead bytes for the next (pipelined) request. Parsing stays httplib's.
 
 #include <fmt/format.h>
 #include <httplib.h>
+#include <netinet/tcp.h>
+#include <poll.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <chrono>
 #include <nlohmann/json.hpp>
 
 #include "auvplan/model/errors.hpp"
+#include "auvplan/service/access.hpp"
 #include "auvplan/service/service.hpp"
 
 namespace auvplan::service {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 // Requests may carry any bytes in the method and path; nlohmann's dump() throws on invalid
 // UTF-8 (uncaught in httplib's error handler it aborted the server), so they are replaced.
@@ -20,46 +37,421 @@ std::string error_body(const std::string& message) {
                                                  nlohmann::json::error_handler_t::replace);
 }
 
+// The reason phrases of the replies written without httplib (its table is not exported).
+const char* reason(int status) {
+  switch (status) {
+    case 408:
+      return "Request Timeout";
+    case 413:
+      return "Payload Too Large";
+    case 431:
+      return "Request Header Fields Too Large";
+    default:
+      return "Service Unavailable";
+  }
+}
+
+// Why a connection stopped reading a request.
+enum class Cut { None, HeadBytes, HeadLines, Deadline, BodyBytes, Stopping };
+
+int poll_one(int fd, short events, Clock::time_point until) {
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now());
+  pollfd p{fd, events, 0};
+  const int r = ::poll(&p, 1, static_cast<int>(std::clamp<long long>(left.count(), 0, 100)));
+  return r;
+}
+
+// One connection's bytes, read through a buffer kept across requests.
+class GuardedStream final : public httplib::Stream {
+ public:
+  GuardedStream(int sock, const ServiceOptions& o, const std::atomic<bool>& stopping)
+      : sock_(sock), o_(o), stopping_(stopping) {}
+
+  // Waits for the next request's first byte (buffered bytes of a pipelined one count).
+  bool wait_for_request(double seconds) {
+    if (pos_ < len_) return true;
+    const auto until = Clock::now() + seconds_of(seconds);
+    while (!stopping_) {
+      const int r = poll_one(sock_, POLLIN, until);
+      if (r != 0) return r > 0;
+      if (Clock::now() >= until) return false;
+    }
+    return false;
+  }
+  void begin_request() {
+    deadline_ = Clock::now() + seconds_of(o_.request_timeout);
+    in_head_ = true;
+    head_bytes_ = body_bytes_ = line_bytes_ = lines_ = 0;
+    last_ = '\0';
+    cut_ = Cut::None;
+  }
+  Cut cut() const { return cut_; }
+  void close_after() { close_ = true; }
+  bool must_close() const { return close_ || cut_ != Cut::None; }
+
+  bool is_readable() const override { return pos_ < len_ || poll_one(sock_, POLLIN, {}) > 0; }
+  bool is_writable() const override { return poll_one(sock_, POLLOUT, {}) >= 0; }
+
+  ssize_t read(char* ptr, std::size_t size) override {
+    if (cut_ != Cut::None) return -1;
+    if (pos_ == len_) {
+      const ssize_t got = fill();
+      if (got <= 0) return got;
+    }
+    const std::size_t n = std::min(size, len_ - pos_);
+    if (!account(buffer_ + pos_, n)) return -1;
+    std::copy_n(buffer_ + pos_, n, ptr);
+    pos_ += n;
+    return static_cast<ssize_t>(n);
+  }
+
+  ssize_t write(const char* ptr, std::size_t size) override {
+    // A client that does not read its reply holds the worker no longer than one deadline.
+    const auto until = Clock::now() + seconds_of(o_.request_timeout);
+    for (;;) {
+      const int r = poll_one(sock_, POLLOUT, until);
+      if (r < 0) return -1;
+      if (r > 0) break;
+      if (Clock::now() >= until) return -1;
+    }
+    return ::send(sock_, ptr, size, MSG_NOSIGNAL);
+  }
+
+  void get_remote_ip_and_port(std::string& ip, int& port) const override {
+    address(::getpeername, ip, port);
+  }
+  void get_local_ip_and_port(std::string& ip, int& port) const override {
+    address(::getsockname, ip, port);
+  }
+  int socket() const override { return sock_; }
+
+ private:
+  static std::chrono::nanoseconds seconds_of(double s) {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
+  }
+
+  ssize_t fill() {
+    for (;;) {
+      if (stopping_) return stop(Cut::Stopping);
+      if (Clock::now() >= deadline_) return stop(Cut::Deadline);
+      const int r = poll_one(sock_, POLLIN, deadline_);
+      if (r < 0 && errno != EINTR) return -1;
+      if (r <= 0) continue;
+      const ssize_t got = ::recv(sock_, buffer_, sizeof buffer_, 0);
+      if (got < 0 && errno == EINTR) continue;
+      if (got > 0) {
+        pos_ = 0;
+        len_ = static_cast<std::size_t>(got);
+      }
+      return got;
+    }
+  }
+  ssize_t stop(Cut why) {
+    cut_ = why;
+    return -1;
+  }
+
+  // The head ends at its first empty line; until then its bytes and lines are limited.
+  // The body's bytes on the wire are bounded too: chunk framing (httplib buffers a chunk-size
+  // line whole) and a body declared larger than the limit, which httplib reads to skip it.
+  bool account(const char* p, std::size_t n) {
+    std::size_t k = 0;
+    while (k < n && in_head_) {
+      const char c = p[k++];
+      ++head_bytes_;
+      ++line_bytes_;
+      if (c == '\n') {
+        // httplib ends the head at the first "\r\n" line after the request line.
+        if (lines_ > 0 && line_bytes_ == 2 && last_ == '\r') {
+          in_head_ = false;
+        } else {
+          ++lines_;
+        }
+        line_bytes_ = 0;
+      }
+      last_ = c;
+      if (head_bytes_ > o_.max_header_bytes) cut_ = Cut::HeadBytes;
+      if (lines_ > o_.max_headers + 1) cut_ = Cut::HeadLines;
+      if (cut_ != Cut::None) return false;
+    }
+    body_bytes_ += n - k;
+    if (body_bytes_ > 4 * o_.max_body + 65536) cut_ = Cut::BodyBytes;
+    return cut_ == Cut::None;
+  }
+
+  template <typename F>
+  void address(F get, std::string& ip, int& port) const {
+    sockaddr_storage a{};
+    socklen_t size = sizeof a;
+    ip.clear();
+    port = 0;
+    if (get(sock_, reinterpret_cast<sockaddr*>(&a), &size) != 0) return;
+    char text[INET6_ADDRSTRLEN] = {};
+    if (a.ss_family == AF_INET) {
+      const auto* v4 = reinterpret_cast<const sockaddr_in*>(&a);
+      ::inet_ntop(AF_INET, &v4->sin_addr, text, sizeof text);
+      port = ntohs(v4->sin_port);
+    } else if (a.ss_family == AF_INET6) {
+      const auto* v6 = reinterpret_cast<const sockaddr_in6*>(&a);
+      ::inet_ntop(AF_INET6, &v6->sin6_addr, text, sizeof text);
+      port = ntohs(v6->sin6_port);
+    }
+    ip = text;
+  }
+
+  int sock_;
+  const ServiceOptions& o_;
+  const std::atomic<bool>& stopping_;
+  char buffer_[16384];
+  std::size_t pos_ = 0, len_ = 0;
+  Clock::time_point deadline_{};
+  bool in_head_ = true, close_ = false;
+  char last_ = '\0';
+  std::size_t head_bytes_ = 0, body_bytes_ = 0, line_bytes_ = 0, lines_ = 0;
+  Cut cut_ = Cut::None;
+};
+
+// The connection a worker thread serves: httplib's handlers run on that thread.
+thread_local GuardedStream* current_stream = nullptr;
+
+void close_connection(httplib::Response& res) {
+  res.set_header("Connection", "close");
+  if (current_stream != nullptr) current_stream->close_after();
+}
+
+void set_error(httplib::Response& res, int status, const std::string& message) {
+  res.status = status;
+  res.set_content(error_body(message), "application/json");
+}
+
+class GuardedServer final : public httplib::Server {
+ public:
+  explicit GuardedServer(const ServiceOptions& o) : o_(o) {
+    new_task_queue = [n = o.workers] { return new httplib::ThreadPool(static_cast<size_t>(n)); };
+  }
+  void request_stop() { stopping_ = true; }
+  // httplib listens with a backlog of 5; a second listen() on the bound socket resizes it.
+  bool resize_backlog() { return ::listen(svr_sock_, o_.backlog) == 0; }
+
+ private:
+  bool process_and_close_socket(socket_t sock) override {
+    int yes = 1;
+    ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
+    GuardedStream strm(sock, o_, stopping_);
+    current_stream = &strm;
+    bool ret = true;
+    constexpr int kMaxRequestsPerConnection = 1000;
+    for (int count = 0; count < kMaxRequestsPerConnection && !stopping_; ++count) {
+      if (!strm.wait_for_request(o_.idle_timeout)) break;
+      strm.begin_request();
+      bool closed = false;
+      ret = process_request(strm, count + 1 == kMaxRequestsPerConnection, closed, nullptr);
+      // A request line cut short is dropped by httplib without a reply: answer it here.
+      if (!ret && strm.cut() != Cut::None) reply_cut(strm);
+      if (!ret || closed || strm.must_close()) break;
+    }
+    current_stream = nullptr;
+    ::shutdown(sock, SHUT_RDWR);
+    ::close(sock);
+    return ret;
+  }
+
+  void reply_cut(GuardedStream& strm) const {
+    httplib::Response res;
+    describe_cut(strm.cut(), res);
+    const std::string text = fmt::format(
+        "HTTP/1.1 {} {}\r\nContent-Type: application/json\r\nContent-Length: {}\r\n"
+        "Connection: close\r\n\r\n{}",
+        res.status, reason(res.status), res.body.size(), res.body);
+    (void)strm.write(text.data(), text.size());
+  }
+
+ public:
+  void describe_cut(Cut cut, httplib::Response& res) const {
+    switch (cut) {
+      case Cut::HeadBytes:
+        return set_error(res, 431,
+                         fmt::format("request line and headers larger than the limit of {} "
+                                     "bytes (--max-header-bytes)",
+                                     o_.max_header_bytes));
+      case Cut::HeadLines:
+        return set_error(res, 431,
+                         fmt::format("more than {} header lines (--max-headers)", o_.max_headers));
+      case Cut::Deadline:
+        return set_error(res, 408,
+                         fmt::format("request not received within {} s (--request-timeout)",
+                                     o_.request_timeout));
+      case Cut::BodyBytes:
+        return set_error(
+            res, 413, fmt::format("request body larger than the limit of {} bytes", o_.max_body));
+      case Cut::Stopping:
+        return set_error(res, 503, "the server is shutting down");
+      case Cut::None:
+        return;
+    }
+  }
+
+ private:
+  const ServiceOptions& o_;
+  std::atomic<bool> stopping_{false};
+};
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+bool has_body(const httplib::Request& req) {
+  return req.has_header("Transfer-Encoding") ||
+         (req.has_header("Content-Length") && req.get_header_value("Content-Length") != "0");
+}
+
+// Checks made on the head alone, before any body byte is read: access, framing, media type.
+// Returns 0 when the request may go on, else the status already set in res.
+int precheck(const ServiceOptions& o, const httplib::Request& req, httplib::Response& res) {
+  const bool health = req.path == "/health" && (req.method == "GET" || req.method == "HEAD");
+  if (!o.tokens.empty() && !health) {
+    const std::string auth = req.get_header_value("Authorization");
+    const bool bearer = auth.size() > 7 && lower(auth.substr(0, 7)) == "bearer ";
+    if (!bearer || !token_matches(auth.substr(7), o.tokens)) {
+      set_error(res, 401,
+                bearer ? "invalid bearer token"
+                       : "authentication required: send Authorization: Bearer <token>");
+      res.set_header("WWW-Authenticate", bearer ? R"(Bearer error="invalid_token")" : "Bearer");
+      return 401;
+    }
+  }
+  if (req.has_header("Content-Length")) {
+    const std::string length = req.get_header_value("Content-Length");
+    if (length.empty() || length.find_first_not_of("0123456789") != std::string::npos ||
+        req.get_header_value_count("Content-Length") != 1) {
+      set_error(res, 400, "Content-Length must be one decimal number");
+      return 400;
+    }
+  }
+  if (req.has_header("Transfer-Encoding")) {
+    // Anything but plain chunked would be read to the end of the connection; both framings
+    // at once is how requests are smuggled past proxies.
+    if (lower(req.get_header_value("Transfer-Encoding")) != "chunked" ||
+        req.has_header("Content-Length")) {
+      set_error(res, 400, "Transfer-Encoding must be \"chunked\" alone (without Content-Length)");
+      return 400;
+    }
+  }
+  if (has_body(req)) {
+    std::string type = req.get_header_value("Content-Type");
+    type = lower(type.substr(0, type.find(';')));
+    type.erase(0, type.find_first_not_of(" \t"));
+    type.erase(type.find_last_not_of(" \t") + 1);
+    if (type != "application/json") {
+      set_error(res, 415,
+                fmt::format("Content-Type must be application/json, got \"{}\"",
+                            req.get_header_value("Content-Type")));
+      return 415;
+    }
+  }
+  return 0;
+}
+
+void respond(const Response& r, httplib::Response& res) {
+  res.status = r.status;
+  if (!r.allow.empty()) res.set_header("Allow", r.allow);
+  if (r.status != 204) res.set_content(r.body, "application/json");
+}
+
 }  // namespace
 
 struct HttpServer::Impl {
-  explicit Impl(Service& s) : service(s) {}
+  explicit Impl(Service& s) : service(s), server(s.options()) {}
   Service& service;
-  httplib::Server server;
+  GuardedServer server;
 };
 
 HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)) {
+  const ServiceOptions& o = service.options();
+  check_exposure(o.host, o.tokens);
   auto& svr = impl_->server;
-  svr.set_payload_max_length(service.options().max_body);
-  // A client that stalls mid-request holds a worker thread: 5 s, not httplib's 30 s.
-  svr.set_read_timeout(5, 0);
-  svr.set_write_timeout(30, 0);
+  svr.set_payload_max_length(o.max_body);
+  svr.set_tcp_nodelay(true);
+  svr.set_read_timeout(1, 0);  // recv() runs only after poll() said there are bytes
   // httplib sets SO_REUSEPORT, which let a second `serve` share the port (and the clients)
   // with its own cached live states; SO_REUSEADDR alone still allows a quick restart.
   svr.set_socket_options([](socket_t sock) {
     int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, reinterpret_cast<void*>(&yes), sizeof(yes));
+    setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, reinterpret_cast<void*>(&yes), sizeof(yes));
+  });
+  svr.set_pre_routing_handler([&o, &service](const httplib::Request& req, httplib::Response& res) {
+    if (precheck(o, req, res) != 0) {
+      if (has_body(req)) close_connection(res);  // its body was not read
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    // Without Content-Length or Transfer-Encoding a request has no body (RFC 9112 6.3);
+    // httplib would read one until the client closed the connection.
+    const bool takes_body = req.method == "POST" || req.method == "PUT" || req.method == "PATCH" ||
+                            req.method == "DELETE";
+    if (takes_body && !req.has_header("Content-Length") && !req.has_header("Transfer-Encoding")) {
+      respond(service.handle(req.method, req.path, ""), res);
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
+  });
+  svr.set_expect_100_continue_handler([&o](const httplib::Request& req, httplib::Response& res) {
+    const int status = precheck(o, req, res);
+    if (status != 0) close_connection(res);
+    return status != 0 ? status : 100;
   });
   const auto handler = [&service](const httplib::Request& req, httplib::Response& res) {
-    const Response r = service.handle(req.method, req.path, req.body);
-    res.status = r.status;
-    res.set_content(r.body, "application/json");
+    respond(service.handle(req.method, req.path, req.body), res);
+  };
+  // Bodies arrive through a receiver that counts the decoded bytes (after chunking and any
+  // Content-Encoding), so the limit holds for every transfer coding, not only Content-Length.
+  const std::size_t max_body = o.max_body;
+  const auto with_body = [&service, max_body](const httplib::Request& req, httplib::Response& res,
+                                              const httplib::ContentReader& reader) {
+    std::string body;
+    bool over = false;
+    const bool read = reader([&](const char* data, std::size_t n) {
+      if (n > max_body - body.size()) {
+        over = true;
+        return false;
+      }
+      body.append(data, n);
+      return true;
+    });
+    if (over) {
+      close_connection(res);
+      return set_error(res, 413,
+                       fmt::format("request body larger than the limit of {} bytes", max_body));
+    }
+    if (!read) {
+      close_connection(res);
+      if (res.status == -1 || res.status < 400) res.status = 400;
+      return;  // the error handler says why
+    }
+    respond(service.handle(req.method, req.path, body), res);
   };
   svr.Get(".*", handler);
-  svr.Post(".*", handler);
-  svr.Put(".*", handler);
-  svr.Delete(".*", handler);
-  svr.Patch(".*", handler);
-  const std::size_t max_body = service.options().max_body;
-  svr.set_error_handler([max_body](const httplib::Request& req, httplib::Response& res) {
+  svr.Options(".*", handler);
+  svr.Post(".*", with_body);
+  svr.Put(".*", with_body);
+  svr.Delete(".*", with_body);
+  svr.Patch(".*", with_body);
+  svr.set_error_handler([&svr, max_body](const httplib::Request& req, httplib::Response& res) {
+    if (current_stream != nullptr && current_stream->cut() != Cut::None) {
+      svr.describe_cut(current_stream->cut(), res);
+      res.set_header("Connection", "close");
+      return;
+    }
     if (!res.body.empty()) return;
+    // httplib's own refusals (a malformed head, a URI too long, a declared body too large):
+    // what follows on the connection cannot be trusted to start a request.
+    close_connection(res);
     std::string message = fmt::format("HTTP {} for {} {}", res.status, req.method, req.path);
     if (res.status == 413) {
-      // httplib also refuses form-encoded bodies above 8 KiB (curl -d's default type).
-      message = req.get_header_value("Content-Type") == "application/x-www-form-urlencoded"
-                    ? "request body too large for Content-Type application/x-www-form-urlencoded "
-                      "(8192 bytes); send it as application/json"
-                    : fmt::format("request body larger than the limit of {} bytes", max_body);
+      message = fmt::format("request body larger than the limit of {} bytes", max_body);
+    } else if (res.status == 400 && req.method.empty()) {
+      message = "malformed request line or headers";
     }
     res.set_content(error_body(message), "application/json");
   });
@@ -88,12 +480,18 @@ int HttpServer::bind() {
     port = -1;
   }
   if (port <= 0) throw IoError(fmt::format("cannot listen on {}:{}", o.host, o.port));
+  if (!impl_->server.resize_backlog()) {
+    throw IoError(fmt::format("cannot set the listen backlog on {}:{}", o.host, port));
+  }
   return port;
 }
 
 void HttpServer::run() { impl_->server.listen_after_bind(); }
 
-void HttpServer::stop() { impl_->server.stop(); }
+void HttpServer::stop() {
+  impl_->server.request_stop();
+  impl_->server.stop();
+}
 
 void HttpServer::wait_until_ready() const {
   while (!impl_->server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));

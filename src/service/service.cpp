@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <charconv>
 #include <new>
 #include <nlohmann/json.hpp>
@@ -25,13 +26,16 @@ using nlohmann::json;
 namespace {
 
 struct HttpError {
+  HttpError(int s, std::string m, std::string a = {})
+      : status(s), message(std::move(m)), allow(std::move(a)) {}
   int status;
   std::string message;
+  std::string allow;  // the Allow header of a 405 or an OPTIONS reply
 };
 
 // Replaced, not thrown: a request path or id may hold invalid UTF-8, echoed in a 404.
 Response reply(int status, const json& body) {
-  return {status, body.dump(-1, ' ', false, json::error_handler_t::replace)};
+  return {status, body.dump(-1, ' ', false, json::error_handler_t::replace), ""};
 }
 Response error(int status, const std::string& message) {
   return reply(status, json{{"error", message}});
@@ -121,15 +125,28 @@ void Service::load(Live& entry, std::int64_t id) {
   entry.loaded = true;
 }
 
-Response Service::handle(const std::string& method, const std::string& path,
+Response Service::handle(const std::string& raw_method, const std::string& path,
                          const std::string& body) {
+  // HEAD is GET without the body (the HTTP layer drops it); OPTIONS names the methods.
+  const std::string method = raw_method == "HEAD" ? "GET" : raw_method;
   try {
     const auto parts = split_path(path);
-    auto allow = [&](const char* allowed) {
-      if (method.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZ") != std::string::npos ||
-          std::string(allowed).find(method) == std::string::npos) {
+    auto allow = [&](const std::string& allowed) {
+      std::string header;
+      bool found = false;
+      for (std::size_t i = 0; i < allowed.size();) {
+        const std::size_t j = std::min(allowed.find(' ', i), allowed.size());
+        const std::string m = allowed.substr(i, j - i);
+        found = found || m == method;
+        header += (header.empty() ? "" : ", ") + m + (m == "GET" ? ", HEAD" : "");
+        i = j + 1;
+      }
+      header += ", OPTIONS";
+      if (method == "OPTIONS") throw HttpError{204, "", header};
+      if (!found) {
         throw HttpError{
-            405, fmt::format("method {} not allowed on {}; allowed: {}", method, path, allowed)};
+            405, fmt::format("method {} not allowed on {}; allowed: {}", raw_method, path, header),
+            header};
       }
     };
     if (parts.size() == 1 && parts[0] == "health") {
@@ -163,7 +180,9 @@ Response Service::handle(const std::string& method, const std::string& path,
     }
     throw HttpError{404, fmt::format("no such resource \"{}\"; see docs/api.md", path)};
   } catch (const HttpError& e) {
-    return error(e.status, e.message);
+    Response r = e.status == 204 ? Response{204, "", ""} : error(e.status, e.message);
+    r.allow = e.allow;
+    return r;
   } catch (const InputError& e) {
     return error(400, e.what());
   } catch (const IoError& e) {

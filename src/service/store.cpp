@@ -1,12 +1,20 @@
 #include "auvplan/service/store.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include "auvplan/model/errors.hpp"
 
 namespace auvplan::service {
 namespace {
+
+// Every message about the store names its file: a server may be given several.
+std::string db_name(sqlite3* db) {
+  const char* name = sqlite3_db_filename(db, "main");
+  return name != nullptr ? name : "?";
+}
 
 // A prepared statement that finalizes itself; every error becomes an IoError.
 class Statement {
@@ -50,7 +58,7 @@ class Statement {
 
  private:
   [[noreturn]] void fail(const char* what) const {
-    throw IoError(fmt::format("database {}: {}", what, sqlite3_errmsg(db_)));
+    throw IoError(fmt::format("database \"{}\": {}: {}", db_name(db_), what, sqlite3_errmsg(db_)));
   }
   sqlite3* db_;
   sqlite3_stmt* stmt_ = nullptr;
@@ -76,7 +84,7 @@ class Transaction {
     if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
       const std::string msg = err != nullptr ? err : "unknown error";
       sqlite3_free(err);
-      throw IoError(fmt::format("database {}: {}", sql, msg));
+      throw IoError(fmt::format("database \"{}\": {}: {}", db_name(db_), sql, msg));
     }
   }
   sqlite3* db_;
@@ -88,6 +96,13 @@ constexpr const char* kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 }  // namespace
 
 Store::Store(const std::string& path) {
+  // Created here, 0600, when missing: SQLite would make it (and then its -wal and -shm,
+  // which take the database's mode) readable by everyone under the usual umask.
+  if (const int fd =
+          ::open(path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC | O_NOFOLLOW, 0600);
+      fd >= 0) {
+    ::close(fd);
+  }
   if (sqlite3_open_v2(path.c_str(), &db_,
                       SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
                       nullptr) != SQLITE_OK) {
@@ -98,10 +113,15 @@ Store::Store(const std::string& path) {
   }
   sqlite3_busy_timeout(db_, 5000);
   try {
+    // SQLite opens a write-protected file read-only without a word; every write would fail.
+    if (sqlite3_db_readonly(db_, "main") == 1) {
+      throw IoError(fmt::format("database \"{}\" is read-only; the service writes to it", path));
+    }
     // WAL with synchronous=FULL: a commit is on disk before sqlite3_step returns.
     exec("PRAGMA journal_mode=WAL");
     exec("PRAGMA synchronous=FULL");
     exec("PRAGMA foreign_keys=ON");
+    check_integrity();
     exec(
         "CREATE TABLE IF NOT EXISTS missions (id INTEGER PRIMARY KEY, name TEXT NOT NULL, "
         "created TEXT NOT NULL, mission_json TEXT NOT NULL, state_json TEXT NOT NULL)");
@@ -114,6 +134,12 @@ Store::Store(const std::string& path) {
         "plan_json TEXT NOT NULL)");
     exec("CREATE INDEX IF NOT EXISTS events_by_mission ON events(mission_id, id)");
     exec("CREATE INDEX IF NOT EXISTS plans_by_mission ON plans(mission_id, id)");
+    // A write that reaches the disk, so that a folder without write access (the -wal file)
+    // or a full disk is refused at start rather than as a 500 on every later request.
+    exec("BEGIN IMMEDIATE");
+    exec("CREATE TABLE auvplan_write_check (x)");
+    exec("DROP TABLE auvplan_write_check");
+    exec("COMMIT");
   } catch (...) {
     sqlite3_close(db_);
     throw;
@@ -122,12 +148,28 @@ Store::Store(const std::string& path) {
 
 Store::~Store() { sqlite3_close(db_); }
 
+void Store::check_integrity() {
+  // quick_check reads every page (not the indexes' contents against the tables): damaged
+  // pages in mid-file otherwise show up only when a query reaches them.
+  Statement st(db_, "PRAGMA quick_check(5)");
+  std::string problems;
+  while (st.step()) {
+    const std::string row = st.text(0);
+    if (row == "ok") return;
+    problems += (problems.empty() ? "" : "; ") + row;
+  }
+  throw IoError(
+      fmt::format("database \"{}\" is damaged (PRAGMA quick_check: {}); restore it "
+                  "from a backup",
+                  db_name(db_), problems.empty() ? "no result" : problems));
+}
+
 void Store::exec(const char* sql) {
   char* err = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
     const std::string msg = err != nullptr ? err : "unknown error";
     sqlite3_free(err);
-    throw IoError(fmt::format("database: {} ({})", msg, sql));
+    throw IoError(fmt::format("database \"{}\": {} ({})", db_name(db_), msg, sql));
   }
 }
 

@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "auvplan/service/store.hpp"
 
@@ -22,11 +23,25 @@ struct ServiceOptions {
   std::string planner = "auto";       ///< default planner (a request may name another)
   std::uint64_t seed = 1;
   int threads = 1;  ///< planner threads per request
+
+  // Access control (docs/api.md): every request but GET /health needs one of these as a
+  // bearer token; none is allowed only on a loopback host.
+  std::vector<std::string> tokens;
+
+  // Limits on a connection; the whole-request deadline runs from a request's first byte to
+  // the end of its body, whatever the pace of the bytes.
+  double request_timeout = 10.0;         ///< seconds for one request's head and body
+  double idle_timeout = 2.0;             ///< seconds to wait for a request's first byte
+  std::size_t max_header_bytes = 16384;  ///< request line and headers together
+  std::size_t max_headers = 64;
+  int workers = 32;   ///< connections served at once
+  int backlog = 256;  ///< connections waiting to be accepted
 };
 
 struct Response {
   int status = 200;
-  std::string body;  ///< JSON
+  std::string body;   ///< JSON
+  std::string allow;  ///< the methods a path takes (405 and OPTIONS), else empty
 };
 
 class Service {

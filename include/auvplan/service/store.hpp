@@ -40,7 +40,8 @@ struct PlanRecord {
 
 class Store {
  public:
-  /// Opens (creating if needed) the database file; IoError when it cannot.
+  /// Opens (creating if needed, mode 0600) the database file; IoError naming the file when it
+  /// cannot, when it is read-only or cannot be written, or when PRAGMA quick_check fails.
   explicit Store(const std::string& path);
   ~Store();
   Store(const Store&) = delete;
@@ -66,6 +67,7 @@ class Store {
 
  private:
   void exec(const char* sql);
+  void check_integrity();
   sqlite3* db_ = nullptr;
   std::mutex mutex_;  // one connection, used by one request at a time
 };
