@@ -23,6 +23,7 @@
 #include "auvplan/model/errors.hpp"
 #include "auvplan/service/access.hpp"
 #include "auvplan/service/service.hpp"
+#include "idle_connections.hpp"
 
 namespace auvplan::service {
 
@@ -67,17 +68,8 @@ class GuardedStream final : public httplib::Stream {
   GuardedStream(int sock, const ServiceOptions& o, const std::atomic<bool>& stopping)
       : sock_(sock), o_(o), stopping_(stopping) {}
 
-  // Waits for the next request's first byte (buffered bytes of a pipelined one count).
-  bool wait_for_request(double seconds) {
-    if (pos_ < len_) return true;
-    const auto until = Clock::now() + seconds_of(seconds);
-    while (!stopping_) {
-      const int r = poll_one(sock_, POLLIN, until);
-      if (r != 0) return r > 0;
-      if (Clock::now() >= until) return false;
-    }
-    return false;
-  }
+  bool has_buffered() const { return pos_ < len_; }
+  bool readable_now() const { return poll_one(sock_, POLLIN, {}) > 0; }
   void begin_request() {
     deadline_ = Clock::now() + seconds_of(o_.request_timeout);
     in_head_ = true;
@@ -125,11 +117,11 @@ class GuardedStream final : public httplib::Stream {
   }
   int socket() const override { return sock_; }
 
- private:
   static std::chrono::nanoseconds seconds_of(double s) {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(s));
   }
 
+ private:
   ssize_t fill() {
     for (;;) {
       if (stopping_) return stop(Cut::Stopping);
@@ -226,10 +218,22 @@ void set_error(httplib::Response& res, int status, const std::string& message) {
 
 class GuardedServer final : public httplib::Server {
  public:
-  explicit GuardedServer(const ServiceOptions& o) : o_(o) {
-    new_task_queue = [n = o.workers] { return new httplib::ThreadPool(static_cast<size_t>(n)); };
+  explicit GuardedServer(const ServiceOptions& o) : o_(o), idle_([this](int fd) { resume(fd); }) {
+    new_task_queue = [this] {
+      pool_ = new httplib::ThreadPool(static_cast<size_t>(o_.workers));
+      return pool_;
+    };
   }
-  void request_stop() { stopping_ = true; }
+  ~GuardedServer() override { request_stop(); }
+  GuardedServer(const GuardedServer&) = delete;
+  GuardedServer& operator=(const GuardedServer&) = delete;
+
+  // Before httplib's stop(): the pool lives until its accept loop ends, so the idle
+  // connections stop handing sockets to it first.
+  void request_stop() {
+    stopping_ = true;
+    idle_.stop();
+  }
   // httplib listens with a backlog of 5; a second listen() on the bound socket resizes it.
   bool resize_backlog() { return ::listen(svr_sock_, o_.backlog) == 0; }
 
@@ -237,23 +241,35 @@ class GuardedServer final : public httplib::Server {
   bool process_and_close_socket(socket_t sock) override {
     int yes = 1;
     ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
+    serve(sock);
+    return true;
+  }
+  void resume(int fd) {
+    pool_->enqueue([this, fd] { serve(fd); });
+  }
+
+  // Serves the requests a connection has ready; one with none pending waits among the idle
+  // connections, not on this worker. Read-ahead bytes (pipelined requests) stay here.
+  void serve(int sock) {
     GuardedStream strm(sock, o_, stopping_);
     current_stream = &strm;
-    bool ret = true;
-    constexpr int kMaxRequestsPerConnection = 1000;
-    for (int count = 0; count < kMaxRequestsPerConnection && !stopping_; ++count) {
-      if (!strm.wait_for_request(o_.idle_timeout)) break;
+    bool idle = false;
+    while (!stopping_) {
+      if (!strm.has_buffered() && !strm.readable_now()) {
+        idle = true;
+        break;
+      }
       strm.begin_request();
       bool closed = false;
-      ret = process_request(strm, count + 1 == kMaxRequestsPerConnection, closed, nullptr);
+      const bool ok = process_request(strm, false, closed, nullptr);
       // A request line cut short is dropped by httplib without a reply: answer it here.
-      if (!ret && strm.cut() != Cut::None) reply_cut(strm);
-      if (!ret || closed || strm.must_close()) break;
+      if (!ok && strm.cut() != Cut::None) reply_cut(strm);
+      if (!ok || closed || strm.must_close()) break;
     }
     current_stream = nullptr;
+    if (idle) return idle_.add(sock, Clock::now() + GuardedStream::seconds_of(o_.idle_timeout));
     ::shutdown(sock, SHUT_RDWR);
     ::close(sock);
-    return ret;
   }
 
   void reply_cut(GuardedStream& strm) const {
@@ -294,6 +310,8 @@ class GuardedServer final : public httplib::Server {
  private:
   const ServiceOptions& o_;
   std::atomic<bool> stopping_{false};
+  httplib::ThreadPool* pool_ = nullptr;  // owned by httplib's accept loop
+  IdleConnections idle_;
 };
 
 std::string lower(std::string s) {

@@ -361,6 +361,26 @@ TEST_F(Limited, SilentConnectionsAreClosedAfterTheIdleTimeout) {
   EXPECT_LT(seconds_since(start), 2.0);
 }
 
+// Silent connections used to hold a worker each until their timeout: 40 of them against 4
+// workers kept every other client waiting for 10 s.
+TEST_F(Hardened, SilentConnectionsDoNotHoldTheWorkers) {
+  ServiceOptions o = small();
+  o.workers = 4;
+  o.idle_timeout = 3.0;
+  start(o);
+  std::vector<std::unique_ptr<RawClient>> silent;
+  for (int k = 0; k < 40; ++k) silent.push_back(std::make_unique<RawClient>(port_));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const auto begin = Clock::now();
+  auto res = client().Get("/health");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 200);
+  EXPECT_LT(seconds_since(begin), 0.5);
+  // A request on one of them is still served.
+  ASSERT_TRUE(silent[7]->send("GET /health HTTP/1.1\r\nConnection: close\r\n\r\n"));
+  EXPECT_EQ(status_of(silent[7]->read_all(1.0)), 200);
+}
+
 // --- small HTTP details -------------------------------------------------------------------------
 
 TEST_F(Limited, HeadAndOptionsAreAnswered) {
