@@ -89,7 +89,8 @@ const CommandRegistration registration{Command{
                      "planning time limit per request, seconds")
           ->check(finite_in(1e-3, 1e7))
           ->capture_default_str();
-      sub.add_option("--max-body", o->max_body, "request body size limit, bytes")
+      sub.add_option("--max-body", o->max_body,
+                     "request body limit, bytes, for every transfer coding (413 above)")
           ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30U))
           ->capture_default_str();
       sub.add_option("--request-timeout", o->request_timeout,
