@@ -112,6 +112,10 @@ const CommandRegistration registration{Command{
       sub.add_option("--workers", o->workers, "connections served at once (worker threads)")
           ->check(CLI::Range(1, 1024))
           ->capture_default_str();
+      sub.add_option("--max-idle-connections", o->max_idle_connections,
+                     "silent connections kept open; beyond it the one idle longest is closed")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{100000}))
+          ->capture_default_str();
       sub.add_option("--backlog", o->backlog, "connections waiting to be accepted")
           ->check(CLI::Range(1, 65535))
           ->capture_default_str();

@@ -218,7 +218,8 @@ void set_error(httplib::Response& res, int status, const std::string& message) {
 
 class GuardedServer final : public httplib::Server {
  public:
-  explicit GuardedServer(const ServiceOptions& o) : o_(o), idle_([this](int fd) { resume(fd); }) {
+  explicit GuardedServer(const ServiceOptions& o)
+      : o_(o), idle_([this](int fd) { resume(fd); }, o.max_idle_connections) {
     new_task_queue = [this] {
       pool_ = new httplib::ThreadPool(static_cast<size_t>(o_.workers));
       return pool_;

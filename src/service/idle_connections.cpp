@@ -17,7 +17,8 @@ void close_socket(int fd) {
 }
 }  // namespace
 
-IdleConnections::IdleConnections(std::function<void(int)> resume) : resume_(std::move(resume)) {
+IdleConnections::IdleConnections(std::function<void(int)> resume, std::size_t max_connections)
+    : resume_(std::move(resume)), max_(std::max<std::size_t>(max_connections, 1)) {
   if (::pipe2(wake_, O_CLOEXEC | O_NONBLOCK) != 0) throw std::runtime_error("pipe2 failed");
   thread_ = std::thread([this] { loop(); });
 }
@@ -37,6 +38,11 @@ void IdleConnections::add(int fd, Clock::time_point until) {
   {
     const std::lock_guard lock(mutex_);
     if (!stopping_) {
+      // The first entry was added first, so it has been idle longest.
+      if (fds_.size() >= max_) {
+        close_socket(fds_.front().first);
+        fds_.erase(fds_.begin());
+      }
       fds_.emplace_back(fd, until);
       wake();
       return;

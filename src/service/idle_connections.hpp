@@ -16,13 +16,14 @@ class IdleConnections {
   using Clock = std::chrono::steady_clock;
   /// `resume` gets a socket with bytes to read (or closed by its peer); it runs on the
   /// watching thread and must only hand the socket on.
-  explicit IdleConnections(std::function<void(int)> resume);
+  IdleConnections(std::function<void(int)> resume, std::size_t max_connections);
   ~IdleConnections();
   IdleConnections(const IdleConnections&) = delete;
   IdleConnections& operator=(const IdleConnections&) = delete;
 
-  /// Watches `fd` until it is readable or `until` passes (then closes it). After stop(),
-  /// closes it at once.
+  /// Watches `fd` until it is readable or `until` passes (then closes it). With
+  /// max_connections watched already, the one idle longest is closed to make room (each
+  /// holds a descriptor). After stop(), closes `fd` at once.
   void add(int fd, Clock::time_point until);
   /// Closes every watched socket and ends the thread; later add() calls close theirs.
   void stop();
@@ -32,6 +33,7 @@ class IdleConnections {
   void wake();
 
   std::function<void(int)> resume_;
+  std::size_t max_;
   std::mutex mutex_;
   std::vector<std::pair<int, Clock::time_point>> fds_;
   bool stopping_ = false;

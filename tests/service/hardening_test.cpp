@@ -381,6 +381,26 @@ TEST_F(Hardened, SilentConnectionsDoNotHoldTheWorkers) {
   EXPECT_EQ(status_of(silent[7]->read_all(1.0)), 200);
 }
 
+TEST_F(Hardened, BeyondTheIdleConnectionLimitTheOldestIsClosed) {
+  ServiceOptions o = small();
+  o.max_idle_connections = 4;
+  o.idle_timeout = 3.0;
+  start(o);
+  std::vector<std::unique_ptr<RawClient>> silent;
+  for (int k = 0; k < 6; ++k) {
+    silent.push_back(std::make_unique<RawClient>(port_));
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
+  // The first two were closed to make room (read_all returns at once on a closed socket).
+  for (int k = 0; k < 2; ++k) {
+    const auto begin = Clock::now();
+    EXPECT_EQ(silent[static_cast<std::size_t>(k)]->read_all(1.0), "");
+    EXPECT_LT(seconds_since(begin), 0.5) << k;
+  }
+  ASSERT_TRUE(silent[5]->send("GET /health HTTP/1.1\r\nConnection: close\r\n\r\n"));
+  EXPECT_EQ(status_of(silent[5]->read_all(1.0)), 200);
+}
+
 // --- small HTTP details -------------------------------------------------------------------------
 
 TEST_F(Limited, HeadAndOptionsAreAnswered) {

@@ -34,8 +34,9 @@ struct ServiceOptions {
   double idle_timeout = 2.0;             ///< seconds to wait for a request's first byte
   std::size_t max_header_bytes = 16384;  ///< request line and headers together
   std::size_t max_headers = 64;
-  int workers = 32;   ///< connections served at once
-  int backlog = 256;  ///< connections waiting to be accepted
+  int workers = 32;                        ///< connections served at once
+  std::size_t max_idle_connections = 512;  ///< silent connections kept open (oldest closed)
+  int backlog = 256;                       ///< connections waiting to be accepted
 };
 
 struct Response {
