@@ -8,7 +8,12 @@ mission: position reports along the current plan, an edge closed now and then, a
 estimate, and explicit re-plan requests. Reports throughput, latency percentiles and the
 error count, stops the server with SIGTERM, and exits 1 if any request failed.
 
+--slow-clients N adds N slow-loris connections for the whole run: each sends a request
+head one byte every 0.5 s and opens a new connection when the server cuts it (the server's
+--request-timeout), so the others' latencies show whether slow clients stall them.
+
   python3 bench/load_test.py --cli build/release/auvplan [--requests 400] [--clients 8]
+                             [--slow-clients 8]
 """
 
 import argparse
@@ -17,6 +22,7 @@ import json
 import os
 import random
 import signal
+import socket
 import subprocess
 import sys
 import tempfile
@@ -99,6 +105,20 @@ def worker(port, mission_id, count, plan_limit, seed, latencies, errors, lock):
             visited.append(body["at"])
 
 
+def slow_client(port, stop, cuts):
+    """Trickles a request head that never ends; reconnects when the server cuts it."""
+    head = b"GET /health HTTP/1.1\r\nHost: x\r\nX-Slow: " + b"z" * 100000
+    while not stop.is_set():
+        try:
+            with socket.create_connection(("127.0.0.1", port), timeout=5) as s:
+                for k in range(len(head)):
+                    if stop.wait(0.5):
+                        return
+                    s.sendall(head[k:k + 1])
+        except OSError:
+            cuts.append(1)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--cli", default=os.environ.get("AUVPLAN_CLI", "build/release/auvplan"))
@@ -107,6 +127,7 @@ def main():
     ap.add_argument("--plan-time-limit", type=float, default=0.05, help="seconds per plan request")
     ap.add_argument("--planner", default="auto")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--slow-clients", type=int, default=0, help="slow-loris connections during the run")
     args = ap.parse_args()
 
     tmp = tempfile.mkdtemp(prefix="auvplan-load-")
@@ -130,12 +151,19 @@ def main():
         threads = [threading.Thread(target=worker, args=(port, ids[k], shares[k], args.plan_time_limit,
                                                          args.seed * 1000 + k, latencies, errors, lock))
                    for k in range(args.clients)]
+        stop_slow, cuts = threading.Event(), []
+        slow = [threading.Thread(target=slow_client, args=(port, stop_slow, cuts), daemon=True)
+                for _ in range(args.slow_clients)]
+        for t in slow:
+            t.start()
+        time.sleep(1.0 if slow else 0.0)  # let them occupy what they can first
         t0 = time.perf_counter()
         for t in threads:
             t.start()
         for t in threads:
             t.join()
         wall = time.perf_counter() - t0
+        stop_slow.set()
     finally:
         server.send_signal(signal.SIGTERM)
         try:
@@ -153,7 +181,8 @@ def main():
         return values[lo] + (values[hi] - values[lo]) * (pos - lo)
 
     print(f"auvplan serve load test: {len(latencies)} requests, {args.clients} clients, "
-          f"planner {args.planner}, plan time limit {args.plan_time_limit} s, G2-size missions")
+          f"planner {args.planner}, plan time limit {args.plan_time_limit} s, G2-size missions"
+          + (f", {args.slow_clients} slow clients (cut {len(cuts)} times)" if args.slow_clients else ""))
     print(f"{'requests':<10} {'count':>6} {'p50 ms':>8} {'p99 ms':>8} {'max ms':>8}")
     for kind in ("plan", "event", "all"):
         v = [dt * 1e3 for k, dt in latencies if kind == "all" or k == kind]
