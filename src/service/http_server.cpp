@@ -347,6 +347,12 @@ int precheck(const ServiceOptions& o, const httplib::Request& req, httplib::Resp
       set_error(res, 400, "Content-Length must be one decimal number");
       return 400;
     }
+    // Refused before reading, not after httplib has read the declared bytes to skip them.
+    if (length.size() > 19 || std::stoull(length) > o.max_body) {
+      set_error(res, 413,
+                fmt::format("request body larger than the limit of {} bytes", o.max_body));
+      return 413;
+    }
   }
   if (req.has_header("Transfer-Encoding")) {
     // Anything but plain chunked would be read to the end of the connection; both framings
@@ -393,6 +399,9 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
   svr.set_payload_max_length(o.max_body);
   svr.set_tcp_nodelay(true);
   svr.set_read_timeout(1, 0);  // recv() runs only after poll() said there are bytes
+  // What the Keep-Alive header advertises: no longer than the idle timeout really is.
+  svr.set_keep_alive_timeout(std::max<time_t>(1, static_cast<time_t>(o.idle_timeout)));
+  svr.set_keep_alive_max_count(1000);
   // httplib sets SO_REUSEPORT, which let a second `serve` share the port (and the clients)
   // with its own cached live states; SO_REUSEADDR alone still allows a quick restart.
   svr.set_socket_options([](socket_t sock) {

@@ -280,6 +280,17 @@ TEST_F(Limited, AChunkedBodyOverTheLimitIs413AndNotStored) {
   EXPECT_EQ(missions(), 1U);
 }
 
+TEST_F(Limited, ADeclaredLengthOverTheLimitIsRefusedBeforeTheBodyIsSent) {
+  RawClient c(port_);
+  ASSERT_TRUE(
+      c.send("POST /missions HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+             "Content-Length: 100000000\r\n\r\n"));
+  ASSERT_TRUE(c.readable_within(500)) << "no reply before the body";
+  const std::string reply = c.read_all(0.5);
+  EXPECT_EQ(status_of(reply), 413) << reply;
+  EXPECT_NE(reply.find("Connection: close"), std::string::npos) << reply;
+}
+
 TEST_F(Limited, ChunkFramingWithoutEndIsCutAtTheWireBound) {
   // A chunk-size line that never ends: httplib buffers it whole; the wire bound stops it.
   RawClient c(port_);
