@@ -119,6 +119,13 @@ const CommandRegistration registration{Command{
       sub.add_option("--backlog", o->backlog, "connections waiting to be accepted")
           ->check(CLI::Range(1, 65535))
           ->capture_default_str();
+      sub.add_option_function<double>(
+             "--memory-budget",
+             [o](double mb) { o->memory_budget = static_cast<std::size_t>(mb * 1e6); },
+             "MB of missions kept loaded while not in use (28 bytes per ordered pair of "
+             "waypoints); beyond it the least recently used are reloaded from the db on demand")
+          ->check(finite_in(0, 1e9))
+          ->default_str("1000");
       sub.add_option("--planner", o->planner, "default planner for re-planning")
           ->capture_default_str();
       sub.add_option("--seed", o->seed, "default planner seed")

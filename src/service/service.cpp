@@ -1,8 +1,10 @@
 #include "auvplan/service/service.hpp"
 
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <algorithm>
+#include <atomic>
 #include <charconv>
 #include <new>
 #include <nlohmann/json.hpp>
@@ -79,6 +81,8 @@ json parse_body(const std::string& body, const std::string& source) {
 struct Service::Live {
   std::mutex mutex;
   bool loaded = false;
+  std::atomic<std::size_t> bytes{0};  // the mission's matrices once loaded (set under mutex)
+  std::uint64_t last_used = 0;        // under live_mutex_
   std::shared_ptr<const Mission> mission;
   MissionState state;
   std::optional<Route> plan;
@@ -100,16 +104,59 @@ Service::Service(ServiceOptions options) : options_(checked(options)), store_(op
 Service::~Service() = default;
 
 std::shared_ptr<Service::Live> Service::live(std::int64_t id) {
+  std::shared_ptr<Live> entry;
   {
     const std::lock_guard lock(live_mutex_);
-    if (const auto it = live_.find(id); it != live_.end()) return it->second;
+    if (const auto it = live_.find(id); it != live_.end()) entry = it->second;
   }
   // Only missions that exist get an entry, so unknown ids cannot grow the map.
-  if (!store_.mission(id)) throw HttpError{404, fmt::format("no mission {}", id)};
+  if (!entry && !store_.mission(id)) throw HttpError{404, fmt::format("no mission {}", id)};
   const std::lock_guard lock(live_mutex_);
   auto& slot = live_[id];
-  if (!slot) slot = std::make_shared<Live>();
-  return slot;
+  if (!slot) slot = entry ? entry : std::make_shared<Live>();
+  slot->last_used = ++use_clock_;
+  entry = slot;
+  evict_over_budget();
+  return entry;
+}
+
+// Drops the least recently used missions nobody is using until the loaded ones fit the
+// budget; a dropped mission is loaded again from the store on its next request. An entry
+// only the map holds cannot be reached but through live_mutex_, so two requests never work
+// on two copies of one mission.
+void Service::evict_over_budget() {
+  bool evicted = false;
+  // The freed matrices go back to the kernel: `serve` keeps freed memory in the heap
+  // (retain_freed_memory) and each worker thread has its own malloc arena, so without a
+  // trim every arena would keep its own peak. Evictions are rare (only over the budget).
+  struct Trim {
+    const bool& evicted;
+    ~Trim() {
+      if (evicted) malloc_trim(0);
+    }
+  } trim{evicted};
+  std::size_t total = 0;
+  for (const auto& [id, e] : live_) total += e->bytes;
+  while (total > options_.memory_budget) {
+    auto victim = live_.end();
+    for (auto it = live_.begin(); it != live_.end(); ++it) {
+      if (it->second.use_count() == 1 && it->second->bytes > 0 &&
+          (victim == live_.end() || it->second->last_used < victim->second->last_used)) {
+        victim = it;
+      }
+    }
+    if (victim == live_.end()) return;  // all in use: over budget until they finish
+    total -= victim->second->bytes;
+    live_.erase(victim);
+    evicted = true;
+  }
+}
+
+std::size_t Service::loaded_missions() {
+  const std::lock_guard lock(live_mutex_);
+  std::size_t n = 0;
+  for (const auto& [id, e] : live_) n += e->bytes > 0 ? 1 : 0;
+  return n;
 }
 
 // Loads a mission's live state from the store on first use (also after a restart).
@@ -123,6 +170,11 @@ void Service::load(Live& entry, std::int64_t id) {
     entry.plan = route_from_json(json::parse(p->plan_json)["plan"], *entry.mission, "stored plan");
   }
   entry.loaded = true;
+  const double n = static_cast<double>(entry.mission->size());
+  entry.bytes = static_cast<std::size_t>(kMatrixBytesPerPair * n * n) + 1;
+  // Room for this one is made now, not at the next request.
+  const std::lock_guard lock(live_mutex_);
+  evict_over_budget();
 }
 
 Response Service::handle(const std::string& raw_method, const std::string& path,

@@ -491,6 +491,40 @@ TEST_F(Limited, TheDatabaseAndItsWalAreOwnerOnly) {
   }
 }
 
+// --- memory
+// ---------------------------------------------------------------------------------------
+
+// Loaded missions were never dropped (three 5000-waypoint missions held 3.17 GB). With a
+// budget of one square (4 waypoints: 448 bytes), the one used least recently is dropped and
+// reloaded from the store, its state intact.
+TEST(ServiceBudget, MissionsBeyondTheBudgetAreDroppedAndReloadedOnDemand) {
+  const fs::path dir = temp_dir();
+  ServiceOptions o;
+  o.db = (dir / "s.db").string();
+  o.planner = "repair";
+  o.plan_time_limit = 0.1;
+  o.memory_budget = 500;
+  Service service(o);
+  for (int k = 0; k < 3; ++k)
+    ASSERT_EQ(service.handle("POST", "/missions", square_json()).status, 201);
+  ASSERT_EQ(
+      service
+          .handle("POST", "/missions/1/events", R"({"type": "position", "at": "B", "elapsed": 90})")
+          .status,
+      201);
+  EXPECT_EQ(service.loaded_missions(), 1U);
+  ASSERT_EQ(service.handle("POST", "/missions/2/plan", "").status, 200);
+  ASSERT_EQ(service.handle("POST", "/missions/3/plan", "").status, 200);
+  EXPECT_EQ(service.loaded_missions(), 1U);
+  // Mission 1 comes back from the store: B visited at 90 s, so time cannot go back.
+  const Response back =
+      service.handle("POST", "/missions/1/events", R"({"type": "time", "elapsed": 10})");
+  EXPECT_EQ(back.status, 400) << back.body;
+  EXPECT_NE(back.body.find("time goes forward"), std::string::npos) << back.body;
+  EXPECT_EQ(service.loaded_missions(), 1U);
+  fs::remove_all(dir);
+}
+
 // --- the database at start
 // -------------------------------------------------------------------------
 

@@ -23,6 +23,9 @@ struct ServiceOptions {
   std::string planner = "auto";       ///< default planner (a request may name another)
   std::uint64_t seed = 1;
   int threads = 1;  ///< planner threads per request
+  /// Missions kept loaded (their matrices, kMatrixBytesPerPair per ordered waypoint pair)
+  /// while not in use; beyond it the least recently used are dropped and reloaded on demand.
+  std::size_t memory_budget = 1000000000;
 
   // Access control (docs/api.md): every request but GET /health needs one of these as a
   // bearer token; none is allowed only on a loopback host.
@@ -57,11 +60,14 @@ class Service {
   Response handle(const std::string& method, const std::string& path, const std::string& body);
 
   const ServiceOptions& options() const noexcept { return options_; }
+  /// Missions loaded in memory now (at most the budget's worth, plus those in use).
+  std::size_t loaded_missions();
 
  private:
   struct Live;
   std::shared_ptr<Live> live(std::int64_t id);
   void load(Live& entry, std::int64_t id);
+  void evict_over_budget();
   Response create_mission(const std::string& body);
   Response list_missions();
   Response get_mission(std::int64_t id);
@@ -74,6 +80,7 @@ class Service {
   Store store_;
   std::mutex live_mutex_;
   std::map<std::int64_t, std::shared_ptr<Live>> live_;
+  std::uint64_t use_clock_ = 0;  // under live_mutex_
 };
 
 /// The service on a TCP socket.
