@@ -18,6 +18,7 @@
 #include <atomic>
 #include <cctype>
 #include <chrono>
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "auvplan/model/errors.hpp"
@@ -216,12 +217,29 @@ void set_error(httplib::Response& res, int status, const std::string& message) {
   res.set_content(error_body(message), "application/json");
 }
 
+// httplib's pool, stopping the hand-offs from the idle connections first: the accept loop
+// deletes its pool when it ends, also on an accept() error, without a stop().
+class Pool final : public httplib::TaskQueue {
+ public:
+  Pool(std::size_t n, std::function<void()> before_shutdown)
+      : pool_(n), before_shutdown_(std::move(before_shutdown)) {}
+  void enqueue(std::function<void()> fn) override { pool_.enqueue(std::move(fn)); }
+  void shutdown() override {
+    before_shutdown_();
+    pool_.shutdown();
+  }
+
+ private:
+  httplib::ThreadPool pool_;
+  std::function<void()> before_shutdown_;
+};
+
 class GuardedServer final : public httplib::Server {
  public:
   explicit GuardedServer(const ServiceOptions& o)
       : o_(o), idle_([this](int fd) { resume(fd); }, o.max_idle_connections) {
     new_task_queue = [this] {
-      pool_ = new httplib::ThreadPool(static_cast<size_t>(o_.workers));
+      pool_ = new Pool(static_cast<size_t>(o_.workers), [this] { request_stop(); });
       return pool_;
     };
   }
@@ -311,7 +329,7 @@ class GuardedServer final : public httplib::Server {
  private:
   const ServiceOptions& o_;
   std::atomic<bool> stopping_{false};
-  httplib::ThreadPool* pool_ = nullptr;  // owned by httplib's accept loop
+  Pool* pool_ = nullptr;  // owned by httplib's accept loop
   IdleConnections idle_;
 };
 
