@@ -10,6 +10,7 @@
 #include <httplib.h>
 #include <netinet/in.h>
 #include <poll.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
@@ -605,6 +606,8 @@ TEST(StoreAtStart, AReadOnlyDatabaseIsRefused) {
 // --- the CLI
 // ---------------------------------------------------------------------------------------
 
+// Runs the CLI with its stderr captured; a run that has not ended within 5 s (a server
+// that started when it should have refused) is killed and counts as -1.
 int run_cli(std::vector<std::string> args, std::string* err = nullptr) {
   args.insert(args.begin(), AUVPLAN_CLI);
   int pipe_fd[2];
@@ -620,16 +623,32 @@ int run_cli(std::vector<std::string> args, std::string* err = nullptr) {
   const int rc = posix_spawn(&pid, AUVPLAN_CLI, &fa, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
   ::close(pipe_fd[1]);
+  if (rc != 0) {
+    ::close(pipe_fd[0]);
+    return -1;
+  }
   std::string text;
   char buffer[1024];
-  for (ssize_t k; (k = ::read(pipe_fd[0], buffer, sizeof buffer)) > 0;)
+  int status = 0;
+  bool ended = false;
+  const auto start = Clock::now();
+  while (!ended && seconds_since(start) < 5.0) {
+    pollfd p{pipe_fd[0], POLLIN, 0};
+    if (::poll(&p, 1, 50) > 0) {
+      const ssize_t k = ::read(pipe_fd[0], buffer, sizeof buffer);
+      if (k > 0) text.append(buffer, static_cast<std::size_t>(k));
+    }
+    ended = ::waitpid(pid, &status, WNOHANG) == pid;
+  }
+  if (!ended) {
+    ::kill(pid, SIGKILL);
+    ::waitpid(pid, &status, 0);
+  }
+  for (ssize_t k; ended && (k = ::read(pipe_fd[0], buffer, sizeof buffer)) > 0;)
     text.append(buffer, static_cast<std::size_t>(k));
   ::close(pipe_fd[0]);
-  if (rc != 0) return -1;
-  int status = 0;
-  ::waitpid(pid, &status, 0);
   if (err != nullptr) *err = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return ended && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
 TEST(ServeCli, RefusesANonLoopbackHostWithoutTokensAndAnOpenTokenFile) {
