@@ -501,6 +501,10 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
     }
     res.set_content(error_body(message), "application/json");
   });
+  // httplib adds "Content-Length: 0" to every empty reply; a 204 must carry none (RFC 9110).
+  svr.set_post_routing_handler([](const httplib::Request&, httplib::Response& res) {
+    if (res.status == 204) res.headers.erase("Content-Length");
+  });
   svr.set_exception_handler(
       [](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
         std::string message = "internal error";

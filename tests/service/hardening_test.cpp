@@ -424,6 +424,7 @@ TEST_F(Limited, HeadAndOptionsAreAnswered) {
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 204);
   EXPECT_EQ(res->get_header_value("Allow"), "GET, HEAD, POST, OPTIONS");
+  EXPECT_FALSE(res->has_header("Content-Length"));
   res = client().Delete("/missions");
   ASSERT_TRUE(res);
   EXPECT_EQ(res->status, 405);
