@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 #include "auvplan/service/store.hpp"
 
@@ -22,11 +23,29 @@ struct ServiceOptions {
   std::string planner = "auto";       ///< default planner (a request may name another)
   std::uint64_t seed = 1;
   int threads = 1;  ///< planner threads per request
+  /// Missions kept loaded (their matrices, kMatrixBytesPerPair per ordered waypoint pair)
+  /// while not in use; beyond it the least recently used are dropped and reloaded on demand.
+  std::size_t memory_budget = 1000000000;
+
+  // Access control (docs/api.md): every request but GET /health needs one of these as a
+  // bearer token; none is allowed only on a loopback host.
+  std::vector<std::string> tokens;
+
+  // Limits on a connection; the whole-request deadline runs from a request's first byte to
+  // the end of its body, whatever the pace of the bytes.
+  double request_timeout = 10.0;         ///< seconds for one request's head and body
+  double idle_timeout = 2.0;             ///< seconds to wait for a request's first byte
+  std::size_t max_header_bytes = 16384;  ///< request line and headers together
+  std::size_t max_headers = 64;
+  int workers = 32;                        ///< connections served at once
+  std::size_t max_idle_connections = 512;  ///< silent connections kept open (oldest closed)
+  int backlog = 256;                       ///< connections waiting to be accepted
 };
 
 struct Response {
   int status = 200;
-  std::string body;  ///< JSON
+  std::string body;   ///< JSON
+  std::string allow;  ///< the methods a path takes (405 and OPTIONS), else empty
 };
 
 class Service {
@@ -41,11 +60,14 @@ class Service {
   Response handle(const std::string& method, const std::string& path, const std::string& body);
 
   const ServiceOptions& options() const noexcept { return options_; }
+  /// Missions loaded in memory now (at most the budget's worth, plus those in use).
+  std::size_t loaded_missions();
 
  private:
   struct Live;
   std::shared_ptr<Live> live(std::int64_t id);
   void load(Live& entry, std::int64_t id);
+  void evict_over_budget();
   Response create_mission(const std::string& body);
   Response list_missions();
   Response get_mission(std::int64_t id);
@@ -58,6 +80,7 @@ class Service {
   Store store_;
   std::mutex live_mutex_;
   std::map<std::int64_t, std::shared_ptr<Live>> live_;
+  std::uint64_t use_clock_ = 0;  // under live_mutex_
 };
 
 /// The service on a TCP socket.
