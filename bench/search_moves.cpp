@@ -9,12 +9,12 @@
 
 #include "auvplan/model/mission.hpp"
 #include "auvplan/model/rng.hpp"
+#include "paper_missions.hpp"
 #include "planners/search/leg_table.hpp"
 #include "planners/search/local_search.hpp"
 #include "planners/search/moves.hpp"
 #include "planners/search/neighbours.hpp"
 #include "planners/search/search_route.hpp"
-#include "paper_missions.hpp"
 
 namespace {
 
