@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages auvplan builds and tests against, only if missing.
 # Idempotent: a machine that has them all runs no apt-get at all.
+#   --fuzz   also clang and libFuzzer (libclang-rt-14-dev), for `make fuzz` only
 set -euo pipefail
 
 packages=(
@@ -12,6 +13,12 @@ packages=(
   libcpp-httplib-dev libsqlite3-dev
   python3 curl
 )
+for arg in "$@"; do
+  case "$arg" in
+    --fuzz) packages+=(clang libclang-rt-14-dev) ;;
+    *) echo "install-deps: unknown option $arg (known: --fuzz)" >&2; exit 2 ;;
+  esac
+done
 
 missing=()
 for p in "${packages[@]}"; do
