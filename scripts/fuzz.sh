@@ -23,17 +23,17 @@ declare -A seeds=(
   [event_json]="fuzz/seeds/event"
   [oplib]="tests/data/good tests/data/oplib-bad"
   [tsiligirides]="examples/tsiligirides"
-  [netcdf]="examples/ocean tests/data/fuzz-findings"
+  [netcdf]="examples/ocean"
 )
-# libnetcdf sizes a classic file's names from the header before it checks them against the
-# file: a 6 KB header asks calloc for 3.4 GB, which the kernel hands out untouched (solve
-# exits 2, 25 MB resident; under ulimit -v, libnetcdf's "Memory allocation failure", exit 2).
-# libFuzzer's malloc limit would report every such header as an out-of-memory, so for this
-# harness only a single allocation may be as large as it likes; a refused one is NULL (for
-# libnetcdf, an error it handles; in our code, std::bad_alloc, which escapes as a finding)
-# and -rss_limit_mb still bounds what is really used.
-declare -A extra_flags=([netcdf]="-malloc_limit_mb=1048576")
-declare -A extra_asan=([netcdf]=":allocator_may_return_null=1")
+# libnetcdf sizes a classic file's names and lists from the header before it checks them
+# against the file: a 6 KB header asks calloc for gigabytes, which the kernel hands out
+# untouched (solve exits 2, 25 MB resident; under ulimit -v, libnetcdf's "Memory
+# allocation failure", exit 2). Under ASan such a block is touched (its shadow is poisoned)
+# and libFuzzer reports an out-of-memory or a timeout. For this harness ASan refuses any
+# single allocation above 256 MB (twice the largest grid read, kMaxGridCells doubles)
+# with NULL instead: libnetcdf turns it into an error, and in
+# our code operator new throws std::bad_alloc, which escapes as a finding.
+declare -A extra_asan=([netcdf]=":allocator_may_return_null=1:max_allocation_size_mb=256")
 order=(mission_json load_mission route_json state_json event_json oplib tsiligirides netcdf)
 targets=(${FUZZ_TARGETS:-${order[@]}})
 
@@ -60,7 +60,7 @@ for name in "${targets[@]}"; do
   for d in ${seeds[$name]}; do seed_dirs+=("$root/$d"); done
   echo "fuzz: $name for ${seconds}s (log $log)"
   ASAN_OPTIONS="$ASAN_OPTIONS${extra_asan[$name]:-}" \
-  nice -n "$nice_level" "$bin" ${extra_flags[$name]:-} -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  nice -n "$nice_level" "$bin" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts/" "$corpus" "${seed_dirs[@]}" \
     >"$log" 2>&1
   rc=$?
