@@ -29,6 +29,7 @@
 #include "auvplan/service/service.hpp"
 #include "auvplan/service/store.hpp"
 #include "replan/fixtures.hpp"
+#include "support/child_process.hpp"
 
 extern char** environ;
 
@@ -575,30 +576,16 @@ TEST(StoreAtStart, AReadOnlyDatabaseIsRefused) {
   const std::string db = (dir / "s.db").string();
   { Store s(db); }
   ::chmod(db.c_str(), 0444);
-  int pipe_fd[2];
-  ASSERT_EQ(::pipe(pipe_fd), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::close(pipe_fd[0]);
+  const auto child = test::run_in_child([&] {
     if (::geteuid() == 0) {
       (void)!::chown(dir.c_str(), 65534, 65534);
       (void)!::chown(db.c_str(), 65534, 65534);
       if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(3);
     }
-    const std::string e = store_error(db);
-    (void)!::write(pipe_fd[1], e.data(), e.size());
-    ::_exit(0);
-  }
-  ::close(pipe_fd[1]);
-  std::string got;
-  char buffer[1024];
-  for (ssize_t k; (k = ::read(pipe_fd[0], buffer, sizeof buffer)) > 0;)
-    got.append(buffer, static_cast<std::size_t>(k));
-  ::close(pipe_fd[0]);
-  int status = 0;
-  ::waitpid(child, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << status;
+    return store_error(db);
+  });
+  ASSERT_TRUE(child.exited && child.exit_code == 0) << child.exit_code << " " << child.signal;
+  const std::string& got = child.output;
   EXPECT_NE(got.find("read-only"), std::string::npos) << got;
   EXPECT_NE(got.find(db), std::string::npos) << got;
   fs::remove_all(dir);

@@ -28,6 +28,7 @@
 #include "auvplan/io/route_json.hpp"
 #include "auvplan/model/errors.hpp"
 #include "replan/fixtures.hpp"
+#include "support/child_process.hpp"
 
 extern char** environ;
 
@@ -307,42 +308,24 @@ TEST(ServiceMemory, AMissionTooLargeForTheMemoryIs503AndTheServiceGoesOn) {
   for (int i = 1; i <= n; ++i)
     body += fmt::format("{}{{\"from\": {}, \"to\": {}}}", i > 1 ? "," : "", i, i % n + 1);
   body += "]}";
-  int pipe_fd[2];
-  ASSERT_EQ(::pipe(pipe_fd), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    ::close(pipe_fd[0]);
-    std::string out = "-1 -1";
-    try {
-      ServiceOptions o;
-      o.db = (dir / "service.db").string();
-      o.max_body = 1 << 20;
-      o.planner = "repair";
-      Service service(o);
-      long pages = 0;
-      std::ifstream("/proc/self/statm") >> pages;
-      const rlim_t held = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
-      const rlimit cap{held + (200U << 20), held + (200U << 20)};
-      ::setrlimit(RLIMIT_AS, &cap);
-      const Response big = service.handle("POST", "/missions", body);
-      const Response small = service.handle("POST", "/missions", square_json());
-      out = fmt::format("{} {} {}", big.status, small.status, big.body);
-    } catch (...) {
-    }
-    (void)!::write(pipe_fd[1], out.data(), out.size());
-    ::_exit(0);
-  }
-  ::close(pipe_fd[1]);
-  std::string got;
-  char buffer[1024];
-  for (ssize_t k; (k = ::read(pipe_fd[0], buffer, sizeof buffer)) > 0;)
-    got.append(buffer, static_cast<std::size_t>(k));
-  ::close(pipe_fd[0]);
-  int status = 0;
-  ::waitpid(child, &status, 0);
+  const auto child = test::run_in_child([&] {
+    ServiceOptions o;
+    o.db = (dir / "service.db").string();
+    o.max_body = 1 << 20;
+    o.planner = "repair";
+    Service service(o);
+    long pages = 0;
+    std::ifstream("/proc/self/statm") >> pages;
+    const rlim_t held = static_cast<rlim_t>(pages) * static_cast<rlim_t>(::sysconf(_SC_PAGESIZE));
+    const rlimit cap{held + (200U << 20), held + (200U << 20)};
+    ::setrlimit(RLIMIT_AS, &cap);
+    const Response big = service.handle("POST", "/missions", body);
+    const Response small = service.handle("POST", "/missions", square_json());
+    return fmt::format("{} {} {}", big.status, small.status, big.body);
+  });
   fs::remove_all(dir);
-  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_TRUE(child.exited && child.exit_code == 0) << child.output;
+  const std::string& got = child.output;
   std::istringstream in(got);
   int big = 0, small = 0;
   in >> big >> small;
