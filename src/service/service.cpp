@@ -84,9 +84,35 @@ struct Service::Live {
   std::atomic<std::size_t> bytes{0};  // the mission's matrices once loaded (set under mutex)
   std::uint64_t last_used = 0;        // under live_mutex_
   std::shared_ptr<const Mission> mission;
-  MissionState state;
+  struct State {
+    MissionState state;
+    std::int64_t event_id = 0;  // the last event it includes (0: none)
+  };
+  // Replaced, never changed in place (under mutex, and the pointer under state_mutex too),
+  // so that a read of the state does not wait for a plan running on the mission.
+  std::shared_ptr<const State> state;
+  std::mutex state_mutex;
   std::optional<Route> plan;
+  // What was posted since the stored snapshot (under mutex), for snapshot_due.
+  std::size_t snapshot_bytes = 0;
+  std::size_t events_since_snapshot = 0;
+  std::size_t event_bytes_since_snapshot = 0;
+
+  std::shared_ptr<const State> current_state() {
+    const std::lock_guard lock(state_mutex);
+    return state;
+  }
+  void publish(MissionState next, std::int64_t event_id) {
+    auto p = std::make_shared<const State>(State{std::move(next), event_id});
+    const std::lock_guard lock(state_mutex);
+    state = std::move(p);
+  }
 };
+
+bool snapshot_due(std::size_t events_since, std::size_t event_bytes_since,
+                  std::size_t snapshot_bytes) {
+  return events_since >= kSnapshotMinEvents && event_bytes_since >= snapshot_bytes;
+}
 
 namespace {
 
@@ -159,13 +185,28 @@ std::size_t Service::loaded_missions() {
   return n;
 }
 
-// Loads a mission's live state from the store on first use (also after a restart).
+// Loads a mission's live state from the store on first use (also after a restart or an
+// eviction): its snapshot, then the events after it through apply_event, as post_event
+// applied them, so the state rebuilt is the state that was live.
 void Service::load(Live& entry, std::int64_t id) {
   if (entry.loaded) return;
   const auto rec = store_.mission(id);
   if (!rec) throw HttpError{404, fmt::format("no mission {}", id)};
   entry.mission = build_mission(rec->mission_json, fmt::format("mission {}", id));
-  entry.state = state_from_json(json::parse(rec->state_json), "stored state");
+  MissionState state = state_from_json(json::parse(rec->state_json), "stored state");
+  std::int64_t event_id = rec->state_event_id;
+  entry.snapshot_bytes = rec->state_json.size();
+  entry.events_since_snapshot = 0;
+  entry.event_bytes_since_snapshot = 0;
+  for (const auto& e : store_.events(id, rec->state_event_id)) {
+    const std::string source = fmt::format("stored event {}", e.id);
+    state.source = "request body";
+    apply_event(state, event_from_json(json::parse(e.event_json), source), *entry.mission, source);
+    event_id = e.id;
+    ++entry.events_since_snapshot;
+    entry.event_bytes_since_snapshot += e.event_json.size();
+  }
+  entry.publish(std::move(state), event_id);
   if (const auto p = store_.current_plan(id)) {
     entry.plan = route_from_json(json::parse(p->plan_json)["plan"], *entry.mission, "stored plan");
   }
@@ -226,6 +267,10 @@ Response Service::handle(const std::string& raw_method, const std::string& path,
       if (method == "GET") return history(id);
       return post_event(id, body);
     }
+    if (parts.size() == 3 && parts[2] == "state") {
+      allow("GET");
+      return get_state(id);
+    }
     if (parts.size() == 3 && parts[2] == "history") {
       allow("GET");
       return history(id);
@@ -277,16 +322,46 @@ Response Service::list_missions() {
   return reply(200, json{{"missions", out}});
 }
 
+// The state as of the mission's last event: the live one when the mission is loaded, the
+// stored snapshot when it is current, else the mission is loaded (snapshot + later events).
+std::pair<std::int64_t, json> Service::state_of(std::int64_t id, const MissionRecord& rec) {
+  std::shared_ptr<Live> entry;
+  {
+    const std::lock_guard lock(live_mutex_);
+    if (const auto it = live_.find(id); it != live_.end()) entry = it->second;
+  }
+  if (const auto current = entry ? entry->current_state() : nullptr) {
+    return {current->event_id, state_to_json(current->state)};
+  }
+  // Without building the mission's matrices when the snapshot is all there is.
+  if (rec.state_event_id == rec.last_event_id) {
+    return {rec.state_event_id, json::parse(rec.state_json)};
+  }
+  entry = live(id);
+  const std::lock_guard lock(entry->mutex);
+  load(*entry, id);
+  const auto current = entry->current_state();
+  return {current->event_id, state_to_json(current->state)};
+}
+
 Response Service::get_mission(std::int64_t id) {
   const auto m = store_.mission(id);
   if (!m) throw HttpError{404, fmt::format("no mission {}", id)};
+  auto [event_id, state] = state_of(id, *m);
   return reply(200, json{{"id", m->id},
                          {"name", m->name},
                          {"created", m->created},
                          {"events", m->events},
                          {"plans", m->plans},
-                         {"state", json::parse(m->state_json)},
+                         {"state", std::move(state)},
                          {"mission", json::parse(m->mission_json)}});
+}
+
+Response Service::get_state(std::int64_t id) {
+  const auto m = store_.mission(id);
+  if (!m) throw HttpError{404, fmt::format("no mission {}", id)};
+  auto [event_id, state] = state_of(id, *m);
+  return reply(200, json{{"mission", id}, {"event_id", event_id}, {"state", std::move(state)}});
 }
 
 namespace {
@@ -345,6 +420,26 @@ PlanRequest parse_plan_request(const json& doc, const ServiceOptions& o,
 
 namespace {
 
+// What an event reply says of the state: a fixed number of fields, whatever the history
+// (the whole state is at GET /missions/{id}/state).
+json state_summary(const MissionState& s, const Mission& mission) {
+  json out = {{"elapsed", s.elapsed}};
+  if (s.at) out["at"] = *s.at;
+  if (s.on_edge) {
+    out["on_edge"] = {
+        {"from", s.on_edge->from}, {"to", s.on_edge->to}, {"fraction", s.on_edge->fraction}};
+  }
+  const double budget = s.time_available.value_or(mission.spec().time_available);
+  out["time_available"] = budget;
+  out["time_left"] = s.time_remaining.value_or(budget - s.elapsed);
+  if (s.destination) out["destination"] = *s.destination;
+  out["counts"] = {{"visited", s.visited.size()},     {"done", s.done.size()},
+                   {"cancelled", s.cancelled.size()}, {"added", s.added.size()},
+                   {"changed", s.changed.size()},     {"closed", s.closed.size()},
+                   {"slower", s.slower.size()}};
+  return out;
+}
+
 json run_replan(const Mission& mission, const MissionState& state,
                 const std::optional<Route>& previous, const PlanRequest& req, int threads) {
   ReplanOptions ro;
@@ -366,7 +461,8 @@ Response Service::plan(std::int64_t id, const std::string& body) {
   load(*entry, id);
   const json doc = body.empty() ? json() : parse_body(body, "request body");
   const PlanRequest req = parse_plan_request(doc, options_, "request body");
-  const json plan = run_replan(*entry->mission, entry->state, entry->plan, req, options_.threads);
+  const json plan =
+      run_replan(*entry->mission, entry->state->state, entry->plan, req, options_.threads);
   const std::int64_t plan_id = store_.add_plan(id, json{{"plan", plan}}.dump());
   entry->plan = route_from_json(plan, *entry->mission, "plan");
   return reply(200, json{{"mission", id}, {"plan_id", plan_id}, {"plan", plan}});
@@ -387,7 +483,8 @@ Response Service::post_event(std::int64_t id, const std::string& body) {
     do_plan = doc["replan"].get<bool>();
     event.erase("replan");
   }
-  MissionState next = entry->state;
+  // A copy: a refused event leaves the state as it was.
+  MissionState next = entry->state->state;
   next.source = "request body";
   apply_event(next, event_from_json(event, "request body"), *entry->mission, "request body");
   // Resolving checks every id of the new state against the mission before anything is stored.
@@ -399,12 +496,29 @@ Response Service::post_event(std::int64_t id, const std::string& body) {
   } else {
     resolve_state(*entry->mission, next, entry->plan);
   }
+  // The event is stored as posted (less "replan"); the state only as a snapshot now and then.
+  const std::string event_text = event.dump();
+  const std::size_t events_since = entry->events_since_snapshot + 1;
+  const std::size_t bytes_since = entry->event_bytes_since_snapshot + event_text.size();
+  std::optional<std::string> snapshot;
+  if (snapshot_due(events_since, bytes_since, entry->snapshot_bytes)) {
+    snapshot = state_to_json(next).dump();
+  }
   const auto [event_id, plan_id] = store_.add_event(
-      id, event.dump(), state_to_json(next).dump(),
+      id, event_text, snapshot,
       plan ? std::optional<std::string>(json{{"plan", *plan}}.dump()) : std::nullopt);
-  entry->state = std::move(next);
+  if (snapshot) {
+    entry->snapshot_bytes = snapshot->size();
+    entry->events_since_snapshot = 0;
+    entry->event_bytes_since_snapshot = 0;
+  } else {
+    entry->events_since_snapshot = events_since;
+    entry->event_bytes_since_snapshot = bytes_since;
+  }
+  json out = {
+      {"mission", id}, {"event_id", event_id}, {"summary", state_summary(next, *entry->mission)}};
+  entry->publish(std::move(next), event_id);
   if (plan) entry->plan = route_from_json(*plan, *entry->mission, "plan");
-  json out = {{"mission", id}, {"event_id", event_id}, {"state", state_to_json(entry->state)}};
   if (plan) {
     out["plan_id"] = plan_id;
     out["plan"] = *plan;

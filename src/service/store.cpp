@@ -124,7 +124,8 @@ Store::Store(const std::string& path) {
     check_integrity();
     exec(
         "CREATE TABLE IF NOT EXISTS missions (id INTEGER PRIMARY KEY, name TEXT NOT NULL, "
-        "created TEXT NOT NULL, mission_json TEXT NOT NULL, state_json TEXT NOT NULL)");
+        "created TEXT NOT NULL, mission_json TEXT NOT NULL, state_json TEXT NOT NULL, "
+        "state_event_id INTEGER NOT NULL DEFAULT 0)");
     exec(
         "CREATE TABLE IF NOT EXISTS events (id INTEGER PRIMARY KEY, mission_id INTEGER NOT NULL "
         "REFERENCES missions(id), created TEXT NOT NULL, event_json TEXT NOT NULL)");
@@ -134,6 +135,7 @@ Store::Store(const std::string& path) {
         "plan_json TEXT NOT NULL)");
     exec("CREATE INDEX IF NOT EXISTS events_by_mission ON events(mission_id, id)");
     exec("CREATE INDEX IF NOT EXISTS plans_by_mission ON plans(mission_id, id)");
+    migrate();
     // A write that reaches the disk, so that a folder without write access (the -wal file)
     // or a full disk is refused at start rather than as a 500 on every later request.
     exec("BEGIN IMMEDIATE");
@@ -164,6 +166,23 @@ void Store::check_integrity() {
                   db_name(db_), problems.empty() ? "no result" : problems));
 }
 
+// A database written before events became the record has no state_event_id: each of its
+// states was rewritten on every event, so it is the state after the mission's latest event.
+void Store::migrate() {
+  auto has_column = [this] {
+    Statement st(db_, "SELECT 1 FROM pragma_table_info('missions') WHERE name = 'state_event_id'");
+    return st.step();
+  };
+  if (has_column()) return;
+  Transaction tx(db_);
+  if (has_column()) return;  // another process migrated it first
+  exec("ALTER TABLE missions ADD COLUMN state_event_id INTEGER NOT NULL DEFAULT 0");
+  exec(
+      "UPDATE missions SET state_event_id = COALESCE((SELECT MAX(id) FROM events e WHERE "
+      "e.mission_id = missions.id), 0)");
+  tx.commit();
+}
+
 void Store::exec(const char* sql) {
   char* err = nullptr;
   if (sqlite3_exec(db_, sql, nullptr, nullptr, &err) != SQLITE_OK) {
@@ -183,6 +202,7 @@ std::int64_t Store::create_mission(const std::string& name, const std::string& m
                         .c_str());
   st.bind(1, name).bind(2, mission_json).bind(3, state_json).step();
   const std::int64_t id = sqlite3_last_insert_rowid(db_);
+  stats_.bytes += static_cast<std::int64_t>(name.size() + mission_json.size() + state_json.size());
   tx.commit();
   return id;
 }
@@ -214,7 +234,9 @@ std::vector<MissionRecord> Store::list_missions() {
 
 std::optional<MissionRecord> Store::mission(std::int64_t id) {
   const std::lock_guard lock(mutex_);
-  Statement st(db_, fmt::format("{}, mission_json, state_json FROM missions m WHERE id = ?1",
+  Statement st(db_, fmt::format("{}, mission_json, state_json, state_event_id, (SELECT "
+                                "COALESCE(MAX(id), 0) FROM events e WHERE e.mission_id = m.id) "
+                                "FROM missions m WHERE id = ?1",
                                 kMissionColumns)
                         .c_str());
   st.bind(1, id);
@@ -222,6 +244,8 @@ std::optional<MissionRecord> Store::mission(std::int64_t id) {
   MissionRecord r = mission_row(st);
   r.mission_json = st.text(5);
   r.state_json = st.text(6);
+  r.state_event_id = st.integer(7);
+  r.last_event_id = st.integer(8);
   return r;
 }
 
@@ -235,12 +259,13 @@ std::int64_t Store::add_plan(std::int64_t mission_id, const std::string& plan_js
   st.bind(1, mission_id).bind(2, plan_json).step();
   const std::int64_t id = sqlite3_last_insert_rowid(db_);
   tx.commit();
+  stats_.bytes += static_cast<std::int64_t>(plan_json.size());
   return id;
 }
 
 std::pair<std::int64_t, std::int64_t> Store::add_event(
-    std::int64_t mission_id, const std::string& event_json, const std::string& state_json,
-    const std::optional<std::string>& plan_json) {
+    std::int64_t mission_id, const std::string& event_json,
+    const std::optional<std::string>& snapshot, const std::optional<std::string>& plan_json) {
   const std::lock_guard lock(mutex_);
   Transaction tx(db_);
   Statement ev(
@@ -249,8 +274,14 @@ std::pair<std::int64_t, std::int64_t> Store::add_event(
           .c_str());
   ev.bind(1, mission_id).bind(2, event_json).step();
   const std::int64_t event_id = sqlite3_last_insert_rowid(db_);
-  Statement up(db_, "UPDATE missions SET state_json = ?1 WHERE id = ?2");
-  up.bind(1, state_json).bind(2, mission_id).step();
+  std::int64_t bytes = static_cast<std::int64_t>(event_json.size());
+  // Only now and then: rewriting the whole state on every event made an event's cost grow
+  // with the mission's history.
+  if (snapshot) {
+    Statement up(db_, "UPDATE missions SET state_json = ?1, state_event_id = ?2 WHERE id = ?3");
+    up.bind(1, *snapshot).bind(2, event_id).bind(3, mission_id).step();
+    bytes += static_cast<std::int64_t>(snapshot->size());
+  }
   std::int64_t plan_id = 0;
   if (plan_json) {
     Statement pl(db_, fmt::format("INSERT INTO plans (mission_id, event_id, created, plan_json) "
@@ -259,8 +290,11 @@ std::pair<std::int64_t, std::int64_t> Store::add_event(
                           .c_str());
     pl.bind(1, mission_id).bind(2, event_id).bind(3, *plan_json).step();
     plan_id = sqlite3_last_insert_rowid(db_);
+    bytes += static_cast<std::int64_t>(plan_json->size());
   }
   tx.commit();
+  stats_.bytes += bytes;
+  stats_.snapshots += snapshot ? 1 : 0;
   return {event_id, plan_id};
 }
 
@@ -287,12 +321,12 @@ std::optional<PlanRecord> Store::current_plan(std::int64_t mission_id) {
   return plan_row(st);
 }
 
-std::vector<EventRecord> Store::events(std::int64_t mission_id) {
+std::vector<EventRecord> Store::events(std::int64_t mission_id, std::int64_t after_id) {
   const std::lock_guard lock(mutex_);
-  Statement st(
-      db_,
-      "SELECT id, mission_id, created, event_json FROM events WHERE mission_id = ?1 ORDER BY id");
-  st.bind(1, mission_id);
+  Statement st(db_,
+               "SELECT id, mission_id, created, event_json FROM events WHERE mission_id = ?1 AND "
+               "id > ?2 ORDER BY id");
+  st.bind(1, mission_id).bind(2, after_id);
   std::vector<EventRecord> out;
   while (st.step()) out.push_back({st.integer(0), st.integer(1), st.text(2), st.text(3)});
   return out;
@@ -308,6 +342,18 @@ std::vector<PlanRecord> Store::plans(std::int64_t mission_id) {
   std::vector<PlanRecord> out;
   while (st.step()) out.push_back(plan_row(st));
   return out;
+}
+
+Store::WriteStats Store::write_stats() {
+  const std::lock_guard lock(mutex_);
+  int current = 0;
+  int highwater = 0;
+  if (sqlite3_db_status(db_, SQLITE_DBSTATUS_CACHE_WRITE, &current, &highwater, 0) != SQLITE_OK) {
+    throw IoError(fmt::format("database \"{}\": cannot read its write count", db_name(db_)));
+  }
+  WriteStats s = stats_;
+  s.pages_written = current;
+  return s;
 }
 
 }  // namespace auvplan::service

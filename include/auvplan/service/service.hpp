@@ -7,7 +7,9 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "auvplan/service/store.hpp"
@@ -42,6 +44,15 @@ struct ServiceOptions {
   int backlog = 256;                       ///< connections waiting to be accepted
 };
 
+/// A mission's state is the fold of its events; the store keeps it as a snapshot, rewritten
+/// after an event once at least kSnapshotMinEvents events and at least the snapshot's own
+/// size in event bytes came since the last one (docs/api.md). So a snapshot costs at most
+/// about what the events since the last one cost, whatever the history, and a load replays
+/// at most max(kSnapshotMinEvents, a snapshot's worth of bytes) events.
+inline constexpr std::size_t kSnapshotMinEvents = 64;
+bool snapshot_due(std::size_t events_since, std::size_t event_bytes_since,
+                  std::size_t snapshot_bytes);
+
 struct Response {
   int status = 200;
   std::string body;   ///< JSON
@@ -62,6 +73,8 @@ class Service {
   const ServiceOptions& options() const noexcept { return options_; }
   /// Missions loaded in memory now (at most the budget's worth, plus those in use).
   std::size_t loaded_missions();
+  /// The store's write counters (Store::write_stats).
+  Store::WriteStats write_stats() { return store_.write_stats(); }
 
  private:
   struct Live;
@@ -71,6 +84,8 @@ class Service {
   Response create_mission(const std::string& body);
   Response list_missions();
   Response get_mission(std::int64_t id);
+  Response get_state(std::int64_t id);
+  std::pair<std::int64_t, nlohmann::json> state_of(std::int64_t id, const MissionRecord& rec);
   Response plan(std::int64_t id, const std::string& body);
   Response post_event(std::int64_t id, const std::string& body);
   Response current_plan(std::int64_t id);
