@@ -3,8 +3,8 @@
 
 Starts its own server on 127.0.0.1 (ephemeral port, fresh SQLite file), creates one G2-size
 mission and posts events with "replan": false from one keep-alive client: position reports
-going back and forth along an edge, task changes and battery estimates, so that the state
-grows with every event (it is the history: visited, changed). Prints the requests/s of a
+along the mission's chain of waypoints, task changes and battery estimates, so that the
+state grows with the history (visited, changed). Prints the requests/s of a
 window of --window events at the start and after --events events, and the size of the state
 then. python3 stdlib only.
 
@@ -27,9 +27,10 @@ from load_test import g2_mission  # noqa: E402
 
 def event(k):
     elapsed = 0.5 * k
-    if k % 3 == 0:
-        return {"type": "position", "elapsed": elapsed, "at": 2 if (k // 3) % 2 == 0 else 1, "replan": False}
-    if k % 3 == 1:
+    at = 2 + k // 64  # along the 1-2-...-100 chain, one waypoint every 64 events (never twice)
+    if k % 64 == 0 and at < 100:
+        return {"type": "position", "elapsed": elapsed, "at": at, "replan": False}
+    if k % 2 == 0:
         return {"type": "task_changed", "elapsed": elapsed, "task": {"edge": [1, 2]},
                 "priority": 1 + k % 9, "replan": False}
     return {"type": "time", "elapsed": elapsed, "time_remaining": 20000, "replan": False}
@@ -75,7 +76,7 @@ def main():
         state = json.loads(request("GET", f"/missions/{mid}"))["state"]
         print(f"{args.cli}: events/s {start_rate:.0f} at 0, {late_rate:.0f} after {args.events}; "
               f"reply bytes {start_reply:.0f} -> {late_reply:.0f}; "
-              f"state {len(json.dumps(state)) / 1000:.0f} KB")
+              f"state {len(json.dumps(state)) / 1000:.0f} KB", flush=True)
     finally:
         server.send_signal(signal.SIGTERM)
         server.wait(timeout=30)

@@ -137,30 +137,26 @@ std::shared_ptr<Service::Live> Service::live(std::int64_t id) {
   }
   // Only missions that exist get an entry, so unknown ids cannot grow the map.
   if (!entry && !store_.mission(id)) throw HttpError{404, fmt::format("no mission {}", id)};
-  const std::lock_guard lock(live_mutex_);
-  auto& slot = live_[id];
-  if (!slot) slot = entry ? entry : std::make_shared<Live>();
-  slot->last_used = ++use_clock_;
-  entry = slot;
-  evict_over_budget();
+  Evicted evicted;
+  {
+    const std::lock_guard lock(live_mutex_);
+    auto& slot = live_[id];
+    if (!slot) slot = entry ? entry : std::make_shared<Live>();
+    slot->last_used = ++use_clock_;
+    entry = slot;
+    evicted = evict_over_budget();
+  }
+  retire(std::move(evicted));
   return entry;
 }
 
 // Drops the least recently used missions nobody is using until the loaded ones fit the
 // budget; a dropped mission is loaded again from the store on its next request. An entry
 // only the map holds cannot be reached but through live_mutex_, so two requests never work
-// on two copies of one mission.
-void Service::evict_over_budget() {
-  bool evicted = false;
-  // The freed matrices go back to the kernel: `serve` keeps freed memory in the heap
-  // (retain_freed_memory) and each worker thread has its own malloc arena, so without a
-  // trim every arena would keep its own peak. Evictions are rare (only over the budget).
-  struct Trim {
-    const bool& evicted;
-    ~Trim() {
-      if (evicted) malloc_trim(0);
-    }
-  } trim{evicted};
+// on two copies of one mission. Under live_mutex_; the caller retires what it returns once
+// it has released that lock.
+Service::Evicted Service::evict_over_budget() {
+  Evicted evicted;
   std::size_t total = 0;
   for (const auto& [id, e] : live_) total += e->bytes;
   while (total > options_.memory_budget) {
@@ -171,11 +167,35 @@ void Service::evict_over_budget() {
         victim = it;
       }
     }
-    if (victim == live_.end()) return;  // all in use: over budget until they finish
+    if (victim == live_.end()) break;  // all in use: over budget until they finish
     total -= victim->second->bytes;
+    evicted.emplace_back(victim->first, std::move(victim->second));
     live_.erase(victim);
-    evicted = true;
   }
+  return evicted;
+}
+
+// Stores the state of each mission dropped, when it has events the stored snapshot lacks,
+// so that a read of it is answered from the store and its next load replays nothing; then
+// frees them. Outside live_mutex_ (a write waits for the disk): a request for one of these
+// missions meanwhile loads it from the store, whose snapshots only move forward.
+void Service::retire(Evicted evicted) {
+  if (evicted.empty()) return;
+  for (const auto& [id, entry] : evicted) {
+    const auto current = entry->current_state();
+    if (!current || entry->events_since_snapshot == 0) continue;
+    try {
+      store_.write_snapshot(id, state_to_json(current->state).dump(), current->event_id);
+    } catch (const IoError&) {
+      // Not this request's write, and nothing is lost: the events are the record and the
+      // next load replays them.
+    }
+  }
+  evicted.clear();
+  // The freed matrices go back to the kernel: `serve` keeps freed memory in the heap
+  // (retain_freed_memory) and each worker thread has its own malloc arena, so without a
+  // trim every arena would keep its own peak. Evictions are rare (only over the budget).
+  malloc_trim(0);
 }
 
 std::size_t Service::loaded_missions() {
@@ -200,7 +220,6 @@ void Service::load(Live& entry, std::int64_t id) {
   entry.event_bytes_since_snapshot = 0;
   for (const auto& e : store_.events(id, rec->state_event_id)) {
     const std::string source = fmt::format("stored event {}", e.id);
-    state.source = "request body";
     apply_event(state, event_from_json(json::parse(e.event_json), source), *entry.mission, source);
     event_id = e.id;
     ++entry.events_since_snapshot;
@@ -214,8 +233,12 @@ void Service::load(Live& entry, std::int64_t id) {
   const double n = static_cast<double>(entry.mission->size());
   entry.bytes = static_cast<std::size_t>(kMatrixBytesPerPair * n * n) + 1;
   // Room for this one is made now, not at the next request.
-  const std::lock_guard lock(live_mutex_);
-  evict_over_budget();
+  Evicted evicted;
+  {
+    const std::lock_guard lock(live_mutex_);
+    evicted = evict_over_budget();
+  }
+  retire(std::move(evicted));
 }
 
 Response Service::handle(const std::string& raw_method, const std::string& path,

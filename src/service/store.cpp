@@ -298,6 +298,22 @@ std::pair<std::int64_t, std::int64_t> Store::add_event(
   return {event_id, plan_id};
 }
 
+void Store::write_snapshot(std::int64_t mission_id, const std::string& state_json,
+                           std::int64_t event_id) {
+  const std::lock_guard lock(mutex_);
+  Transaction tx(db_);
+  Statement up(db_,
+               "UPDATE missions SET state_json = ?1, state_event_id = ?2 WHERE id = ?3 AND "
+               "state_event_id < ?2");
+  up.bind(1, state_json).bind(2, event_id).bind(3, mission_id).step();
+  const bool written = sqlite3_changes(db_) > 0;
+  tx.commit();
+  if (written) {
+    stats_.bytes += static_cast<std::int64_t>(state_json.size());
+    ++stats_.snapshots;
+  }
+}
+
 namespace {
 PlanRecord plan_row(const Statement& st) {
   PlanRecord p;

@@ -202,7 +202,8 @@ TEST(EventLog, RestartRebuildsTheLiveState) {
 
 TEST(EventLog, ReloadAfterEvictionRebuildsTheLiveState) {
   const TempDir dir;
-  ServiceOptions o = options(dir.file("events.db"));
+  const std::string path = dir.file("events.db");
+  ServiceOptions o = options(path);
   o.memory_budget = 1;  // room for no mission: each one loaded drops the others
   Service service(o);
   const std::int64_t first = create_square(service);
@@ -210,13 +211,24 @@ TEST(EventLog, ReloadAfterEvictionRebuildsTheLiveState) {
   post_events(service, first, 0, kN, true);
   const json live = state_of(service, first);
   ASSERT_EQ(live, folded_state(kN, true));
+  Db db(path);
+  const std::string snapshot_at =
+      fmt::format("SELECT state_event_id FROM missions WHERE id = {}", first);
+  ASSERT_LT(db.integer(snapshot_at), db.integer("SELECT MAX(id) FROM events"));
 
   post_events(service, second, 0, 1, true);  // loads the second, evicts the first
   ASSERT_EQ(service.loaded_missions(), 1U);
+  // Dropped with its state stored, so reading it needs no load and a load replays nothing.
+  EXPECT_EQ(db.integer(snapshot_at), kN);
   EXPECT_EQ(state_of(service, first), live);
   EXPECT_EQ(call(service, "GET", fmt::format("/missions/{}", first), "", 200)["state"], live);
-  post_events(service, second, 1, 2, true);  // evicted again
-  post_events(service, first, kN, kN + 3, true);
+  EXPECT_EQ(service.loaded_missions(), 1U);
+
+  post_events(service, first, kN, kN + 3, true);  // loaded again, the second dropped
+  EXPECT_EQ(state_of(service, first), folded_state(kN + 3, true));
+  post_events(service, second, 1, 2, true);  // and the first dropped again
+  // Event ids are the database's: the second's event took kN + 1.
+  EXPECT_EQ(db.integer(snapshot_at), kN + 4);
   EXPECT_EQ(state_of(service, first), folded_state(kN + 3, true));
 }
 

@@ -80,7 +80,9 @@ class Service {
   struct Live;
   std::shared_ptr<Live> live(std::int64_t id);
   void load(Live& entry, std::int64_t id);
-  void evict_over_budget();
+  using Evicted = std::vector<std::pair<std::int64_t, std::shared_ptr<Live>>>;
+  Evicted evict_over_budget();
+  void retire(Evicted evicted);
   Response create_mission(const std::string& body);
   Response list_missions();
   Response get_mission(std::int64_t id);

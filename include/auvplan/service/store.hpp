@@ -66,6 +66,11 @@ class Store {
                                                   const std::optional<std::string>& snapshot,
                                                   const std::optional<std::string>& plan_json);
 
+  /// The state after event `event_id` as the mission's snapshot, unless the stored one is
+  /// as recent already (snapshots only move forward).
+  void write_snapshot(std::int64_t mission_id, const std::string& state_json,
+                      std::int64_t event_id);
+
   std::optional<PlanRecord> current_plan(std::int64_t mission_id);
   /// The mission's events with an id above `after_id`, in order.
   std::vector<EventRecord> events(std::int64_t mission_id, std::int64_t after_id = 0);
