@@ -5,8 +5,8 @@ Starts its own server on 127.0.0.1 (ephemeral port, fresh SQLite file), creates 
 mission and posts events with "replan": false from one keep-alive client: position reports
 along the mission's chain of waypoints, task changes and battery estimates, so that the
 state grows with the history (visited, changed). Prints the requests/s of a
-window of --window events at the start and after --events events, and the size of the state
-then. python3 stdlib only.
+window of --window events at the start and after --events events, the server's CPU time per
+event in each (from /proc), and the size of the state then. python3 stdlib only.
 
   python3 bench/event_throughput.py --cli build/release/auvplan [--events 6000] [--window 300]
 """
@@ -62,19 +62,28 @@ def main():
         mid = json.loads(request("POST", "/missions", g2_mission(1)))["id"]
         path = f"/missions/{mid}/events"
 
+        def cpu_seconds():
+            # The server's user + system time: less sensitive to a busy machine than the wall
+            # clock (fsync waits and other processes' turns are not in it).
+            with open(f"/proc/{server.pid}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
         def window(first):
             reply_bytes = 0
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), cpu_seconds()
             for k in range(first, first + args.window):
                 reply_bytes += len(request("POST", path, event(k)))
-            return args.window / (time.perf_counter() - t0), reply_bytes / args.window
+            wall, cpu = time.perf_counter() - t0, cpu_seconds() - c0
+            return args.window / wall, 1000 * cpu / args.window, reply_bytes / args.window
 
-        start_rate, start_reply = window(0)
+        start_rate, start_cpu, start_reply = window(0)
         for k in range(args.window, args.events):
             request("POST", path, event(k))
-        late_rate, late_reply = window(args.events)
+        late_rate, late_cpu, late_reply = window(args.events)
         state = json.loads(request("GET", f"/missions/{mid}"))["state"]
         print(f"{args.cli}: events/s {start_rate:.0f} at 0, {late_rate:.0f} after {args.events}; "
+              f"server CPU ms/event {start_cpu:.2f} -> {late_cpu:.2f}; "
               f"reply bytes {start_reply:.0f} -> {late_reply:.0f}; "
               f"state {len(json.dumps(state)) / 1000:.0f} KB", flush=True)
     finally:

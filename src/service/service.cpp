@@ -220,7 +220,16 @@ void Service::load(Live& entry, std::int64_t id) {
   entry.event_bytes_since_snapshot = 0;
   for (const auto& e : store_.events(id, rec->state_event_id)) {
     const std::string source = fmt::format("stored event {}", e.id);
-    apply_event(state, event_from_json(json::parse(e.event_json), source), *entry.mission, source);
+    try {
+      apply_event(state, event_from_json(json::parse(e.event_json), source), *entry.mission,
+                  source);
+    } catch (const InputError& err) {
+      // It applied when it was posted: the store, not this request, is wrong (a 500).
+      throw IoError(
+          fmt::format("mission {}: the stored events do not rebuild its state "
+                      "(snapshot at event {}): {}",
+                      id, rec->state_event_id, err.what()));
+    }
     event_id = e.id;
     ++entry.events_since_snapshot;
     entry.event_bytes_since_snapshot += e.event_json.size();

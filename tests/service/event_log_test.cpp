@@ -240,8 +240,11 @@ TEST(EventLog, EventCostDoesNotGrowWithHistory) {
   const std::int64_t id = create_square(service);
   constexpr int kEvents = 3000;
   constexpr int kWindow = 500;
-  std::vector<std::int64_t> pages;  // per event that wrote no snapshot
-  std::vector<bool> early;
+  // Over the first and the last kWindow events: pages written per event, snapshots included,
+  // and the most an event without a snapshot wrote.
+  double early_pages = 0.0;
+  double late_pages = 0.0;
+  std::int64_t late_max = 0;
   std::int64_t late_bytes = 0;
   std::int64_t late_event_bytes = 0;
   for (int k = 0; k < kEvents; ++k) {
@@ -250,32 +253,21 @@ TEST(EventLog, EventCostDoesNotGrowWithHistory) {
     const Store::WriteStats before = service.write_stats();
     call(service, "POST", fmt::format("/missions/{}/events", id), e.dump(), 201);
     const Store::WriteStats after = service.write_stats();
-    if (k >= kEvents - kWindow) {
-      late_bytes += after.bytes - before.bytes;
-      late_event_bytes += static_cast<std::int64_t>(e.dump().size());
-    }
-    if (after.snapshots == before.snapshots && (k < kWindow || k >= kEvents - kWindow)) {
-      pages.push_back(after.pages_written - before.pages_written);
-      early.push_back(k < kWindow);
-    }
+    const std::int64_t pages = after.pages_written - before.pages_written;
+    if (k < kWindow) early_pages += static_cast<double>(pages) / kWindow;
+    if (k < kEvents - kWindow) continue;
+    late_pages += static_cast<double>(pages) / kWindow;
+    if (after.snapshots == before.snapshots) late_max = std::max(late_max, pages);
+    late_bytes += after.bytes - before.bytes;
+    late_event_bytes += static_cast<std::int64_t>(e.dump().size());
   }
-  double early_mean = 0.0;
-  double late_mean = 0.0;
-  std::int64_t late_max = 0;
-  for (std::size_t i = 0; i < pages.size(); ++i) {
-    (early[i] ? early_mean : late_mean) += static_cast<double>(pages[i]);
-    if (!early[i]) late_max = std::max(late_max, pages[i]);
-  }
-  const auto early_count = static_cast<double>(std::count(early.begin(), early.end(), true));
-  early_mean /= early_count;
-  late_mean /= static_cast<double>(early.size()) - early_count;
   // Rewriting the state would take this many pages (its text overflows into pages of its own).
   const std::int64_t state_pages = static_cast<std::int64_t>(state_of(service, id).dump().size()) /
                                    Db(dir.file("events.db")).integer("PRAGMA page_size");
   ASSERT_GE(state_pages, 8);
   // An event row and its index entry (2 pages; a few more when a b-tree page splits), the
-  // same late as early.
-  EXPECT_LE(late_mean, early_mean + 0.5) << "early " << early_mean;
+  // same late as early; a snapshot now and then adds little.
+  EXPECT_LE(late_pages, early_pages + 0.5) << "early " << early_pages;
   EXPECT_LT(late_max, state_pages);
   // Snapshots included, the last events wrote about what they were, not their state.
   EXPECT_LE(late_bytes, 3 * late_event_bytes) << "events " << late_event_bytes;
@@ -323,6 +315,30 @@ TEST(EventLog, OldDatabaseMigrates) {
   post_events(service, 1, kOld, kOld + 2, true);
   EXPECT_EQ(state_of(service, 1), folded_state(kOld + 2, true));
   EXPECT_EQ(state_of(service, 2), folded_state(0, true));
+}
+
+// A snapshot that already includes the events after its state_event_id (as an older
+// version writing to a migrated database would leave it) is a damaged store, not a bad
+// request: the replay's refusal is a 500 naming the mission.
+TEST(EventLog, EventsThatDoNotReplayAreAStorageError) {
+  const TempDir dir;
+  const std::string path = dir.file("events.db");
+  {
+    Service service(options(path));
+    const std::int64_t id = create_square(service);
+    call(service, "POST", fmt::format("/missions/{}/events", id),
+         R"({"type": "edge_closed", "edge": ["A", "D"], "replan": false})", 201);
+    const json closed = state_of(service, id);
+    ASSERT_EQ(closed["closed"].size(), 1U);
+    Db db(path);
+    db.exec(fmt::format("UPDATE missions SET state_json = '{}', state_event_id = 0 WHERE id = {}",
+                        closed.dump(), id));
+  }
+  Service restarted(options(path));
+  const Response r = restarted.handle("GET", "/missions/1/state", "");
+  EXPECT_EQ(r.status, 500) << r.body;
+  EXPECT_NE(r.body.find("mission 1: the stored events do not rebuild its state"), std::string::npos)
+      << r.body;
 }
 
 TEST(EventLog, EventReplyIsASummary) {
