@@ -141,20 +141,23 @@ TEST_F(Loopback, MissionLifecycle) {
       R"({"type": "position", "elapsed": 30, "edge": {"from": "A", "to": "B", "fraction": 0.5}})",
       201);
   EXPECT_EQ(ev["plan"]["route"], json::array({"A", "B", "C"}));
-  EXPECT_EQ(ev["state"]["visited"], json::array({"A"}));
+  EXPECT_EQ(get(fmt::format("/missions/{}/state", id), 200)["state"]["visited"],
+            json::array({"A"}));
   ev = post(fmt::format("/missions/{}/events", id),
             R"({"type": "edge_slower", "edge": ["B", "C"], "factor": 2})", 201);
   EXPECT_DOUBLE_EQ(ev["plan"]["replan"]["planned_finish"].get<double>(), 30 + 55 + 220);
   ev = post(fmt::format("/missions/{}/events", id),
             R"({"type": "position", "elapsed": 90, "at": "B"})", 201);
-  EXPECT_EQ(ev["state"]["visited"], json::array({"A", "B"}));
+  EXPECT_EQ(ev["summary"]["at"], "B");
+  EXPECT_EQ(get(fmt::format("/missions/{}/state", id), 200)["state"]["visited"],
+            json::array({"A", "B"}));
   ev = post(fmt::format("/missions/{}/events", id), R"({"type": "task_done", "task": "bc"})", 201);
   EXPECT_DOUBLE_EQ(ev["plan"]["replan"]["planned_weight"].get<double>(), 0.0);
   ev = post(fmt::format("/missions/{}/events", id),
             R"({"type": "task_changed", "task": "ab", "priority": 8})", 201);
   ev = post(fmt::format("/missions/{}/events", id), R"({"type": "time", "time_remaining": 500})",
             201);
-  EXPECT_DOUBLE_EQ(ev["state"]["time_available"].get<double>(), 590.0);
+  EXPECT_DOUBLE_EQ(ev["summary"]["time_available"].get<double>(), 590.0);
   ev = post(fmt::format("/missions/{}/events", id),
             R"({"type": "edge_closed", "edge": ["A", "D"], "replan": false})", 201);
   EXPECT_FALSE(ev.contains("plan"));
