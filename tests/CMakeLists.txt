@@ -17,3 +17,14 @@ auvplan_test(test_service DIRS service LINKS auvplan_all)
 auvplan_test(test_analysis DIRS analysis LINKS auvplan_all)
 auvplan_test(test_cli DIRS cli LINKS auvplan_all)
 auvplan_test(test_property DIRS property LINKS auvplan_all)
+
+# The service's soak and abuse test, small (bench/load_test.py --quick: mixed clients with
+# reads, events and plans, memory under --memory-budget, kill -9 under load; < 40 s). Not
+# under the sanitizers (label slow), whose shadow memory the memory check would count.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME service_soak_quick
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/bench/load_test.py --quick
+                   --cli $<TARGET_FILE:auvplan_cli>)
+  set_tests_properties(service_soak_quick PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE LABELS "slow;soak")
+endif()

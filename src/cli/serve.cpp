@@ -3,6 +3,12 @@
 #include <fmt/format.h>
 #include <pthread.h>
 
+#include <algorithm>
+#include <cstdlib>  // defines __GLIBC__ on glibc
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -18,6 +24,16 @@
 
 namespace auvplan::cli {
 namespace {
+
+// glibc gives each thread that allocates under contention its own arena, up to 8 per core,
+// and with retain_freed_memory every arena keeps its own peak: 10 missions of 1000 waypoints
+// planned in turn under --memory-budget 60 grew the server to 511 MB with the default arenas,
+// 143 MB with 2 (bench/load_test.py --phase memory, 2 cores). One arena per core, at most 8.
+void limit_malloc_arenas() {
+#if defined(__GLIBC__)
+  mallopt(M_ARENA_MAX, static_cast<int>(std::clamp(std::thread::hardware_concurrency(), 1U, 8U)));
+#endif
+}
 
 int run_serve(service::ServiceOptions options, const std::string& token_file) {
   // Refused before the database is opened, so that a refusal leaves no file behind.
@@ -136,6 +152,7 @@ const CommandRegistration registration{Command{
           ->capture_default_str();
       return [o, token_file] {
         retain_freed_memory();  // a long-running re-planning process
+        limit_malloc_arenas();
         return run_serve(*o, *token_file);
       };
     }}};

@@ -2,10 +2,13 @@
 
 #include <fmt/format.h>
 #include <malloc.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <atomic>
 #include <charconv>
+#include <future>
 #include <new>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -85,6 +88,7 @@ struct Service::Live {
   std::uint64_t last_used = 0;        // under live_mutex_
   std::shared_ptr<const Mission> mission;
   MissionState state;
+  std::uint64_t state_version = 0;  // counts the events applied to `state` (under mutex)
   std::optional<Route> plan;
 };
 
@@ -345,31 +349,64 @@ PlanRequest parse_plan_request(const json& doc, const ServiceOptions& o,
 
 namespace {
 
+// The nice value of planning threads. A plan is CPU-bound for its whole time limit, and the
+// limit is wall-clock, so a plan ends on time whatever its share of the CPU; at nice 0 the
+// plans of many clients took both cores and the reads and events queued behind them for the
+// CPU (bench/load_test.py --phase mixed). At +10 a thread at nice 0 gets about 9 times the
+// CPU share of each planning thread, and the planners still take all the CPU left over.
+constexpr int kPlanNice = 10;
+
 json run_replan(const Mission& mission, const MissionState& state,
                 const std::optional<Route>& previous, const PlanRequest& req, int threads) {
-  ReplanOptions ro;
-  ro.planner = req.planner;
-  ro.params = req.params;
-  ro.solve.seed = req.seed;
-  ro.solve.threads = threads;
-  StopCondition stop;
-  stop.with_time_limit(req.time_limit);
-  const ReplanResult r = replan(mission, state, previous, stop, ro);
-  return replan_result_to_json(r, req.seed);
+  // A thread of its own, since an unprivileged thread cannot take its priority back; the
+  // planner's own threads (--threads) inherit the nice value.
+  return std::async(std::launch::async,
+                    [&] {
+                      ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kPlanNice);
+                      ReplanOptions ro;
+                      ro.planner = req.planner;
+                      ro.params = req.params;
+                      ro.solve.seed = req.seed;
+                      ro.solve.threads = threads;
+                      StopCondition stop;
+                      stop.with_time_limit(req.time_limit);
+                      const ReplanResult r = replan(mission, state, previous, stop, ro);
+                      return replan_result_to_json(r, req.seed);
+                    })
+      .get();
 }
 
 }  // namespace
 
+// Plans outside the mission's mutex, from a copy of its state, so that the mission's events
+// do not wait for the planning time (up to --plan-time-limit; a plan request could hold them
+// for that long each). An event applied meanwhile makes the plan stale and it is made again
+// from the new state; the third try is made under the mutex, so a busy mission still gets
+// one. Plans made at once from one state are all kept, the last one stored being current.
 Response Service::plan(std::int64_t id, const std::string& body) {
   const auto entry = live(id);
-  const std::lock_guard lock(entry->mutex);
-  load(*entry, id);
   const json doc = body.empty() ? json() : parse_body(body, "request body");
   const PlanRequest req = parse_plan_request(doc, options_, "request body");
-  const json plan = run_replan(*entry->mission, entry->state, entry->plan, req, options_.threads);
-  const std::int64_t plan_id = store_.add_plan(id, json{{"plan", plan}}.dump());
-  entry->plan = route_from_json(plan, *entry->mission, "plan");
-  return reply(200, json{{"mission", id}, {"plan_id", plan_id}, {"plan", plan}});
+  for (int attempt = 1;; ++attempt) {
+    std::unique_lock lock(entry->mutex);
+    load(*entry, id);
+    json plan;
+    if (attempt == 3) {
+      plan = run_replan(*entry->mission, entry->state, entry->plan, req, options_.threads);
+    } else {
+      const std::shared_ptr<const Mission> mission = entry->mission;
+      const MissionState state = entry->state;
+      const std::optional<Route> previous = entry->plan;
+      const std::uint64_t version = entry->state_version;
+      lock.unlock();
+      plan = run_replan(*mission, state, previous, req, options_.threads);
+      lock.lock();
+      if (entry->state_version != version) continue;
+    }
+    const std::int64_t plan_id = store_.add_plan(id, json{{"plan", plan}}.dump());
+    entry->plan = route_from_json(plan, *entry->mission, "plan");
+    return reply(200, json{{"mission", id}, {"plan_id", plan_id}, {"plan", plan}});
+  }
 }
 
 Response Service::post_event(std::int64_t id, const std::string& body) {
@@ -403,6 +440,7 @@ Response Service::post_event(std::int64_t id, const std::string& body) {
       id, event.dump(), state_to_json(next).dump(),
       plan ? std::optional<std::string>(json{{"plan", *plan}}.dump()) : std::nullopt);
   entry->state = std::move(next);
+  ++entry->state_version;
   if (plan) entry->plan = route_from_json(*plan, *entry->mission, "plan");
   json out = {{"mission", id}, {"event_id", event_id}, {"state", state_to_json(entry->state)}};
   if (plan) {
