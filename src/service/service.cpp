@@ -359,21 +359,20 @@ constexpr int kPlanNice = 10;
 json run_replan(const Mission& mission, const MissionState& state,
                 const std::optional<Route>& previous, const PlanRequest& req, int threads) {
   // A thread of its own, since an unprivileged thread cannot take its priority back; the
-  // planner's own threads (--threads) inherit the nice value.
-  return std::async(std::launch::async,
-                    [&] {
-                      ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kPlanNice);
-                      ReplanOptions ro;
-                      ro.planner = req.planner;
-                      ro.params = req.params;
-                      ro.solve.seed = req.seed;
-                      ro.solve.threads = threads;
-                      StopCondition stop;
-                      stop.with_time_limit(req.time_limit);
-                      const ReplanResult r = replan(mission, state, previous, stop, ro);
-                      return replan_result_to_json(r, req.seed);
-                    })
-      .get();
+  // planner's own threads (--threads) inherit the nice value. The reply is made here, at
+  // nice 0: past its time limit a plan's remaining work is not left to wait for the CPU.
+  const ReplanResult r = std::async(std::launch::async, [&] {
+                           ::setpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()), kPlanNice);
+                           ReplanOptions ro;
+                           ro.planner = req.planner;
+                           ro.params = req.params;
+                           ro.solve.seed = req.seed;
+                           ro.solve.threads = threads;
+                           StopCondition stop;
+                           stop.with_time_limit(req.time_limit);
+                           return replan(mission, state, previous, stop, ro);
+                         }).get();
+  return replan_result_to_json(r, req.seed);
 }
 
 }  // namespace
@@ -381,8 +380,9 @@ json run_replan(const Mission& mission, const MissionState& state,
 // Plans outside the mission's mutex, from a copy of its state, so that the mission's events
 // do not wait for the planning time (up to --plan-time-limit; a plan request could hold them
 // for that long each). An event applied meanwhile makes the plan stale and it is made again
-// from the new state; the third try is made under the mutex, so a busy mission still gets
-// one. Plans made at once from one state are all kept, the last one stored being current.
+// from the new state, under the mutex this time, so a busy mission still gets one (in at
+// most twice the time limit). Plans made at once from one state are all kept, the last one
+// stored being current.
 Response Service::plan(std::int64_t id, const std::string& body) {
   const auto entry = live(id);
   const json doc = body.empty() ? json() : parse_body(body, "request body");
@@ -391,7 +391,7 @@ Response Service::plan(std::int64_t id, const std::string& body) {
     std::unique_lock lock(entry->mutex);
     load(*entry, id);
     json plan;
-    if (attempt == 3) {
+    if (attempt == 2) {
       plan = run_replan(*entry->mission, entry->state, entry->plan, req, options_.threads);
     } else {
       const std::shared_ptr<const Mission> mission = entry->mission;

@@ -56,7 +56,8 @@ class Service {
   Service& operator=(const Service&) = delete;
 
   /// Routes one request. Never throws: errors become 4xx/5xx with {"error": "..."}.
-  /// Requests on different missions run concurrently; on one mission, one at a time.
+  /// Requests on different missions run concurrently; on one mission, one at a time, except
+  /// that a plan request plans outside the mission's mutex (docs/api.md, Soak test).
   Response handle(const std::string& method, const std::string& path, const std::string& body);
 
   const ServiceOptions& options() const noexcept { return options_; }
