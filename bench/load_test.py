@@ -281,6 +281,7 @@ class Target:
 
     def __init__(self, port):
         self.port, self.up, self.down_since, self.stopped = port, threading.Event(), None, False
+        self.starts = 1  # a connection made before the last start may be to a killed server
         self.up.set()
 
 
@@ -297,7 +298,7 @@ def mixed_client(target, mission_id, mission_ids, vehicle, seed, until, think, p
                  create_text=None):
     """Requests until `until` (perf_counter); see the module docstring for the mix."""
     rng = random.Random(seed)
-    conn, conn_port = None, None
+    conn, conn_start = None, None
     elapsed, route, visited = 0.0, None, [1]
     while time.perf_counter() < until and not target.stopped:
         if think > 0:
@@ -332,12 +333,12 @@ def mixed_client(target, mission_id, mission_ids, vehicle, seed, until, think, p
             break
         t0 = time.perf_counter()
         try:
-            if conn is None or conn_port != target.port:
-                conn, conn_port = Client(target.port), target.port
+            if conn is None or conn_start != target.starts:
+                conn, conn_start = Client(target.port), target.starts
             status, doc = conn.request(method, path, body)
         except (OSError, http.client.HTTPException, ValueError) as e:
             conn = None
-            if target.down_since is not None or not target.up.is_set():
+            if target.down_since is not None or not target.up.is_set() or conn_start != target.starts:
                 tally.cut += 1  # the server was killed under this request: not acknowledged
                 continue
             status, doc = 0, {"error": repr(e)}
@@ -561,6 +562,7 @@ def phase_kill(args, tmp):
             if check != ["ok"]:
                 failures.append((k, "integrity_check", check[:5]))
             target.port = server.start()
+            target.starts += 1
             lost = lost_writes(target.port, tallies)
             if lost:
                 failures.append((k, "lost", lost[:5], len(lost)))
