@@ -17,6 +17,8 @@ if(NOT TARGET GeographicLib::GeographicLib)
   target_link_libraries(GeographicLib::GeographicLib INTERFACE ${GeographicLib_LIBRARIES})
 endif()
 find_path(HTTPLIB_INCLUDE_DIR httplib.h REQUIRED)
+# TLS for `serve --cert --key` (libssl-dev).
+find_package(OpenSSL REQUIRED)
 if(AUVPLAN_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(rapidcheck REQUIRED)

@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   coinor-libcbc-dev coinor-libclp-dev
   libgeographiclib-dev libnetcdf-dev
-  libcpp-httplib-dev libsqlite3-dev
+  libcpp-httplib-dev libsqlite3-dev libssl-dev
   python3 curl
 )
 for arg in "$@"; do

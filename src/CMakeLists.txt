@@ -38,7 +38,7 @@ auvplan_library(auvplan_sim DIRS sim LINKS auvplan_replan auvplan_scenario)
 # HTTP planning service with its SQLite store.
 auvplan_library(auvplan_service DIRS service
                 LINKS auvplan_replan auvplan_load PkgConfig::SQLITE3 Threads::Threads
-                      cpp-httplib)
+                      cpp-httplib OpenSSL::SSL OpenSSL::Crypto)
 if(TARGET auvplan_service AND HTTPLIB_INCLUDE_DIR)
   get_target_property(service_type auvplan_service TYPE)
   if(service_type STREQUAL "STATIC_LIBRARY")

@@ -19,10 +19,15 @@
 namespace auvplan::cli {
 namespace {
 
-int run_serve(service::ServiceOptions options, const std::string& token_file) {
+struct ServeFiles {
+  std::string tokens, cert, key;
+};
+
+int run_serve(service::ServiceOptions options, const ServeFiles& files) {
   // Refused before the database is opened, so that a refusal leaves no file behind.
-  if (!token_file.empty()) options.tokens = service::read_token_file(token_file);
+  if (!files.tokens.empty()) options.tokens = service::read_token_file(files.tokens);
   service::check_exposure(options.host, options.tokens);
+  options.tls = service::load_tls(files.cert, files.key);
 
   // SIGTERM/SIGINT are taken by one thread with sigwait, which stops the server cleanly:
   // in-flight requests finish (their commits are already durable), then we exit 0.
@@ -52,8 +57,8 @@ int run_serve(service::ServiceOptions options, const std::string& token_file) {
     throw;
   }
   service::HttpServer& server = *holder;
-  std::cout << fmt::format("auvplan serve: listening on http://{}:{} (db {})", options.host, port,
-                           options.db)
+  std::cout << fmt::format("auvplan serve: listening on {}://{}:{} (db {})",
+                           options.tls ? "https" : "http", options.host, port, options.db)
             << std::endl;
   std::thread waiter([&] {
     int sig = 0;
@@ -72,7 +77,7 @@ const CommandRegistration registration{Command{
     "serve", "run the planning service (JSON HTTP API, SQLite store)",
     [](CLI::App& sub) -> std::function<int()> {
       auto o = std::make_shared<service::ServiceOptions>();
-      auto token_file = std::make_shared<std::string>();
+      auto files = std::make_shared<ServeFiles>();
       sub.add_option("--db", o->db, "SQLite database file (created if missing)")->required();
       sub.add_option("--port", o->port, "TCP port (0: any free port)")
           ->check(CLI::Range(0, 65535))
@@ -81,10 +86,16 @@ const CommandRegistration registration{Command{
                      "address to listen on; anything but 127.0.0.0/8, ::1 or localhost needs "
                      "--token-file")
           ->capture_default_str();
-      sub.add_option("--token-file", *token_file,
+      sub.add_option("--token-file", files->tokens,
                      "bearer tokens, one a line (# comments); every request but GET /health "
                      "needs \"Authorization: Bearer TOKEN\"; the file must be mode 600 or "
                      "stricter");
+      sub.add_option("--cert", files->cert,
+                     "serve HTTPS (TLS 1.2 or later) with this PEM certificate (chain after it); "
+                     "needs --key");
+      sub.add_option("--key", files->key,
+                     "the certificate's PEM private key, unencrypted; the file must be mode 600 "
+                     "or stricter");
       sub.add_option("--plan-time-limit", o->plan_time_limit,
                      "planning time limit per request, seconds")
           ->check(finite_in(1e-3, 1e7))
@@ -134,9 +145,9 @@ const CommandRegistration registration{Command{
       sub.add_option("--threads", o->threads, "planner threads per request")
           ->check(CLI::Range(1, 64))
           ->capture_default_str();
-      return [o, token_file] {
+      return [o, files] {
         retain_freed_memory();  // a long-running re-planning process
-        return run_serve(*o, *token_file);
+        return run_serve(*o, *files);
       };
     }}};
 

@@ -7,7 +7,8 @@
 // connection loop is a virtual (process_and_close_socket, as its SSLServer overrides), so
 // GuardedServer replaces only that loop: one GuardedStream per connection enforces the
 // whole-request deadline, the head limits and a bound on the body's bytes on the wire, and
-// keeps read-ahead bytes for the next (pipelined) request. Parsing stays httplib's.
+// keeps read-ahead bytes for the next (pipelined) request. Parsing stays httplib's. With
+// --cert and --key the stream's bytes go through a TLS session of tls.hpp instead.
 
 #include <fmt/format.h>
 #include <httplib.h>
@@ -20,11 +21,13 @@
 #include <chrono>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <optional>
 
 #include "auvplan/model/errors.hpp"
 #include "auvplan/service/access.hpp"
 #include "auvplan/service/service.hpp"
 #include "idle_connections.hpp"
+#include "tls.hpp"
 
 namespace auvplan::service {
 
@@ -66,13 +69,14 @@ int poll_one(int fd, short events, Clock::time_point until) {
 // One connection's bytes, read through a buffer kept across requests.
 class GuardedStream final : public httplib::Stream {
  public:
-  GuardedStream(int sock, const ServiceOptions& o, const std::atomic<bool>& stopping)
-      : sock_(sock), o_(o), stopping_(stopping) {}
+  GuardedStream(int sock, const ServiceOptions& o, const std::atomic<bool>& stopping,
+                TlsConnection* tls)
+      : sock_(sock), o_(o), stopping_(stopping), tls_(tls) {}
 
-  bool has_buffered() const { return pos_ < len_; }
+  bool has_buffered() const { return pos_ < len_ || (tls_ != nullptr && tls_->pending()); }
   bool readable_now() const { return poll_one(sock_, POLLIN, {}) > 0; }
-  void begin_request() {
-    deadline_ = Clock::now() + seconds_of(o_.request_timeout);
+  void begin_request(Clock::time_point start) {
+    deadline_ = start + seconds_of(o_.request_timeout);
     in_head_ = true;
     head_bytes_ = body_bytes_ = line_bytes_ = lines_ = 0;
     last_ = '\0';
@@ -82,7 +86,7 @@ class GuardedStream final : public httplib::Stream {
   void close_after() { close_ = true; }
   bool must_close() const { return close_ || cut_ != Cut::None; }
 
-  bool is_readable() const override { return pos_ < len_ || poll_one(sock_, POLLIN, {}) > 0; }
+  bool is_readable() const override { return has_buffered() || readable_now(); }
   bool is_writable() const override { return poll_one(sock_, POLLOUT, {}) >= 0; }
 
   ssize_t read(char* ptr, std::size_t size) override {
@@ -107,6 +111,7 @@ class GuardedStream final : public httplib::Stream {
       if (r > 0) break;
       if (Clock::now() >= until) return -1;
     }
+    if (tls_ != nullptr) return tls_->write(ptr, size, until);
     return ::send(sock_, ptr, size, MSG_NOSIGNAL);
   }
 
@@ -124,14 +129,18 @@ class GuardedStream final : public httplib::Stream {
 
  private:
   ssize_t fill() {
+    short want = POLLIN;  // a TLS session may need to write before it can read
     for (;;) {
       if (stopping_) return stop(Cut::Stopping);
       if (Clock::now() >= deadline_) return stop(Cut::Deadline);
-      const int r = poll_one(sock_, POLLIN, deadline_);
-      if (r < 0 && errno != EINTR) return -1;
-      if (r <= 0) continue;
-      const ssize_t got = ::recv(sock_, buffer_, sizeof buffer_, 0);
-      if (got < 0 && errno == EINTR) continue;
+      if (tls_ == nullptr || !tls_->pending()) {
+        const int r = poll_one(sock_, want, deadline_);
+        if (r < 0 && errno != EINTR) return -1;
+        if (r <= 0) continue;
+      }
+      const ssize_t got = tls_ != nullptr ? tls_->read(buffer_, sizeof buffer_, want)
+                                          : ::recv(sock_, buffer_, sizeof buffer_, 0);
+      if (got == TlsConnection::kAgain || (got < 0 && tls_ == nullptr && errno == EINTR)) continue;
       if (got > 0) {
         pos_ = 0;
         len_ = static_cast<std::size_t>(got);
@@ -195,7 +204,8 @@ class GuardedStream final : public httplib::Stream {
   int sock_;
   const ServiceOptions& o_;
   const std::atomic<bool>& stopping_;
-  char buffer_[16384];
+  TlsConnection* tls_;  // nullptr: plain HTTP
+  char buffer_[16384];  // a whole TLS record's plaintext
   std::size_t pos_ = 0, len_ = 0;
   Clock::time_point deadline_{};
   bool in_head_ = true, close_ = false;
@@ -237,7 +247,9 @@ class Pool final : public httplib::TaskQueue {
 class GuardedServer final : public httplib::Server {
  public:
   explicit GuardedServer(const ServiceOptions& o)
-      : o_(o), idle_([this](int fd) { resume(fd); }, o.max_idle_connections) {
+      : o_(o),
+        tls_(o.tls != nullptr ? std::make_unique<TlsConnections>(o.tls) : nullptr),
+        idle_([this](int fd) { resume(fd); }, o.max_idle_connections) {
     new_task_queue = [this] {
       pool_ = new Pool(static_cast<size_t>(o_.workers), [this] { request_stop(); });
       return pool_;
@@ -260,6 +272,7 @@ class GuardedServer final : public httplib::Server {
   bool process_and_close_socket(socket_t sock) override {
     int yes = 1;
     ::setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &yes, sizeof yes);
+    if (tls_ != nullptr) tls_->accept(sock);  // serve() closes a socket it made no session for
     serve(sock);
     return true;
   }
@@ -270,15 +283,25 @@ class GuardedServer final : public httplib::Server {
   // Serves the requests a connection has ready; one with none pending waits among the idle
   // connections, not on this worker. Read-ahead bytes (pipelined requests) stay here.
   void serve(int sock) {
-    GuardedStream strm(sock, o_, stopping_);
+    TlsConnection* tls = tls_ != nullptr ? tls_->find(sock) : nullptr;
+    GuardedStream strm(sock, o_, stopping_, tls);
     current_stream = &strm;
     bool idle = false;
-    while (!stopping_) {
+    std::optional<Clock::time_point> handshake;
+    while (!stopping_ && (tls_ == nullptr || tls != nullptr)) {
       if (!strm.has_buffered() && !strm.readable_now()) {
         idle = true;
         break;
       }
-      strm.begin_request();
+      if (tls != nullptr && !tls->established()) {
+        // From its first byte the handshake counts against the first request's deadline.
+        handshake = Clock::now();
+        const auto until = *handshake + GuardedStream::seconds_of(o_.request_timeout);
+        if (!tls->handshake(until, stopping_)) break;
+        continue;
+      }
+      strm.begin_request(handshake.value_or(Clock::now()));
+      handshake.reset();
       bool closed = false;
       const bool ok = process_request(strm, false, closed, nullptr);
       // A request line cut short is dropped by httplib without a reply: answer it here.
@@ -287,6 +310,7 @@ class GuardedServer final : public httplib::Server {
     }
     current_stream = nullptr;
     if (idle) return idle_.add(sock, Clock::now() + GuardedStream::seconds_of(o_.idle_timeout));
+    if (tls_ != nullptr) tls_->close(sock);
     ::shutdown(sock, SHUT_RDWR);
     ::close(sock);
   }
@@ -329,7 +353,8 @@ class GuardedServer final : public httplib::Server {
  private:
   const ServiceOptions& o_;
   std::atomic<bool> stopping_{false};
-  Pool* pool_ = nullptr;  // owned by httplib's accept loop
+  Pool* pool_ = nullptr;                 // owned by httplib's accept loop
+  std::unique_ptr<TlsConnections> tls_;  // nullptr: plain HTTP; outlives idle_'s thread
   IdleConnections idle_;
 };
 

@@ -14,6 +14,8 @@
 
 namespace auvplan::service {
 
+class TlsContext;
+
 struct ServiceOptions {
   std::string db;  ///< the SQLite file (the only file the service touches)
   std::string host = "127.0.0.1";
@@ -30,6 +32,8 @@ struct ServiceOptions {
   // Access control (docs/api.md): every request but GET /health needs one of these as a
   // bearer token; none is allowed only on a loopback host.
   std::vector<std::string> tokens;
+  /// The certificate and key to serve TLS with (load_tls); nullptr: plain HTTP.
+  std::shared_ptr<const TlsContext> tls;
 
   // Limits on a connection; the whole-request deadline runs from a request's first byte to
   // the end of its body, whatever the pace of the bytes.
