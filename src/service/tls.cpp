@@ -249,7 +249,7 @@ bool TlsConnection::handshake(Clock::time_point until, const std::atomic<bool>& 
   }
 }
 
-bool TlsConnection::pending() const noexcept { return SSL_has_pending(ssl_) == 1; }
+bool TlsConnection::pending() const noexcept { return SSL_pending(ssl_) > 0; }
 
 ssize_t TlsConnection::read(char* data, std::size_t size, short& want) {
   ERR_clear_error();

@@ -45,8 +45,9 @@ class TlsConnection {
   /// Runs the server side of the handshake; false (close the connection) when it fails, when
   /// `until` passes first, or when `stopping` is set.
   bool handshake(Clock::time_point until, const std::atomic<bool>& stopping);
-  /// Decrypted (or received, not yet decrypted) bytes wait in the session: the socket may
-  /// have nothing left to poll for.
+  /// Decrypted bytes wait in the session: the socket may have nothing left to poll for. Not
+  /// the bytes of a record still incomplete (SSL_has_pending): read() cannot return those,
+  /// and a caller skipping poll() for them would spin.
   bool pending() const noexcept;
   /// One SSL_read: bytes read, 0 at the end of the stream, -1 on an error, or kAgain with
   /// `want` set to the poll() event to wait for before the next call.

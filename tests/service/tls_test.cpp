@@ -15,6 +15,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -202,6 +203,92 @@ class TlsClient {
   bool connected_ = false;
 };
 
+// A TLS client whose records pass through the test on their way to the socket, to be sent
+// at any pace: its handshake and its requests as bytes on the wire.
+class PumpedClient {
+ public:
+  explicit PumpedClient(int port)
+      : ctx_(SSL_CTX_new(TLS_client_method())),
+        ssl_(SSL_new(ctx_)),
+        in_(BIO_new(BIO_s_mem())),
+        out_(BIO_new(BIO_s_mem())),
+        fd_(connect_to(port)) {
+    SSL_set_bio(ssl_, in_, out_);
+    SSL_set_connect_state(ssl_);
+  }
+  ~PumpedClient() {
+    SSL_free(ssl_);
+    SSL_CTX_free(ctx_);
+    ::close(fd_);
+    ERR_clear_error();
+  }
+  PumpedClient(const PumpedClient&) = delete;
+  PumpedClient& operator=(const PumpedClient&) = delete;
+
+  int socket() const { return fd_; }
+  // The first flight, not sent: the ClientHello.
+  std::string client_hello() {
+    SSL_do_handshake(ssl_);
+    return output();
+  }
+  bool handshake() {
+    for (int k = 0; k < 100; ++k) {
+      const int r = SSL_do_handshake(ssl_);
+      if (!send_raw(output())) return false;
+      if (r == 1) return true;
+      if (SSL_get_error(ssl_, r) != SSL_ERROR_WANT_READ || !receive()) return false;
+    }
+    return false;
+  }
+  // `plain` as the TLS records that carry it.
+  std::string records(const std::string& plain) {
+    std::size_t wrote = 0;
+    SSL_write_ex(ssl_, plain.data(), plain.size(), &wrote);
+    return output();
+  }
+  bool send_raw(const std::string& bytes) const {
+    return bytes.empty() || ::send(fd_, bytes.data(), bytes.size(), MSG_NOSIGNAL) ==
+                                static_cast<ssize_t>(bytes.size());
+  }
+  // The plaintext the server sends until it closes (or the socket's 4 s limit).
+  std::string read_all() {
+    std::string out;
+    char buffer[16384];
+    do {
+      for (std::size_t n = 0; SSL_read_ex(ssl_, buffer, sizeof buffer, &n) == 1;)
+        out.append(buffer, n);
+    } while (receive());
+    return out;
+  }
+
+ private:
+  std::string output() {
+    char* data = nullptr;
+    const long size = BIO_get_mem_data(out_, &data);
+    std::string bytes(data, static_cast<std::size_t>(size));
+    (void)BIO_reset(out_);
+    return bytes;
+  }
+  bool receive() {
+    char buffer[16384];
+    const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
+    return n > 0 && BIO_write(in_, buffer, static_cast<int>(n)) == n;
+  }
+
+  SSL_CTX* ctx_;
+  SSL* ssl_;
+  BIO* in_;
+  BIO* out_;
+  int fd_;
+};
+
+double cpu_seconds() {
+  rusage u{};
+  ::getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) * 1e-6;
+}
+
 int status_of(const std::string& reply) {
   return reply.rfind("HTTP/1.1 ", 0) == 0 ? std::atoi(reply.c_str() + 9) : -1;
 }
@@ -317,32 +404,42 @@ TEST_F(OverTls, ATricklingHandshakeIsCutAtTheRequestDeadline) {
   o.workers = 2;
   o.idle_timeout = 10;  // a cut before it is the request deadline's
   start(o);
-  SSL_CTX* ctx = SSL_CTX_new(TLS_client_method());
-  SSL* ssl = SSL_new(ctx);
-  BIO* in = BIO_new(BIO_s_mem());
-  BIO* out = BIO_new(BIO_s_mem());
-  SSL_set_bio(ssl, in, out);
-  ASSERT_EQ(SSL_connect(ssl), -1);  // wants the server's reply: the ClientHello is in `out`
-  char* hello = nullptr;
-  const long hello_size = BIO_get_mem_data(out, &hello);
-  ASSERT_GT(hello_size, 100);
-  const int fd = connect_to(port_);
+  PumpedClient c(port_);
+  const std::string hello = c.client_hello();
+  ASSERT_GT(hello.size(), 100U);
   const auto start = Clock::now();
   bool cut = false;
-  for (long k = 0; k < hello_size && !cut && seconds_since(start) < 4.0; ++k) {
-    cut = ::send(fd, hello + k, 1, MSG_NOSIGNAL) != 1 || closed_within(fd, 0.1);
+  for (std::size_t k = 0; k < hello.size() && !cut && seconds_since(start) < 4.0; ++k) {
+    cut = !c.send_raw(hello.substr(k, 1)) || closed_within(c.socket(), 0.1);
     if (k == 3) {
       EXPECT_EQ(status_of(TlsClient(port_).request("/health")), 200);
     }
   }
   const double took = seconds_since(start);
-  EXPECT_TRUE(cut) << "the whole ClientHello was sent, " << hello_size << " bytes";
+  EXPECT_TRUE(cut) << "the whole ClientHello was sent, " << hello.size() << " bytes";
   EXPECT_GT(took, 0.8);
   EXPECT_LT(took, 2.5);
-  ::close(fd);
-  SSL_free(ssl);
-  SSL_CTX_free(ctx);
-  ERR_clear_error();
+}
+
+// A record whose first bytes arrive a second before the rest: OpenSSL keeps them, and the
+// connection must wait in poll() for the rest, not call SSL_read in a loop meanwhile.
+TEST_F(OverTls, ARecordSplitAcrossAPauseIsWaitedForWithoutSpinning) {
+  ServiceOptions o = small();
+  o.request_timeout = 3;
+  start(o);
+  PumpedClient c(port_);
+  ASSERT_TRUE(c.handshake());
+  const std::string wire =
+      c.records("GET /health HTTP/1.1\r\nHost: localhost\r\nConnection: close\r\n\r\n");
+  ASSERT_TRUE(c.send_raw(wire.substr(0, 10)));
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const double cpu = cpu_seconds();
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  const double spent = cpu_seconds() - cpu;
+  ASSERT_TRUE(c.send_raw(wire.substr(10)));
+  const std::string reply = c.read_all();
+  EXPECT_EQ(status_of(reply), 200) << reply;
+  EXPECT_LT(spent, 0.15) << "CPU seconds while the record was incomplete";
 }
 
 TEST_F(OverTls, ARequestTrickledAfterTheHandshakeGets408AtTheDeadline) {
