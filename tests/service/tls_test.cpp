@@ -190,6 +190,21 @@ class TlsClient {
     ERR_clear_error();
     return out;
   }
+  // One reply, framed by its Content-Length, leaving the connection open.
+  std::string read_reply() {
+    std::string out;
+    char c = 0;
+    std::size_t n = 0;
+    while (out.find("\r\n\r\n") == std::string::npos && SSL_read_ex(ssl_, &c, 1, &n) == 1) out += c;
+    const auto at = out.find("Content-Length: ");
+    std::size_t length = at == std::string::npos ? 0 : std::stoul(out.substr(at + 16));
+    while (length > 0 && SSL_read_ex(ssl_, &c, 1, &n) == 1) {
+      out += c;
+      --length;
+    }
+    ERR_clear_error();
+    return out;
+  }
   std::string request(const std::string& target, const std::string& headers = "") {
     send("GET " + target + " HTTP/1.1\r\nHost: localhost\r\n" + headers +
          "Connection: close\r\n\r\n");
@@ -347,6 +362,20 @@ TEST_F(OverTls, HealthIsServedWithTheGivenCertificate) {
   const std::string reply = c.request("/health");
   EXPECT_EQ(status_of(reply), 200) << reply;
   EXPECT_NE(reply.find(R"("status":"ok")"), std::string::npos) << reply;
+}
+
+// Between requests a keep-alive connection waits among the idle ones, off its worker; its
+// TLS session must come back with it.
+TEST_F(OverTls, AKeepAliveConnectionKeepsItsSessionWhileIdle) {
+  start(small());
+  TlsClient c(port_);
+  for (int k = 0; k < 3; ++k) {
+    ASSERT_TRUE(c.send("GET /health HTTP/1.1\r\nHost: localhost\r\n\r\n"));
+    const std::string reply = c.read_reply();
+    EXPECT_EQ(status_of(reply), 200) << k << ": " << reply;
+    EXPECT_NE(reply.find(R"("status":"ok")"), std::string::npos) << k << ": " << reply;
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
 }
 
 TEST_F(OverTls, TokensAreCheckedThroughTls) {
