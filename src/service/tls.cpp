@@ -221,7 +221,7 @@ std::shared_ptr<const TlsContext> load_tls(const std::string& cert_file,
   // Renegotiation would run a handshake outside the request deadline; an EOF without
   // close_notify is read as the end of the stream, as on a plain connection.
   SSL_CTX_set_options(ctx.get(), SSL_OP_NO_RENEGOTIATION | SSL_OP_IGNORE_UNEXPECTED_EOF);
-  // Idle connections keep their session, not its 34 KB of record buffers.
+  // Idle connections keep their session but not its record buffers (about 34 KB).
   SSL_CTX_set_mode(ctx.get(), SSL_MODE_RELEASE_BUFFERS);
   // Resumption uses stateless tickets; no server-side cache grows with the clients.
   SSL_CTX_set_session_cache_mode(ctx.get(), SSL_SESS_CACHE_OFF);
