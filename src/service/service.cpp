@@ -383,13 +383,19 @@ Response Service::get_mission(std::int64_t id) {
   const auto m = store_.mission(id);
   if (!m) throw HttpError{404, fmt::format("no mission {}", id)};
   auto [event_id, state] = state_of(id, *m);
-  return reply(200, json{{"id", m->id},
-                         {"name", m->name},
-                         {"created", m->created},
-                         {"events", m->events},
-                         {"plans", m->plans},
-                         {"state", std::move(state)},
-                         {"mission", json::parse(m->mission_json)}});
+  Response r = reply(200, json{{"id", m->id},
+                               {"name", m->name},
+                               {"created", m->created},
+                               {"events", m->events},
+                               {"plans", m->plans},
+                               {"state", std::move(state)}});
+  // The mission goes in as stored, JSON that parsed when it was posted: parsing and dumping
+  // it again was nearly all of the reply's time (a G1 mission is 170 KB).
+  r.body.pop_back();
+  r.body += R"(,"mission":)";
+  r.body += m->mission_json;
+  r.body += '}';
+  return r;
 }
 
 Response Service::get_state(std::int64_t id) {

@@ -142,13 +142,29 @@ Store::Store(const std::string& path) {
     exec("CREATE TABLE auvplan_write_check (x)");
     exec("DROP TABLE auvplan_write_check");
     exec("COMMIT");
+    // Reads through a connection of their own: in WAL mode they see every committed write
+    // and do not wait for a write's fsync (4-8 ms here), which on one connection held every
+    // read of every mission behind it (bench/load_test.py --phase mixed).
+    if (sqlite3_open_v2(path.c_str(), &reader_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX,
+                        nullptr) != SQLITE_OK) {
+      throw IoError(fmt::format("cannot open database \"{}\" for reading: {}", path,
+                                reader_ != nullptr ? sqlite3_errmsg(reader_) : "out of memory"));
+    }
+    sqlite3_busy_timeout(reader_, 5000);
+    if (sqlite3_exec(reader_, "PRAGMA query_only=1", nullptr, nullptr, nullptr) != SQLITE_OK) {
+      throw IoError(fmt::format("database \"{}\": {}", path, sqlite3_errmsg(reader_)));
+    }
   } catch (...) {
+    sqlite3_close(reader_);
     sqlite3_close(db_);
     throw;
   }
 }
 
-Store::~Store() { sqlite3_close(db_); }
+Store::~Store() {
+  sqlite3_close(reader_);
+  sqlite3_close(db_);
+}
 
 void Store::check_integrity() {
   // quick_check reads every page (not the indexes' contents against the tables): damaged
@@ -225,20 +241,20 @@ MissionRecord mission_row(const Statement& st) {
 }  // namespace
 
 std::vector<MissionRecord> Store::list_missions() {
-  const std::lock_guard lock(mutex_);
-  Statement st(db_, fmt::format("{} FROM missions m ORDER BY id", kMissionColumns).c_str());
+  const std::lock_guard lock(reader_mutex_);
+  Statement st(reader_, fmt::format("{} FROM missions m ORDER BY id", kMissionColumns).c_str());
   std::vector<MissionRecord> out;
   while (st.step()) out.push_back(mission_row(st));
   return out;
 }
 
 std::optional<MissionRecord> Store::mission(std::int64_t id) {
-  const std::lock_guard lock(mutex_);
-  Statement st(db_, fmt::format("{}, mission_json, state_json, state_event_id, (SELECT "
-                                "COALESCE(MAX(id), 0) FROM events e WHERE e.mission_id = m.id) "
-                                "FROM missions m WHERE id = ?1",
-                                kMissionColumns)
-                        .c_str());
+  const std::lock_guard lock(reader_mutex_);
+  Statement st(reader_, fmt::format("{}, mission_json, state_json, state_event_id, (SELECT "
+                                    "COALESCE(MAX(id), 0) FROM events e WHERE e.mission_id = m.id) "
+                                    "FROM missions m WHERE id = ?1",
+                                    kMissionColumns)
+                            .c_str());
   st.bind(1, id);
   if (!st.step()) return std::nullopt;
   MissionRecord r = mission_row(st);
@@ -327,9 +343,9 @@ PlanRecord plan_row(const Statement& st) {
 }  // namespace
 
 std::optional<PlanRecord> Store::current_plan(std::int64_t mission_id) {
-  const std::lock_guard lock(mutex_);
+  const std::lock_guard lock(reader_mutex_);
   Statement st(
-      db_,
+      reader_,
       "SELECT id, mission_id, event_id, created, plan_json FROM plans WHERE mission_id = ?1 "
       "ORDER BY id DESC LIMIT 1");
   st.bind(1, mission_id);
@@ -338,8 +354,8 @@ std::optional<PlanRecord> Store::current_plan(std::int64_t mission_id) {
 }
 
 std::vector<EventRecord> Store::events(std::int64_t mission_id, std::int64_t after_id) {
-  const std::lock_guard lock(mutex_);
-  Statement st(db_,
+  const std::lock_guard lock(reader_mutex_);
+  Statement st(reader_,
                "SELECT id, mission_id, created, event_json FROM events WHERE mission_id = ?1 AND "
                "id > ?2 ORDER BY id");
   st.bind(1, mission_id).bind(2, after_id);
@@ -349,9 +365,9 @@ std::vector<EventRecord> Store::events(std::int64_t mission_id, std::int64_t aft
 }
 
 std::vector<PlanRecord> Store::plans(std::int64_t mission_id) {
-  const std::lock_guard lock(mutex_);
+  const std::lock_guard lock(reader_mutex_);
   Statement st(
-      db_,
+      reader_,
       "SELECT id, mission_id, event_id, created, plan_json FROM plans WHERE mission_id = ?1 "
       "ORDER BY id");
   st.bind(1, mission_id);

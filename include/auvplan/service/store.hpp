@@ -91,7 +91,9 @@ class Store {
   void migrate();
   WriteStats stats_;  // under mutex_
   sqlite3* db_ = nullptr;
-  std::mutex mutex_;  // one connection, used by one request at a time
+  std::mutex mutex_;           // the writing connection, used by one request at a time
+  sqlite3* reader_ = nullptr;  // the reads' connection (query_only)
+  std::mutex reader_mutex_;
 };
 
 }  // namespace auvplan::service
