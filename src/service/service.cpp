@@ -509,12 +509,13 @@ json run_replan(const Mission& mission, const MissionState& state,
 
 }  // namespace
 
-// Plans outside the mission's mutex, from a copy of its state, so that the mission's events
-// do not wait for the planning time (up to --plan-time-limit; a plan request could hold them
-// for that long each). An event applied meanwhile makes the plan stale and it is made again
-// from the new state, under the mutex this time, so a busy mission still gets one (in at
-// most twice the time limit). Plans made at once from one state are all kept, the last one
-// stored being current.
+// Plans outside the mission's mutex, from the state published when the request arrived, so
+// that the mission's events do not wait for the planning time (a plan request could hold
+// them for up to --plan-time-limit each). An event applied meanwhile makes the plan stale:
+// it is made once more from the newer state, outside the mutex again. A second stale plan
+// (a busy mission) is returned as the plan of the state it was made from (state_event_id)
+// but neither stored nor made current, since the events' own re-plans are newer; planning a
+// third time under the mutex held the mission's events behind it.
 Response Service::plan(std::int64_t id, const std::string& body) {
   const auto entry = live(id);
   const json doc = body.empty() ? json() : parse_body(body, "request body");
@@ -522,21 +523,27 @@ Response Service::plan(std::int64_t id, const std::string& body) {
   for (int attempt = 1;; ++attempt) {
     std::unique_lock lock(entry->mutex);
     load(*entry, id);
-    json plan;
-    if (attempt == 2) {
-      plan = run_replan(*entry->mission, entry->state->state, entry->plan, req, options_.threads);
-    } else {
-      const std::shared_ptr<const Mission> mission = entry->mission;
-      const std::shared_ptr<const Live::State> state = entry->state;
-      const std::optional<Route> previous = entry->plan;
-      lock.unlock();
-      plan = run_replan(*mission, state->state, previous, req, options_.threads);
-      lock.lock();
-      if (entry->state != state) continue;
+    const std::shared_ptr<const Mission> mission = entry->mission;
+    const std::shared_ptr<const Live::State> state = entry->state;
+    const std::optional<Route> previous = entry->plan;
+    lock.unlock();
+    const json plan = run_replan(*mission, state->state, previous, req, options_.threads);
+    lock.lock();
+    const bool stale = entry->state != state;
+    if (stale && attempt == 1) continue;
+    if (stale) {
+      return reply(200, json{{"mission", id},
+                             {"plan_id", nullptr},
+                             {"state_event_id", state->event_id},
+                             {"stale", true},
+                             {"plan", plan}});
     }
     const std::int64_t plan_id = store_.add_plan(id, json{{"plan", plan}}.dump());
-    entry->plan = route_from_json(plan, *entry->mission, "plan");
-    return reply(200, json{{"mission", id}, {"plan_id", plan_id}, {"plan", plan}});
+    entry->plan = route_from_json(plan, *mission, "plan");
+    return reply(200, json{{"mission", id},
+                           {"plan_id", plan_id},
+                           {"state_event_id", state->event_id},
+                           {"plan", plan}});
   }
 }
 

@@ -1,7 +1,8 @@
 // A plan request and the mission's events at the same time: the plan is made outside the
-// mission's mutex, so an event does not wait for the planning time, and a plan made stale by
-// an event is made again from the new state.
+// mission's mutex, so an event does not wait for the planning time; a plan made stale by an
+// event is made again from the new state, and one overtaken twice is answered but not kept.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -82,6 +83,48 @@ TEST_F(PlanConcurrency, AnEventDoesNotWaitForAPlanOfItsMission) {
   const Response current = svc.handle("GET", path + "/plan", "");
   ASSERT_EQ(current.status, 200);
   EXPECT_EQ(json::parse(current.body)["plan_id"], doc["plan_id"]);
+}
+
+TEST_F(PlanConcurrency, APlanOvertakenTwiceIsAnsweredStaleAndNotMadeCurrent) {
+  ServiceOptions o;
+  o.db = (dir_ / "s.db").string();
+  o.plan_time_limit = 2.0;
+  Service svc(o);
+  const Response created = svc.handle("POST", "/missions", mission_);
+  ASSERT_EQ(created.status, 201) << created.body;
+  const auto id = json::parse(created.body)["id"].get<std::int64_t>();
+  const std::string path = "/missions/" + std::to_string(id);
+  const Response first = svc.handle("POST", path + "/plan", R"({"time_limit": 0.05})");
+  ASSERT_EQ(first.status, 200) << first.body;
+
+  auto plan = std::async(std::launch::async, [&] {
+    return svc.handle("POST", path + "/plan", R"({"planner": "auto", "time_limit": 2.0})");
+  });
+  const auto post_event = [&](int elapsed) {
+    const Response event = svc.handle(
+        "POST", path + "/events",
+        fmt::format(
+            R"({{"type": "time", "elapsed": {}, "time_remaining": 20000, "replan": false}})",
+            elapsed));
+    EXPECT_EQ(event.status, 201) << event.body;
+  };
+  // One event in each of the two tries, each of which takes its 2 s limit (the margins
+  // leave room for a slow machine's overrun).
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  post_event(10);
+  std::this_thread::sleep_for(std::chrono::milliseconds(2700));
+  post_event(20);
+  const Response planned = plan.get();
+  ASSERT_EQ(planned.status, 200) << planned.body;
+  const json doc = json::parse(planned.body);
+  EXPECT_EQ(doc.value("stale", false), true) << planned.body;
+  EXPECT_TRUE(doc["plan_id"].is_null());
+  EXPECT_EQ(doc["state_event_id"], 1);  // made after the first event, before the second
+  // The current plan is still the first one, and no plan was stored for the stale reply.
+  const Response current = svc.handle("GET", path + "/plan", "");
+  ASSERT_EQ(current.status, 200);
+  EXPECT_EQ(json::parse(current.body)["plan_id"], json::parse(first.body)["plan_id"]);
+  EXPECT_EQ(json::parse(svc.handle("GET", path + "/history", "").body)["plans"].size(), 1u);
 }
 
 }  // namespace

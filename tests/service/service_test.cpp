@@ -15,6 +15,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cstdlib>
 #include <filesystem>
@@ -357,6 +358,8 @@ TEST_F(Loopback, ConcurrentClientsOnSeveralMissions) {
   std::vector<int> ids;
   for (int k = 0; k < 4; ++k) ids.push_back(post("/missions", random_json(10 + k), 201)["id"]);
   std::atomic<int> failures{0};
+  // A plan request overtaken twice by events on its mission is answered but not stored.
+  std::array<std::atomic<int>, 4> stale{};
   std::vector<std::thread> clients;
   for (int c = 0; c < 8; ++c) {
     clients.emplace_back([&, c] {
@@ -367,16 +370,21 @@ TEST_F(Loopback, ConcurrentClientsOnSeveralMissions) {
             (r % 2 == 0) ? std::string("{}") : R"({"type": "time", "time_remaining": 8000})";
         const std::string path = fmt::format("/missions/{}/{}", id, r % 2 == 0 ? "plan" : "events");
         auto res = cl.Post(path.c_str(), body, "application/json");
-        if (!res || (res->status != 200 && res->status != 201)) ++failures;
+        if (!res || (res->status != 200 && res->status != 201)) {
+          ++failures;
+        } else if (json::parse(res->body).value("stale", false)) {
+          ++stale[static_cast<std::size_t>(c % 4)];
+        }
       }
     });
   }
   for (auto& t : clients) t.join();
   EXPECT_EQ(failures.load(), 0);
-  for (const int id : ids) {
-    const json h = get(fmt::format("/missions/{}/history", id), 200);
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const json h = get(fmt::format("/missions/{}/history", ids[k]), 200);
     EXPECT_EQ(h["events"].size(), 4u);  // 2 clients x 2 events
-    EXPECT_EQ(h["plans"].size(), 10u);  // 2 clients x (3 plans + 2 event plans)
+    // 2 clients x (3 plans + 2 event plans), but for the stale plans
+    EXPECT_EQ(h["plans"].size(), 10u - static_cast<std::size_t>(stale[k].load()));
   }
 }
 
