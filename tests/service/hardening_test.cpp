@@ -30,6 +30,8 @@
 #include "auvplan/service/store.hpp"
 #include "replan/fixtures.hpp"
 #include "support/child_process.hpp"
+#include "support/cli_process.hpp"
+#include "support/served.hpp"
 
 extern char** environ;
 
@@ -38,6 +40,7 @@ namespace {
 
 using nlohmann::json;
 namespace fs = std::filesystem;
+using test::run_cli;
 using Clock = std::chrono::steady_clock;
 
 fs::path temp_dir() {
@@ -101,35 +104,12 @@ std::string body_of(const std::string& reply) {
   return p == std::string::npos ? "" : reply.substr(p + 4);
 }
 
-class Hardened : public ::testing::Test {
+class Hardened : public test::Served {
  protected:
   void start(ServiceOptions o) {
     dir_ = temp_dir();
-    o.db = (dir_ / "service.db").string();
-    o.port = 0;
-    o.planner = "repair";
     o.plan_time_limit = 0.2;
-    service_ = std::make_unique<Service>(o);
-    server_ = std::make_unique<HttpServer>(*service_);
-    port_ = server_->bind();
-    thread_ = std::thread([this] { server_->run(); });
-    server_->wait_until_ready();
-  }
-  static ServiceOptions small() {
-    ServiceOptions o;
-    o.max_body = 64 * 1024;
-    o.request_timeout = 1.0;
-    o.idle_timeout = 1.0;
-    o.max_header_bytes = 8192;
-    o.max_headers = 32;
-    return o;
-  }
-  void stop() {
-    if (!server_) return;
-    server_->stop();
-    thread_.join();
-    server_.reset();
-    service_.reset();
+    serve(o, dir_ / "service.db");
   }
   void TearDown() override {
     stop();
@@ -142,10 +122,6 @@ class Hardened : public ::testing::Test {
   }
 
   fs::path dir_;
-  std::unique_ptr<Service> service_;
-  std::unique_ptr<HttpServer> server_;
-  std::thread thread_;
-  int port_ = 0;
   std::string token_;
 };
 
@@ -593,51 +569,6 @@ TEST(StoreAtStart, AReadOnlyDatabaseIsRefused) {
 
 // --- the CLI
 // ---------------------------------------------------------------------------------------
-
-// Runs the CLI with its stderr captured; a run that has not ended within 5 s (a server
-// that started when it should have refused) is killed and counts as -1.
-int run_cli(std::vector<std::string> args, std::string* err = nullptr) {
-  args.insert(args.begin(), AUVPLAN_CLI);
-  int pipe_fd[2];
-  if (::pipe(pipe_fd) != 0) return -1;
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, pipe_fd[1], 2);
-  posix_spawn_file_actions_addclose(&fa, pipe_fd[0]);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, AUVPLAN_CLI, &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  ::close(pipe_fd[1]);
-  if (rc != 0) {
-    ::close(pipe_fd[0]);
-    return -1;
-  }
-  std::string text;
-  char buffer[1024];
-  int status = 0;
-  bool ended = false;
-  const auto start = Clock::now();
-  while (!ended && seconds_since(start) < 5.0) {
-    pollfd p{pipe_fd[0], POLLIN, 0};
-    if (::poll(&p, 1, 50) > 0) {
-      const ssize_t k = ::read(pipe_fd[0], buffer, sizeof buffer);
-      if (k > 0) text.append(buffer, static_cast<std::size_t>(k));
-    }
-    ended = ::waitpid(pid, &status, WNOHANG) == pid;
-  }
-  if (!ended) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-  }
-  for (ssize_t k; ended && (k = ::read(pipe_fd[0], buffer, sizeof buffer)) > 0;)
-    text.append(buffer, static_cast<std::size_t>(k));
-  ::close(pipe_fd[0]);
-  if (err != nullptr) *err = text;
-  return ended && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 TEST(ServeCli, RefusesANonLoopbackHostWithoutTokensAndAnOpenTokenFile) {
   const fs::path dir = temp_dir();

@@ -44,19 +44,26 @@ class PlanConcurrency : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(dir_); }
 
+  ServiceOptions options(double plan_time_limit) const {
+    ServiceOptions o;
+    o.db = (dir_ / "s.db").string();
+    o.plan_time_limit = plan_time_limit;
+    return o;
+  }
+  // Posts the mission; its path, "/missions/ID".
+  std::string create(Service& svc) const {
+    const Response created = svc.handle("POST", "/missions", mission_);
+    EXPECT_EQ(created.status, 201) << created.body;
+    return "/missions/" + std::to_string(json::parse(created.body).value("id", 0));
+  }
+
   fs::path dir_;
   std::string mission_;
 };
 
 TEST_F(PlanConcurrency, AnEventDoesNotWaitForAPlanOfItsMission) {
-  ServiceOptions o;
-  o.db = (dir_ / "s.db").string();
-  o.plan_time_limit = 1.0;
-  Service svc(o);
-  const Response created = svc.handle("POST", "/missions", mission_);
-  ASSERT_EQ(created.status, 201) << created.body;
-  const auto id = json::parse(created.body)["id"].get<std::int64_t>();
-  const std::string path = "/missions/" + std::to_string(id);
+  Service svc(options(1.0));
+  const std::string path = create(svc);
 
   const auto plan_start = Clock::now();
   auto plan = std::async(std::launch::async, [&] {
@@ -86,14 +93,8 @@ TEST_F(PlanConcurrency, AnEventDoesNotWaitForAPlanOfItsMission) {
 }
 
 TEST_F(PlanConcurrency, APlanOvertakenTwiceIsAnsweredStaleAndNotMadeCurrent) {
-  ServiceOptions o;
-  o.db = (dir_ / "s.db").string();
-  o.plan_time_limit = 2.0;
-  Service svc(o);
-  const Response created = svc.handle("POST", "/missions", mission_);
-  ASSERT_EQ(created.status, 201) << created.body;
-  const auto id = json::parse(created.body)["id"].get<std::int64_t>();
-  const std::string path = "/missions/" + std::to_string(id);
+  Service svc(options(2.0));
+  const std::string path = create(svc);
   const Response first = svc.handle("POST", path + "/plan", R"({"time_limit": 0.05})");
   ASSERT_EQ(first.status, 200) << first.body;
 

@@ -31,6 +31,8 @@
 #include "auvplan/model/errors.hpp"
 #include "auvplan/service/access.hpp"
 #include "auvplan/service/service.hpp"
+#include "support/cli_process.hpp"
+#include "support/served.hpp"
 
 extern char** environ;
 
@@ -38,6 +40,7 @@ namespace auvplan::service {
 namespace {
 
 namespace fs = std::filesystem;
+using test::run_cli;
 using Clock = std::chrono::steady_clock;
 
 fs::path temp_dir() {
@@ -315,32 +318,11 @@ std::size_t replies_in(const std::string& text) {
   return count;
 }
 
-class OverTls : public ::testing::Test {
+class OverTls : public test::Served {
  protected:
   void start(ServiceOptions o) {
-    o.db = (files_.dir() / "service.db").string();
-    o.port = 0;
-    o.planner = "repair";
     o.tls = load_tls(files_.cert(), files_.key());
-    service_ = std::make_unique<Service>(o);
-    server_ = std::make_unique<HttpServer>(*service_);
-    port_ = server_->bind();
-    thread_ = std::thread([this] { server_->run(); });
-    server_->wait_until_ready();
-  }
-  static ServiceOptions small() {
-    ServiceOptions o;
-    o.max_body = 64 * 1024;
-    o.request_timeout = 1.0;
-    o.idle_timeout = 1.0;
-    o.max_header_bytes = 8192;
-    o.max_headers = 32;
-    return o;
-  }
-  void TearDown() override {
-    if (!server_) return;
-    server_->stop();
-    thread_.join();
+    serve(o, files_.dir() / "service.db");
   }
   std::string certificate_pem() const {
     std::ifstream in(files_.cert());
@@ -348,10 +330,6 @@ class OverTls : public ::testing::Test {
   }
 
   Files files_;
-  std::unique_ptr<Service> service_;
-  std::unique_ptr<HttpServer> server_;
-  std::thread thread_;
-  int port_ = 0;
 };
 
 TEST_F(OverTls, HealthIsServedWithTheGivenCertificate) {
@@ -573,66 +551,22 @@ TEST(TlsFiles, OneWithoutTheOtherAMissingFileAndBadPemAreRefusedNamingTheFile) {
   EXPECT_NE(refusal(f.cert(), f.cert()).find("no PEM private key"), std::string::npos);
 }
 
-// Runs the CLI with its stderr captured; a run that has not ended within 5 s (a server
-// that started when it should have refused) is killed and counts as -1.
-int run_cli(std::vector<std::string> args, std::string& err) {
-  args.insert(args.begin(), AUVPLAN_CLI);
-  int pipe_fd[2];
-  if (::pipe(pipe_fd) != 0) return -1;
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_adddup2(&fa, pipe_fd[1], 2);
-  posix_spawn_file_actions_addclose(&fa, pipe_fd[0]);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, AUVPLAN_CLI, &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  ::close(pipe_fd[1]);
-  if (rc != 0) {
-    ::close(pipe_fd[0]);
-    return -1;
-  }
-  err.clear();
-  char buffer[1024];
-  int status = 0;
-  bool ended = false;
-  const auto start = Clock::now();
-  while (!ended && seconds_since(start) < 5.0) {
-    pollfd p{pipe_fd[0], POLLIN, 0};
-    if (::poll(&p, 1, 50) > 0) {
-      const ssize_t k = ::read(pipe_fd[0], buffer, sizeof buffer);
-      if (k > 0) err.append(buffer, static_cast<std::size_t>(k));
-    }
-    ended = ::waitpid(pid, &status, WNOHANG) == pid;
-  }
-  if (!ended) {
-    ::kill(pid, SIGKILL);
-    ::waitpid(pid, &status, 0);
-  }
-  for (ssize_t k; ended && (k = ::read(pipe_fd[0], buffer, sizeof buffer)) > 0;)
-    err.append(buffer, static_cast<std::size_t>(k));
-  ::close(pipe_fd[0]);
-  return ended && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 TEST(TlsCli, AMismatchedKeyAndAnOpenKeyFileAreRefusedAtStartWithOneLine) {
   const Files f;
   const std::string db = (f.dir() / "s.db").string();
   std::string err;
   EXPECT_EQ(
       run_cli({"serve", "--db", db, "--port", "0", "--cert", f.cert(), "--key", f.other_key()},
-              err),
+              &err),
       2);
   EXPECT_NE(err.find("is not the private key"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   ASSERT_EQ(::chmod(f.key().c_str(), 0644), 0);
   EXPECT_EQ(
-      run_cli({"serve", "--db", db, "--port", "0", "--cert", f.cert(), "--key", f.key()}, err), 2);
+      run_cli({"serve", "--db", db, "--port", "0", "--cert", f.cert(), "--key", f.key()}, &err), 2);
   EXPECT_NE(err.find("chmod 600"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
-  EXPECT_EQ(run_cli({"serve", "--db", db, "--port", "0", "--cert", f.cert()}, err), 2);
+  EXPECT_EQ(run_cli({"serve", "--db", db, "--port", "0", "--cert", f.cert()}, &err), 2);
   EXPECT_NE(err.find("given without --key"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(db));
 }
