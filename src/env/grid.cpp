@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "auvplan/model/errors.hpp"
+#include "netcdf_header.hpp"
 
 namespace auvplan {
 namespace {
@@ -20,10 +21,12 @@ constexpr std::size_t kMaxAttributeLength = std::size_t{1} << 16;
 enum class Axis { Lat, Lon, Depth, Time, Unknown };
 
 // Owns an open NetCDF handle; every call's status becomes an InputError naming the file.
+// A classic header is walked before nc_open (netcdf_header.hpp): libnetcdf trusts its counts.
 class NcFile {
  public:
   NcFile(const std::string& file, std::string source, std::string path)
       : file_(file), source_(std::move(source)), path_(std::move(path)) {
+    netcdf_header::check(file, source_, path_);
     const int rc = nc_open(file.c_str(), NC_NOWRITE, &id_);
     if (rc != NC_NOERR) {
       throw InputError(source_, path_,
