@@ -8,16 +8,26 @@ endif()
 
 set(AUVPLAN_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
                        -fno-omit-frame-pointer)
-foreach(lib auvplan_core auvplan_io auvplan_env auvplan_load)
+# Coverage-guided: the readers, the load pipeline and the service (its HTTP layer and
+# re-planning). The planners the service calls are sanitized but not coverage-instrumented:
+# their time-limited searches would make coverage vary from run to run of one input.
+foreach(lib auvplan_core auvplan_io auvplan_env auvplan_load auvplan_replan auvplan_service)
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${AUVPLAN_FUZZ_FLAGS})
+  target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
+endforeach()
+foreach(lib auvplan_paper auvplan_search auvplan_exact auvplan_merge auvplan_registry)
+  target_compile_options(${lib} PRIVATE ${AUVPLAN_FUZZ_FLAGS})
   target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
 endforeach()
 
 set(AUVPLAN_FUZZERS mission_json load_mission route_json state_json event_json oplib
-                    tsiligirides netcdf)
+                    tsiligirides netcdf service http)
 foreach(name IN LISTS AUVPLAN_FUZZERS)
   add_executable(${name}_fuzz ${name}_fuzz.cpp)
   target_link_libraries(${name}_fuzz PRIVATE auvplan_load auvplan_io nlohmann_json::nlohmann_json)
+  if(name STREQUAL "service" OR name STREQUAL "http")
+    target_link_libraries(${name}_fuzz PRIVATE auvplan_service)
+  endif()
   target_compile_definitions(${name}_fuzz PRIVATE
                              AUVPLAN_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
   auvplan_flags(${name}_fuzz)

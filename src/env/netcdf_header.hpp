@@ -5,9 +5,9 @@
 // crafted header make it ask for gigabytes, and when such an allocation fails its clean-up
 // dereferences NULL (tests/data/fuzz-findings/README.md). The walk here refuses every
 // declared count or length that the rest of the file cannot hold or that is above the
-// limits below (docs/environment.md, "NetCDF header limits"); it allocates nothing that a
-// count or length sizes. NetCDF-4 (HDF5) files, and anything else that is not classic,
-// are left to the library.
+// limits below (docs/environment.md, "Classic NetCDF headers are checked"); it allocates nothing
+// that a count or length sizes. NetCDF-4 (HDF5) files, and anything else that is not classic, are
+// left to the library.
 
 #include <cstddef>
 #include <string>
