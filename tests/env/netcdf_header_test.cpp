@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -147,6 +148,32 @@ TEST_F(NetcdfHeader, FilesWrittenByLibnetcdfPassAndStillLoad) {
     const GeoGrid g = read_netcdf_grid(file, "uo", "m.json", "$.currents");
     ASSERT_EQ(g.values.size(), 6u) << mode;
     EXPECT_DOUBLE_EQ(g.values[5], 3.0) << mode;
+  }
+}
+
+// Empty lists (ABSENT: a zero tag and a zero count of the version's width) as libnetcdf
+// writes them: no global attributes, a variable without attributes, no variables at all.
+TEST_F(NetcdfHeader, EmptyListsWrittenByLibnetcdfPass) {
+  for (const int mode : {0, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
+    for (const bool with_var : {false, true}) {
+      const std::string file =
+          (dir_ / ("empty" + std::to_string(mode) + std::to_string(with_var) + ".nc")).string();
+      int id = -1;
+      ASSERT_EQ(nc_create(file.c_str(), NC_CLOBBER | mode, &id), NC_NOERR);
+      int d = -1;
+      ASSERT_EQ(nc_def_dim(id, "x", 4, &d), NC_NOERR);
+      int v = -1;
+      if (with_var) {
+        ASSERT_EQ(nc_def_var(id, "mask", NC_BYTE, 1, &d, &v), NC_NOERR);
+      }
+      ASSERT_EQ(nc_close(id), NC_NOERR);
+      EXPECT_NO_THROW(netcdf_header::check(file, "m.json", "$.currents")) << mode << with_var;
+      // The same header with its last byte cut is refused: the walk reached its end.
+      std::ifstream in(file, std::ios::binary);
+      const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+      const std::size_t header = with_var ? bytes.size() - 4 : bytes.size();
+      EXPECT_NE(refusal(bytes.substr(0, header - 1)), "") << mode << with_var;
+    }
   }
 }
 
