@@ -8,6 +8,9 @@
 #   FUZZ_CPU_SECONDS= CPU time per harness instead (the fuzzer is stopped with SIGINT when
 #                     its user+system time reaches it): on a loaded machine wall time says
 #                     little about how much was fuzzed
+#   FUZZ_WORKERS=1    with FUZZ_CPU_SECONDS: processes per target on one corpus, their CPU
+#                     time added up (on a machine where niced processes get little, more
+#                     of them gather the budget sooner)
 #   FUZZ_TARGETS="…"  a subset of the names below
 #   FUZZ_NICE=10      niceness of the runs (the fuzzers share the machine with builds)
 set -uo pipefail
@@ -17,6 +20,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 build="$root/build/fuzz"
 seconds=${FUZZ_SECONDS:-30}
 cpu_seconds=${FUZZ_CPU_SECONDS:-}
+workers=${FUZZ_WORKERS:-1}
 budget=${cpu_seconds:+$cpu_seconds CPU-s}
 budget=${budget:-${seconds}s}
 nice_level=${FUZZ_NICE:-10}
@@ -84,8 +88,13 @@ if [[ " ${targets[*]} " == *" service "* || " ${targets[*]} " == *" http "* ]]; 
   make_service_seeds
 fi
 
-# Runs the fuzzer: for `seconds` of wall time, or until its CPU time reaches `cpu_seconds`
-# (SIGINT: libFuzzer then prints its final statistics and exits).
+# Worker w's log: the target's log for the first, <name>.<w>.log for the others.
+worker_log() { if [ "$2" -eq 0 ]; then echo "$1"; else echo "${1%.log}.$2.log"; fi; }
+
+# Runs the fuzzer: for `seconds` of wall time, or, with `cpu_seconds`, as `workers`
+# processes on one corpus (libFuzzer reloads it: each sees what the others find) until
+# their CPU time together reaches `cpu_seconds`, or one of them stops by itself (a finding);
+# then all get SIGINT, on which libFuzzer prints its final statistics and exits.
 run_fuzzer() {
   local log=$1
   shift
@@ -93,24 +102,35 @@ run_fuzzer() {
     nice -n "$nice_level" "$@" -max_total_time="$seconds" >"$log" 2>&1
     return
   fi
-  nice -n "$nice_level" "$@" >"$log" 2>&1 &
-  local pid=$! ticks=0 hz
+  local pids=() used=() w hz total=0 done_early=0 t rc=0 r wlog
   hz=$(getconf CLK_TCK)
-  while kill -0 "$pid" 2>/dev/null; do
-    ticks=$(awk '{print $14 + $15}' "/proc/$pid/stat" 2>/dev/null || echo 0)
-    if [ "${ticks:-0}" -ge $((cpu_seconds * hz)) ]; then
-      kill -INT "$pid"
-      break
-    fi
-    sleep 2
+  for ((w = 0; w < workers; w++)); do
+    nice -n "$nice_level" "$@" >"$(worker_log "$log" "$w")" 2>&1 &
+    pids+=($!)
+    used+=(0)
   done
-  wait "$pid"
-  local rc=$?
-  echo "fuzz: cpu seconds $((ticks / hz))" >>"$log"
-  # An interrupt is how the run ends; a finding leaves its reproducer and an ERROR line.
-  if [ "$rc" -eq 72 ] || [ "$rc" -eq 130 ]; then
-    if ! grep -qE '^==[0-9]+==ERROR|^SUMMARY:|Test unit written' "$log"; then rc=0; fi
-  fi
+  while [ "$total" -lt $((cpu_seconds * hz)) ] && [ "$done_early" -eq 0 ]; do
+    sleep 2
+    total=0
+    for ((w = 0; w < workers; w++)); do
+      # A worker that has exited (a zombie until waited for, or gone) ends the run.
+      t=$(awk '$3 != "Z" {print $14 + $15}' "/proc/${pids[$w]}/stat" 2>/dev/null)
+      if [ -n "$t" ]; then used[$w]=$t; else done_early=1; fi
+      total=$((total + used[w]))
+    done
+  done
+  for p in "${pids[@]}"; do kill -INT "$p" 2>/dev/null; done
+  for ((w = 0; w < workers; w++)); do
+    wait "${pids[$w]}"
+    r=$?
+    wlog=$(worker_log "$log" "$w")
+    # An interrupt is how the run ends; a finding leaves its reproducer and an ERROR line.
+    if [ "$r" -eq 72 ] || [ "$r" -eq 130 ] || [ "$r" -eq 0 ]; then
+      if ! grep -qE '^==[0-9]+==ERROR|^SUMMARY:|Test unit written' "$wlog"; then r=0; fi
+    fi
+    [ "$rc" -eq 0 ] && rc=$r
+  done
+  echo "fuzz: cpu seconds $((total / hz)) in $workers processes" >>"$log"
   return "$rc"
 }
 
@@ -136,7 +156,11 @@ for name in "${targets[@]}"; do
   run_fuzzer "$log" "$bin" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$artifacts/" "$corpus" "${seed_dirs[@]}"
   rc=$?
-  execs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' | tail -1)
+  nw=1
+  [ -n "$cpu_seconds" ] && nw=$workers
+  execs=$(for ((w = 0; w < nw; w++)); do
+    grep -o 'stat::number_of_executed_units: *[0-9]*' "$(worker_log "$log" "$w")" | tail -1
+  done | awk '{n += $NF} END {if (NR) print n}')
   cov=$(grep -oE '(DONE|#[0-9]+).*cov: [0-9]+ ft: [0-9]+' "$log" | tail -1 | grep -oE 'cov: [0-9]+ ft: [0-9]+')
   cpu=$(grep -o 'fuzz: cpu seconds [0-9]*' "$log" | grep -o '[0-9]*$')
   line="$name: ${execs:-?} executions${cpu:+ in $cpu CPU-s}, ${cov:-no coverage line}, corpus $(ls "$corpus" | wc -l) files"
