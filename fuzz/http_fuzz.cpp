@@ -1,8 +1,8 @@
 // Raw request bytes through the HTTP server: a real HttpServer on 127.0.0.1 (port 0) runs
 // in this process on the service of service_scratch.hpp; each input is written on a new
 // connection, which is then shut for writing, and the replies are read to the end of the
-// connection. A reply with status 500, or no end of the connection within kReplySeconds
-// (the server's request deadline is 2 s), aborts: libFuzzer keeps the input. The seeds
+// connection. A reply with status 500, or no end of the connection within kReplySeconds,
+// aborts: libFuzzer keeps the input. The seeds
 // (scripts/fuzz.sh) are whole requests: missions, events and plan requests with
 // Content-Length or chunked bodies, pipelined pairs, HEAD and OPTIONS.
 #include <arpa/inet.h>
@@ -24,9 +24,11 @@
 #include "service_scratch.hpp"
 
 namespace {
-
 using Clock = std::chrono::steady_clock;
-constexpr int kReplySeconds = 8;
+// Far beyond the server's 2 s request deadline: a server that keeps a connection open this
+// long is hung. Wall time, so it is generous: at nice 19 on a loaded machine a plan request
+// that takes 0.1 s of CPU was seen to take over 8 s to answer.
+constexpr int kReplySeconds = 60;
 
 [[noreturn]] void die(const std::string& what) {
   std::fprintf(stderr, "http fuzz: %s\n", what.c_str());

@@ -38,6 +38,9 @@ declare -A seeds=(
   [service]="build/fuzz/seeds/service"
   [http]="build/fuzz/seeds/http"
 )
+# Seconds of wall time one input may take: the http harness itself waits up to 60 s for a
+# reply (fuzz/http_fuzz.cpp) before it reports a hung server.
+declare -A timeouts=([http]=90)
 order=(mission_json load_mission route_json state_json event_json oplib tsiligirides netcdf
        service http)
 targets=(${FUZZ_TARGETS:-${order[@]}})
@@ -153,7 +156,7 @@ for name in "${targets[@]}"; do
   seed_dirs=()
   for d in ${seeds[$name]}; do seed_dirs+=("$root/$d"); done
   echo "fuzz: $name for $budget (log $log)"
-  run_fuzzer "$log" "$bin" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  run_fuzzer "$log" "$bin" -timeout="${timeouts[$name]:-10}" -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$artifacts/" "$corpus" "${seed_dirs[@]}"
   rc=$?
   nw=1
