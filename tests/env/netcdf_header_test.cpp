@@ -21,6 +21,7 @@
 
 #include "auvplan/env/grid.hpp"
 #include "auvplan/model/errors.hpp"
+#include "support/child_process.hpp"
 
 namespace auvplan {
 namespace {
@@ -309,27 +310,20 @@ TEST(NetcdfHeaderFindings, UnderAMemoryLimitEachReproducerExitsCleanlyNotOnASign
   for (const char* name : kFindings) {
     const std::string file = finding(name);
     std::fflush(nullptr);
-    const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
+    const auto child = test::run_in_child([&]() -> std::string {
       // 400 MB above what the child uses now: libnetcdf's failing allocation came at ~900 MB.
       const rlim_t cap = address_space_bytes() + (rlim_t{400} << 20);
       const rlimit lim{cap, cap};
-      if (setrlimit(RLIMIT_AS, &lim) != 0) _exit(5);
+      if (setrlimit(RLIMIT_AS, &lim) != 0) return "setrlimit failed";
       try {
         read_netcdf_grid(file, "uo", "m.json", "$.currents");
-        _exit(0);
+        return "read";
       } catch (const InputError&) {
-        _exit(2);
-      } catch (...) {
-        _exit(3);
+        return "InputError";
       }
-    }
-    int status = 0;
-    ASSERT_EQ(waitpid(pid, &status, 0), pid);
-    ASSERT_FALSE(WIFSIGNALED(status)) << name << ": signal " << WTERMSIG(status);
-    ASSERT_TRUE(WIFEXITED(status)) << name;
-    EXPECT_EQ(WEXITSTATUS(status), 2) << name;
+    });
+    ASSERT_EQ(child.signal, 0) << name << ": signal " << child.signal;
+    EXPECT_EQ(child.output, "InputError") << name;
   }
 }
 
