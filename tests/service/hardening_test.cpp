@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
@@ -459,6 +460,33 @@ TEST_F(Limited, KeepAliveRequestsAreNotDelayedByNagle) {
   for (int k = 0; k < n; ++k) ASSERT_TRUE(c.Get("/health"));
   // With Nagle on, each reply's body waited for the delayed ACK of its head (~40 ms).
   EXPECT_LT(seconds_since(start), n * 0.02);
+}
+
+// The listening socket's accept queue was cpp-httplib's 5: at 32 clients the p99 was about
+// 1 s. Linux reports a listening socket's backlog in TCP_INFO's tcpi_sacked.
+TEST_F(Limited, TheListenQueueHoldsTheConfiguredBacklog) {
+  int listening = -1;
+  for (const auto& entry : fs::directory_iterator("/proc/self/fd")) {
+    const int fd = std::atoi(entry.path().filename().c_str());
+    int accepting = 0;
+    socklen_t len = sizeof accepting;
+    sockaddr_in addr{};
+    socklen_t alen = sizeof addr;
+    if (::getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &accepting, &len) == 0 && accepting == 1 &&
+        ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &alen) == 0 &&
+        addr.sin_family == AF_INET && ntohs(addr.sin_port) == port_) {
+      listening = fd;
+    }
+  }
+  ASSERT_GE(listening, 0) << "no socket listens on port " << port_;
+  tcp_info info{};
+  socklen_t len = sizeof info;
+  ASSERT_EQ(::getsockopt(listening, IPPROTO_TCP, TCP_INFO, &info, &len), 0);
+  // The kernel caps a backlog at net.core.somaxconn.
+  unsigned somaxconn = 4096;
+  std::ifstream("/proc/sys/net/core/somaxconn") >> somaxconn;
+  EXPECT_EQ(info.tcpi_sacked, std::min(static_cast<unsigned>(ServiceOptions{}.backlog), somaxconn));
+  EXPECT_GT(info.tcpi_sacked, 5U);
 }
 
 TEST_F(Limited, TheDatabaseAndItsWalAreOwnerOnly) {
