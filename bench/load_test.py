@@ -527,9 +527,15 @@ def lost_writes(port, tallies):
         for m, p in t.plans:
             plans.setdefault(m, set()).add(p)
     for m in sorted(set(events) | set(plans)):
-        status, doc = c.request("GET", f"/missions/{m}/history")
-        have_e = {e["id"] for e in doc["events"]} if status == 200 else set()
-        have_p = {p["id"] for p in doc["plans"]} if status == 200 else set()
+        have_e, have_p = set(), set()
+        path = f"/missions/{m}/history?limit=10000"
+        while path:  # the history comes in pages, each naming the next
+            status, doc = c.request("GET", path)
+            if status != 200:
+                break
+            have_e |= {e["id"] for e in doc["events"]}
+            have_p |= {p["id"] for p in doc["plans"]}
+            path = doc.get("next")
         lost += [("event", m, e) for e in events.get(m, set()) - have_e]
         lost += [("plan", m, p) for p in plans.get(m, set()) - have_p]
     return lost

@@ -217,6 +217,13 @@ class GuardedStream final : public httplib::Stream {
 // The connection a worker thread serves: httplib's handlers run on that thread.
 thread_local GuardedStream* current_stream = nullptr;
 
+// The request target's query (after '?'), which httplib splits into params but Service
+// takes as it came.
+std::string query_of(const httplib::Request& req) {
+  const std::size_t q = req.target.find('?');
+  return q == std::string::npos ? "" : req.target.substr(q + 1);
+}
+
 void close_connection(httplib::Response& res) {
   res.set_header("Connection", "close");
   if (current_stream != nullptr) current_stream->close_after();
@@ -462,7 +469,7 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
     const bool takes_body = req.method == "POST" || req.method == "PUT" || req.method == "PATCH" ||
                             req.method == "DELETE";
     if (takes_body && !req.has_header("Content-Length") && !req.has_header("Transfer-Encoding")) {
-      respond(service.handle(req.method, req.path, ""), res);
+      respond(service.handle(req.method, req.path, "", query_of(req)), res);
       return httplib::Server::HandlerResponse::Handled;
     }
     return httplib::Server::HandlerResponse::Unhandled;
@@ -473,7 +480,7 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
     return status != 0 ? status : 100;
   });
   const auto handler = [&service](const httplib::Request& req, httplib::Response& res) {
-    respond(service.handle(req.method, req.path, req.body), res);
+    respond(service.handle(req.method, req.path, req.body, query_of(req)), res);
   };
   // Bodies arrive through a receiver that counts the decoded bytes (after chunking and any
   // Content-Encoding), so the limit holds for every transfer coding, not only Content-Length.
@@ -500,7 +507,7 @@ HttpServer::HttpServer(Service& service) : impl_(std::make_unique<Impl>(service)
       if (res.status == -1 || res.status < 400) res.status = 400;
       return;  // the error handler says why
     }
-    respond(service.handle(req.method, req.path, body), res);
+    respond(service.handle(req.method, req.path, body, query_of(req)), res);
   };
   svr.Get(".*", handler);
   svr.Options(".*", handler);

@@ -46,6 +46,10 @@ Response error(int status, const std::string& message) {
   return reply(status, json{{"error", message}});
 }
 
+// A history page's size unless the request says (limit=N), and the most it may ask for.
+constexpr std::int64_t kHistoryPage = 100;
+constexpr std::int64_t kHistoryPageMax = 10000;
+
 std::vector<std::string> split_path(const std::string& path) {
   std::vector<std::string> out;
   std::size_t i = 0;
@@ -254,7 +258,7 @@ void Service::load(Live& entry, std::int64_t id) {
 }
 
 Response Service::handle(const std::string& raw_method, const std::string& path,
-                         const std::string& body) {
+                         const std::string& body, const std::string& query) {
   // HEAD is GET without the body (the HTTP layer drops it); OPTIONS names the methods.
   const std::string method = raw_method == "HEAD" ? "GET" : raw_method;
   try {
@@ -299,7 +303,7 @@ Response Service::handle(const std::string& raw_method, const std::string& path,
     }
     if (parts.size() == 3 && parts[2] == "events") {
       allow("POST GET");
-      if (method == "GET") return history(id);
+      if (method == "GET") return history(id, query);
       return post_event(id, body);
     }
     if (parts.size() == 3 && parts[2] == "state") {
@@ -308,7 +312,7 @@ Response Service::handle(const std::string& raw_method, const std::string& path,
     }
     if (parts.size() == 3 && parts[2] == "history") {
       allow("GET");
-      return history(id);
+      return history(id, query);
     }
     throw HttpError{404, fmt::format("no such resource \"{}\"; see docs/api.md", path)};
   } catch (const HttpError& e) {
@@ -618,14 +622,62 @@ Response Service::current_plan(std::int64_t id) {
                          {"plan", doc["plan"]}});
 }
 
-Response Service::history(std::int64_t id) {
+namespace {
+
+// The history's page: the events and plans after the given ids, `limit` of each at the most.
+struct HistoryPage {
+  std::int64_t after_event = 0;
+  std::int64_t after_plan = 0;
+  std::int64_t limit = kHistoryPage;
+};
+
+HistoryPage parse_history_query(const std::string& query) {
+  HistoryPage page;
+  for (std::size_t i = 0; i < query.size();) {
+    const std::size_t end = std::min(query.find('&', i), query.size());
+    const std::string item = query.substr(i, end - i);
+    i = end + 1;
+    if (item.empty()) continue;
+    const std::size_t eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    const std::string text = eq == std::string::npos ? "" : item.substr(eq + 1);
+    std::int64_t v = -1;
+    const auto [p, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    const bool number = ec == std::errc() && p == text.data() + text.size() && v >= 0;
+    if (key == "after_event" && number) {
+      page.after_event = v;
+    } else if (key == "after_plan" && number) {
+      page.after_plan = v;
+    } else if (key == "limit" && number && v >= 1 && v <= kHistoryPageMax) {
+      page.limit = v;
+    } else {
+      throw HttpError{400,
+                      fmt::format("query \"{}\": expected after_event=N, after_plan=N (N >= 0) "
+                                  "or limit=N (1 to {})",
+                                  item, kHistoryPageMax)};
+    }
+  }
+  return page;
+}
+
+}  // namespace
+
+// A page at a time: the whole history of a busy mission grows without bound (thousands of
+// events and plans), and each reply was parsed and written whole.
+Response Service::history(std::int64_t id, const std::string& query) {
+  const HistoryPage page = parse_history_query(query);
   if (!store_.mission(id)) throw HttpError{404, fmt::format("no mission {}", id)};
   json events = json::array();
-  for (const auto& e : store_.events(id)) {
+  std::int64_t last_event = page.after_event;
+  const auto event_rows = store_.events(id, page.after_event, page.limit);
+  for (const auto& e : event_rows) {
     events.push_back({{"id", e.id}, {"created", e.created}, {"event", json::parse(e.event_json)}});
+    last_event = e.id;
   }
   json plans = json::array();
-  for (const auto& p : store_.plans(id)) {
+  std::int64_t last_plan = page.after_plan;
+  const auto plan_rows = store_.plans(id, page.after_plan, page.limit);
+  for (const auto& p : plan_rows) {
     const json doc = json::parse(p.plan_json);
     const json& plan = doc["plan"];
     plans.push_back({{"id", p.id},
@@ -633,8 +685,16 @@ Response Service::history(std::int64_t id) {
                      {"created", p.created},
                      {"route", plan["route"]},
                      {"replan", plan["replan"]}});
+    last_plan = p.id;
   }
-  return reply(200, json{{"mission", id}, {"events", events}, {"plans", plans}});
+  const bool complete = static_cast<std::int64_t>(event_rows.size()) < page.limit &&
+                        static_cast<std::int64_t>(plan_rows.size()) < page.limit;
+  json out = {{"mission", id}, {"events", events}, {"plans", plans}, {"complete", complete}};
+  if (!complete) {
+    out["next"] = fmt::format("/missions/{}/history?after_event={}&after_plan={}&limit={}", id,
+                              last_event, last_plan, page.limit);
+  }
+  return reply(200, out);
 }
 
 }  // namespace auvplan::service

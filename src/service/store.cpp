@@ -353,24 +353,27 @@ std::optional<PlanRecord> Store::current_plan(std::int64_t mission_id) {
   return plan_row(st);
 }
 
-std::vector<EventRecord> Store::events(std::int64_t mission_id, std::int64_t after_id) {
+// A negative limit is SQLite's "no limit".
+std::vector<EventRecord> Store::events(std::int64_t mission_id, std::int64_t after_id,
+                                       std::int64_t limit) {
   const std::lock_guard lock(reader_mutex_);
   Statement st(reader_,
                "SELECT id, mission_id, created, event_json FROM events WHERE mission_id = ?1 AND "
-               "id > ?2 ORDER BY id");
-  st.bind(1, mission_id).bind(2, after_id);
+               "id > ?2 ORDER BY id LIMIT ?3");
+  st.bind(1, mission_id).bind(2, after_id).bind(3, limit);
   std::vector<EventRecord> out;
   while (st.step()) out.push_back({st.integer(0), st.integer(1), st.text(2), st.text(3)});
   return out;
 }
 
-std::vector<PlanRecord> Store::plans(std::int64_t mission_id) {
+std::vector<PlanRecord> Store::plans(std::int64_t mission_id, std::int64_t after_id,
+                                     std::int64_t limit) {
   const std::lock_guard lock(reader_mutex_);
   Statement st(
       reader_,
       "SELECT id, mission_id, event_id, created, plan_json FROM plans WHERE mission_id = ?1 "
-      "ORDER BY id");
-  st.bind(1, mission_id);
+      "AND id > ?2 ORDER BY id LIMIT ?3");
+  st.bind(1, mission_id).bind(2, after_id).bind(3, limit);
   std::vector<PlanRecord> out;
   while (st.step()) out.push_back(plan_row(st));
   return out;

@@ -354,6 +354,43 @@ TEST(ServiceOptionsCheck, UnknownDefaultPlannerAndEmptyDbAreRefusedAtStart) {
   EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "auvplan-never-created.db"));
 }
 
+// A busy mission's whole history grew without bound in one reply; it comes in pages, each
+// naming the next, and together they hold every event and plan once, in order.
+TEST_F(Loopback, HistoryComesInPagesThatTogetherHoldEverything) {
+  const int id = post("/missions", square_json(), 201)["id"];
+  std::vector<std::int64_t> posted;
+  for (int k = 1; k <= 5; ++k) {
+    posted.push_back(post(fmt::format("/missions/{}/events", id),
+                          fmt::format(R"({{"type": "time", "elapsed": {}, "replan": false}})", k),
+                          201)["event_id"]);
+  }
+  post(fmt::format("/missions/{}/plan", id), "{}", 200);
+  const json whole = get(fmt::format("/missions/{}/history", id), 200);
+  EXPECT_EQ(whole["events"].size(), 5u);
+  EXPECT_TRUE(whole["complete"].get<bool>());
+  EXPECT_FALSE(whole.contains("next"));
+
+  std::vector<std::int64_t> seen;
+  std::size_t plans = 0;
+  int pages = 0;
+  for (std::string path = fmt::format("/missions/{}/history?limit=2", id);; ++pages) {
+    ASSERT_LT(pages, 10) << "the pages do not end";
+    const json page = get(path, 200);
+    EXPECT_LE(page["events"].size(), 2u);
+    for (const auto& e : page["events"]) seen.push_back(e["id"]);
+    plans += page["plans"].size();
+    if (page["complete"].get<bool>()) break;
+    path = page["next"];
+  }
+  EXPECT_EQ(seen, posted);
+  EXPECT_EQ(plans, 1u);
+  EXPECT_EQ(pages + 1, 3);  // events 1-2, 3-4, then 5 (the plan came with the first)
+  for (const char* bad : {"limit=0", "limit=x", "after_event=-1", "page=2", "limit=10001"}) {
+    const json e = get(fmt::format("/missions/{}/history?{}", id, bad), 400);
+    EXPECT_NE(e["error"].get<std::string>().find(bad), std::string::npos) << bad;
+  }
+}
+
 TEST_F(Loopback, ConcurrentClientsOnSeveralMissions) {
   std::vector<int> ids;
   for (int k = 0; k < 4; ++k) ids.push_back(post("/missions", random_json(10 + k), 201)["id"]);

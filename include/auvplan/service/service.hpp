@@ -73,7 +73,9 @@ class Service {
   /// Routes one request. Never throws: errors become 4xx/5xx with {"error": "..."}.
   /// Requests on different missions run concurrently; on one mission, one at a time, except
   /// that a plan request plans outside the mission's mutex (docs/api.md, Soak test).
-  Response handle(const std::string& method, const std::string& path, const std::string& body);
+  /// `query` is the request target's part after '?' (only the history takes one).
+  Response handle(const std::string& method, const std::string& path, const std::string& body,
+                  const std::string& query = "");
 
   const ServiceOptions& options() const noexcept { return options_; }
   /// Missions loaded in memory now (at most the budget's worth, plus those in use).
@@ -96,7 +98,7 @@ class Service {
   Response plan(std::int64_t id, const std::string& body);
   Response post_event(std::int64_t id, const std::string& body);
   Response current_plan(std::int64_t id);
-  Response history(std::int64_t id);
+  Response history(std::int64_t id, const std::string& query);
 
   ServiceOptions options_;
   Store store_;

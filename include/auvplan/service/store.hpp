@@ -72,9 +72,12 @@ class Store {
                       std::int64_t event_id);
 
   std::optional<PlanRecord> current_plan(std::int64_t mission_id);
-  /// The mission's events with an id above `after_id`, in order.
-  std::vector<EventRecord> events(std::int64_t mission_id, std::int64_t after_id = 0);
-  std::vector<PlanRecord> plans(std::int64_t mission_id);
+  /// The mission's events with an id above `after_id`, in order, `limit` at the most.
+  std::vector<EventRecord> events(std::int64_t mission_id, std::int64_t after_id = 0,
+                                  std::int64_t limit = -1);
+  /// The mission's plans with an id above `after_id`, in order, `limit` at the most.
+  std::vector<PlanRecord> plans(std::int64_t mission_id, std::int64_t after_id = 0,
+                                std::int64_t limit = -1);
 
   /// What this connection has written since it opened: the cost of the write path, which
   /// must not grow with a mission's history.
